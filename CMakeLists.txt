@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.22)
+project(slurry VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")
+option(SLURRY_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+if(SLURRY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(GTest REQUIRED)
+
+# The run-spec schema is compiled into both executables: one source of truth.
+file(READ ${CMAKE_SOURCE_DIR}/schemas/run_spec.yaml SLURRY_RUN_SCHEMA)
+configure_file(${CMAKE_SOURCE_DIR}/schemas/run_spec_schema.hpp.in
+               ${CMAKE_BINARY_DIR}/generated/run_spec_schema.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/schemas/run_spec.yaml)
+
+add_subdirectory(solver)
+if(EXISTS ${CMAKE_SOURCE_DIR}/pipeline/CMakeLists.txt)
+  add_subdirectory(pipeline)
+endif()
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,185 @@
+# Run-spec schema: the single source of truth for every key a run spec may hold.
+# Read by the solver (embedded at build time, see solver/io/spec.cpp) and by the
+# campaign manager (pipeline/). Each entry: type (number|integer|boolean|string|
+# number_or_inf|enum), default, the allowed range (min/max, inclusive unless
+# *_exclusive), the unit, whether it changes physics (physics: false keys stay
+# out of a run's identity hash) and a one-line description.
+version: 1
+keys:
+  scene:
+    type: enum
+    values: [periodic_settling]
+    default: periodic_settling
+    unit: "-"
+    doc: "Scene to build. periodic_settling: fully periodic box nx = 2 ny = 2 nz, gravity along -x (paper Sec. 2.1)."
+  suspension.solids_fraction:
+    type: number
+    default: 0.35
+    min_exclusive: 0.0
+    max_exclusive: 0.55
+    unit: "-"
+    doc: "Overall solids volume fraction phi. Upper limit: the packing builder reaches 0.5 reliably; random close packing is ~0.64."
+  suspension.density_ratio:
+    type: number
+    default: 4.0
+    min_exclusive: 1.0
+    max: 100.0
+    unit: "-"
+    doc: "rho_s / rho; must exceed 1 for a settling scene."
+  suspension.re_inf:
+    type: number
+    default: 1.85
+    min_exclusive: 0.0
+    max: 50.0
+    unit: "-"
+    doc: "Single-particle settling Reynolds number u_inf d / nu (eq. A1 defines u_inf)."
+  suspension.d_over_nx:
+    type: number
+    default: 0.0416666666666666667
+    min: 0.005
+    max: 0.25
+    unit: "-"
+    doc: "Particle diameter over box length nx. nx = d_over_dx / d_over_nx must be an even whole number of cells (ny = nz = nx/2)."
+  numerics.d_over_dx:
+    type: number
+    default: 1.0
+    min: 0.75
+    max: 2.0
+    unit: "-"
+    doc: "Particle diameter over grid spacing d/Delta (the method's range, paper Sec. 2.3)."
+  numerics.lambda_over_d:
+    type: number_or_inf
+    default: 1.5
+    min: 1.0
+    max: 3.0
+    unit: "-"
+    doc: "Mapping-kernel half width over diameter (eq. 9); 'inf' selects uniform mapping (Appendix A)."
+  numerics.u_inf_lattice:
+    type: number
+    default: 0.02
+    min: 0.001
+    max: 0.1
+    unit: "Delta/Delta_t"
+    doc: "u_inf in lattice units: the speed/accuracy (Mach-number) knob. Smaller is more accurate (overlap, compressibility) and costs more steps per d/u_inf."
+  numerics.trt_magic:
+    type: number
+    default: 0.1875
+    min: 0.01
+    max: 1.0
+    unit: "-"
+    doc: "TRT magic parameter Lambda = (tau+ - 1/2)(tau- - 1/2); 3/16 places walls exactly, 1/4 is the most stable."
+  numerics.min_tau_margin:
+    type: number
+    default: 0.002
+    min: 0.0
+    max: 0.5
+    unit: "-"
+    doc: "Smallest tau - 1/2 accepted (stability floor, measured in tests/test_stability.cpp). Runs below it are refused."
+  numerics.speed_guard:
+    type: number
+    default: 0.25
+    min: 0.01
+    max: 0.5
+    unit: "Delta/Delta_t"
+    doc: "A run whose maximum liquid or particle speed exceeds this (lattice units) stops as diverged (exit 3)."
+  physics.drag.beta:
+    type: number
+    default: 2.65
+    min: 0.0
+    max: 10.0
+    unit: "-"
+    doc: "Hindrance exponent beta of eq. 8 (Richardson-Zaki N - 2)."
+  physics.drag.reynolds:
+    type: enum
+    values: [interstitial, superficial]
+    default: interstitial
+    unit: "-"
+    doc: "Reynolds number in eq. 8: interstitial = |u - u_p| d/nu (matches the paper's 0.153), superficial = (1 - phi)|u - u_p| d/nu (the paper's text). See PHYSICS.md Sec. 4."
+  physics.contacts:
+    type: boolean
+    default: true
+    unit: "-"
+    doc: "Soft-sphere contacts, k = pi^2 m / t_c^2 (Sec. 2.5)."
+  physics.contact_time_steps:
+    type: number
+    default: 10.0
+    min: 4.0
+    max: 1000.0
+    unit: "Delta_t"
+    doc: "Collision time t_c in time steps (paper: 10)."
+  physics.lubrication:
+    type: boolean
+    default: true
+    unit: "-"
+    doc: "Radial lubrication for s < d/10, saturated below s = d/100 (Sec. 2.5), integrated implicitly pair by pair."
+  physics.rotation:
+    type: boolean
+    default: false
+    unit: "-"
+    doc: "Particle rotation driven by the torque pi rho nu d^3 (omega/2 - omega_p) (Sec. 2.5). Has no effect on the dynamics; allocates a vorticity field when on."
+  physics.momentum_remedy:
+    type: enum
+    values: [liquid_impulse, none]
+    default: liquid_impulse
+    unit: "-"
+    doc: "Remedy for the momentum drift of local mapping (PHYSICS.md Sec. 5): liquid_impulse adds to the liquid body force whatever keeps the box's total momentum at zero; none leaves the drift."
+  physics.max_solids_fraction_cell:
+    type: number
+    default: 0.9
+    min: 0.5
+    max: 0.99
+    unit: "-"
+    doc: "Mapped solids fraction per cell is clipped at this value (counted in the time series as clipped_cells)."
+  run.duration:
+    type: number
+    default: 50.0
+    min_exclusive: 0.0
+    max: 1.0e6
+    unit: "d/u_inf"
+    doc: "Simulated time."
+  run.seed:
+    type: integer
+    default: 1
+    min: 0
+    max: 4294967295
+    unit: "-"
+    doc: "Seed of the initial packing."
+  run.sample_every:
+    type: number
+    default: 0.1
+    min_exclusive: 0.0
+    max: 1000.0
+    unit: "d/u_inf"
+    doc: "Interval between time-series rows."
+  run.restart_every:
+    type: number
+    default: 10.0
+    min_exclusive: 0.0
+    max: 1.0e6
+    unit: "d/u_inf"
+    physics: false
+    doc: "Interval between restart files (the last 3 are kept)."
+  run.snapshot_every:
+    type: number
+    default: 0.0
+    min: 0.0
+    max: 1.0e6
+    unit: "d/u_inf"
+    physics: false
+    doc: "Interval between HDF5 field snapshots with an XDMF index (0 = none)."
+  run.threads:
+    type: integer
+    default: 0
+    min: 0
+    max: 1024
+    unit: "-"
+    physics: false
+    doc: "OpenMP threads (0 = OMP_NUM_THREADS or all cores). Results are bit-identical only for the same count."
+  run.progress_every:
+    type: number
+    default: 2.0
+    min: 0.0
+    max: 3600.0
+    unit: "s"
+    physics: false
+    doc: "Wall-clock interval of progress lines on stderr and of progress.json updates."
