@@ -1,0 +1,13 @@
+file(GLOB_RECURSE SLURRY_CORE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/lattice/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/particles/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/coupling/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+add_library(slurry_core STATIC ${SLURRY_CORE_SOURCES})
+target_include_directories(slurry_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(slurry_core PUBLIC SLURRY_VERSION="${PROJECT_VERSION}")
+target_link_libraries(slurry_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen yaml-cpp spdlog::spdlog fmt::fmt
+                      ${HDF5_C_LIBRARIES})
+target_include_directories(slurry_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
+
+add_executable(slurry main.cpp)
+target_link_libraries(slurry PRIVATE slurry_core CLI11::CLI11)
