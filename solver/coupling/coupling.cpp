@@ -1,0 +1,184 @@
+#include "coupling/coupling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace slurry {
+
+Coupling::Coupling(LatticeGrid grid, double lambda, double max_phi)
+    : grid_(grid), uniform_(std::isinf(lambda)), kernel_(uniform_ ? 1.0 : lambda), max_phi_(max_phi) {
+  const auto n = grid_.n();
+  phi_.assign(n, 0.0);
+  phic_.assign(n, 1.0);
+  phic_prev_.assign(n, 1.0);
+  fsx_.assign(n, 0.0), fsy_.assign(n, 0.0), fsz_.assign(n, 0.0);
+  W_ = uniform_ ? 0 : kernel_.width();
+}
+
+void Coupling::compute_stencils(const Particles& p) {
+  const std::size_t N = p.size();
+  sx_.resize(N), sy_.resize(N), sz_.resize(N);
+  wx_.resize(N * W_), wy_.resize(N * W_), wz_.resize(N * W_);
+  ix_.resize(N * W_), iy_.resize(N * W_), iz_.resize(N * W_);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < N; ++k) {
+    kernel_.weights(p.x[k], sx_[k], &wx_[k * W_]);
+    kernel_.weights(p.y[k], sy_[k], &wy_[k * W_]);
+    kernel_.weights(p.z[k], sz_[k], &wz_[k * W_]);
+    for (int a = 0; a < W_; ++a) {  // wrapped cell indices, once per step (no modulo in the hot loops)
+      ix_[k * W_ + a] = ((sx_[k] + a) % grid_.nx + grid_.nx) % grid_.nx;
+      iy_[k * W_ + a] = std::int64_t(grid_.nx) * (((sy_[k] + a) % grid_.ny + grid_.ny) % grid_.ny);
+      iz_[k * W_ + a] = std::int64_t(grid_.nx) * grid_.ny * (((sz_[k] + a) % grid_.nz + grid_.nz) % grid_.nz);
+    }
+  }
+}
+
+
+std::int64_t Coupling::map_solids_fraction(const Particles& p) {
+  const auto n = grid_.n();
+  const double vp = M_PI * p.diameter * p.diameter * p.diameter / 6.0;  // particle volume / Delta^3
+  std::int64_t clipped = 0;
+  if (uniform_) {
+    global_phi_ = double(p.size()) * vp / double(n);
+    std::fill(phi_.begin(), phi_.end(), global_phi_);
+    std::fill(phic_.begin(), phic_.end(), 1.0 - global_phi_);
+  } else {
+    compute_stencils(p);
+    std::fill(phi_.begin(), phi_.end(), 0.0);
+    // serial spread: deterministic and race-free (a later issue parallelises it by owned slabs)
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      for (int c = 0; c < W_; ++c) {
+        const double wz = wz_[k * W_ + c] * vp;
+        if (wz == 0.0) continue;
+        for (int b = 0; b < W_; ++b) {
+          const double wyz = wy_[k * W_ + b] * wz;
+          if (wyz == 0.0) continue;
+          double* row = &phi_[iy_[k * W_ + b] + iz_[k * W_ + c]];
+          for (int a = 0; a < W_; ++a) row[ix_[k * W_ + a]] += wx_[k * W_ + a] * wyz;
+        }
+      }
+    }
+    for (std::int64_t i = 0; i < n; ++i) {
+      if (phi_[i] > max_phi_) phi_[i] = max_phi_, ++clipped;
+      phic_[i] = 1.0 - phi_[i];
+    }
+  }
+  if (!have_prev_) phic_prev_ = phic_, have_prev_ = true;  // no d phi_c/dt spike at step 0
+  return clipped;
+}
+
+void Coupling::interpolate(const Particles& p, const std::vector<double>& ux, const std::vector<double>& uy,
+                           const std::vector<double>& uz) {
+  const std::size_t N = p.size();
+  u_seen_x.resize(N), u_seen_y.resize(N), u_seen_z.resize(N), phi_seen.resize(N);
+  if (uniform_) {
+    const double inv = 1.0 / double(grid_.n());
+    const double mx = std::accumulate(ux.begin(), ux.end(), 0.0) * inv;
+    const double my = std::accumulate(uy.begin(), uy.end(), 0.0) * inv;
+    const double mz = std::accumulate(uz.begin(), uz.end(), 0.0) * inv;
+    std::fill(u_seen_x.begin(), u_seen_x.end(), mx);
+    std::fill(u_seen_y.begin(), u_seen_y.end(), my);
+    std::fill(u_seen_z.begin(), u_seen_z.end(), mz);
+    std::fill(phi_seen.begin(), phi_seen.end(), global_phi_);
+    return;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < N; ++k) {
+    double sx = 0, sy = 0, sz = 0, sp = 0;
+    for (int c = 0; c < W_; ++c) {
+      const double wz = wz_[k * W_ + c];
+      if (wz == 0.0) continue;
+      for (int b = 0; b < W_; ++b) {
+        const double wyz = wy_[k * W_ + b] * wz;
+        if (wyz == 0.0) continue;
+        const std::int64_t row = iy_[k * W_ + b] + iz_[k * W_ + c];
+        for (int a = 0; a < W_; ++a) {
+          const double w = wx_[k * W_ + a] * wyz;
+          const std::int64_t i = row + ix_[k * W_ + a];
+          sx += w * ux[i], sy += w * uy[i], sz += w * uz[i], sp += w * phi_[i];
+        }
+      }
+    }
+    u_seen_x[k] = sx, u_seen_y[k] = sy, u_seen_z[k] = sz, phi_seen[k] = sp;
+  }
+}
+
+void Coupling::interpolate_field(const std::vector<double>& f, std::vector<double>& out) const {
+  const std::size_t N = sx_.size();
+  out.assign(uniform_ ? out.size() : N, 0.0);
+  if (uniform_) {
+    const double m = std::accumulate(f.begin(), f.end(), 0.0) / double(grid_.n());
+    std::fill(out.begin(), out.end(), m);
+    return;
+  }
+  for (std::size_t k = 0; k < N; ++k) {
+    double s = 0;
+    for (int c = 0; c < W_; ++c)
+      for (int b = 0; b < W_; ++b) {
+        const double wyz = wy_[k * W_ + b] * wz_[k * W_ + c];
+        if (wyz == 0.0) continue;
+        const std::int64_t row = iy_[k * W_ + b] + iz_[k * W_ + c];
+        for (int a = 0; a < W_; ++a) s += wx_[k * W_ + a] * wyz * f[row + ix_[k * W_ + a]];
+      }
+    out[k] = s;
+  }
+}
+
+void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt) {
+  const std::size_t N = p.size();
+  drag_x.resize(N), drag_y.resize(N), drag_z.resize(N);
+  const double m = p.mass;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < N; ++k) {
+    const double rx = u_seen_x[k] - p.ux[k], ry = u_seen_y[k] - p.uy[k], rz = u_seen_z[k] - p.uz[k];
+    const double K = law.coefficient(std::sqrt(rx * rx + ry * ry + rz * rz), phi_seen[k]);
+    const double a = std::exp(-K * dt / m);  // exact relaxation of the linear drag part
+    const double tx = u_seen_x[k] + p.fx[k] / K, ty = u_seen_y[k] + p.fy[k] / K, tz = u_seen_z[k] + p.fz[k] / K;
+    const double nx = tx + (p.ux[k] - tx) * a, ny = ty + (p.uy[k] - ty) * a, nz = tz + (p.uz[k] - tz) * a;
+    // the drag impulse is what the velocity change needs beyond the other forces: exactly what
+    // the liquid gets back, whatever the integrator (PHYSICS.md Sec. 6)
+    drag_x[k] = m * (nx - p.ux[k]) / dt - p.fx[k];
+    drag_y[k] = m * (ny - p.uy[k]) / dt - p.fy[k];
+    drag_z[k] = m * (nz - p.uz[k]) / dt - p.fz[k];
+    p.ux[k] = nx, p.uy[k] = ny, p.uz[k] = nz;
+  }
+}
+
+void Coupling::spread_drag() {
+  const auto n = grid_.n();
+  if (uniform_) {
+    double sx = 0, sy = 0, sz = 0;
+    for (std::size_t k = 0; k < drag_x.size(); ++k) sx += drag_x[k], sy += drag_y[k], sz += drag_z[k];
+    const double inv = -1.0 / double(n);
+    for (std::int64_t i = 0; i < n; ++i) {
+      fsx_[i] = sx * inv / phic_[i], fsy_[i] = sy * inv / phic_[i], fsz_[i] = sz * inv / phic_[i];
+    }
+    return;
+  }
+  std::fill(fsx_.begin(), fsx_.end(), 0.0);
+  std::fill(fsy_.begin(), fsy_.end(), 0.0);
+  std::fill(fsz_.begin(), fsz_.end(), 0.0);
+  for (std::size_t k = 0; k < drag_x.size(); ++k) {
+    for (int c = 0; c < W_; ++c) {
+      const double wz = wz_[k * W_ + c];
+      if (wz == 0.0) continue;
+      for (int b = 0; b < W_; ++b) {
+        const double wyz = wy_[k * W_ + b] * wz;
+        if (wyz == 0.0) continue;
+        const std::int64_t row = iy_[k * W_ + b] + iz_[k * W_ + c];
+        for (int a = 0; a < W_; ++a) {
+          const double w = -wx_[k * W_ + a] * wyz;
+          const std::int64_t i = row + ix_[k * W_ + a];
+          fsx_[i] += w * drag_x[k], fsy_[i] += w * drag_y[k], fsz_[i] += w * drag_z[k];
+        }
+      }
+    }
+  }
+  for (std::int64_t i = 0; i < n; ++i) {  // eq. 4 carries fs / phi_c
+    const double inv = 1.0 / phic_[i];
+    fsx_[i] *= inv, fsy_[i] *= inv, fsz_[i] *= inv;
+  }
+}
+
+}  // namespace slurry

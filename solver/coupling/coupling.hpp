@@ -1,0 +1,65 @@
+// Two-way coupling (Sec. 2.4): the only module that sees both the lattice and the particles.
+// Maps particle volume to phi (eq. 10 weights), interpolates u and phi to particles, integrates the
+// drag implicitly and spreads -F_D back with the same weights.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "coupling/drag.hpp"
+#include "coupling/mapping_kernel.hpp"
+#include "lattice/lattice.hpp"
+#include "particles/particles.hpp"
+
+namespace slurry {
+
+class Coupling {
+ public:
+  // lambda = +inf selects uniform mapping (every cell weight 1/cells, coded as global averages).
+  Coupling(LatticeGrid grid, double lambda, double max_solids_fraction_cell);
+  bool uniform() const { return uniform_; }
+
+  // Map particle volumes: phi (solids), phi_c = 1 - phi. Keeps the previous phi_c for d phi_c/dt.
+  // Returns the number of cells whose phi was clipped. On the first call phi_c_prev = phi_c.
+  std::int64_t map_solids_fraction(const Particles& p);
+  // Interpolate the liquid velocity and solids fraction to every particle.
+  void interpolate(const Particles& p, const std::vector<double>& ux, const std::vector<double>& uy,
+                   const std::vector<double>& uz);
+  // Drag, integrated exactly for the linear part: u_p relaxes to u + F_other/K over dt.
+  // Updates p.u*, stores the drag force of the step in drag_*; F_other = p.f* (gravity, contacts).
+  void apply_drag(Particles& p, const DragLaw& law, double dt);
+  // Spread -F_D / Delta^3 with the kernel weights; the lattice force field is fs / phi_c (eq. 4).
+  void spread_drag();
+  // Interpolate an arbitrary cell field to the particles (vorticity for rotation).
+  void interpolate_field(const std::vector<double>& f, std::vector<double>& out) const;
+
+  const std::vector<double>& liquid_fraction() const { return phic_; }
+  const std::vector<double>& liquid_fraction_prev() const { return phic_prev_; }
+  std::vector<double>& liquid_fraction_prev_mut() { return phic_prev_; }
+  const std::vector<double>& solids_fraction() const { return phi_; }
+  const double* force_x() const { return fsx_.data(); }
+  const double* force_y() const { return fsy_.data(); }
+  const double* force_z() const { return fsz_.data(); }
+  // Per particle, last interpolation: liquid velocity seen and local solids fraction.
+  std::vector<double> u_seen_x, u_seen_y, u_seen_z, phi_seen;
+  std::vector<double> drag_x, drag_y, drag_z;
+  bool has_previous() const { return have_prev_; }
+  void set_has_previous(bool b) { have_prev_ = b; }
+  // Call after the lattice step: phi_c becomes the previous one.
+  void end_step() { phic_prev_ = phic_; have_prev_ = true; }
+
+ private:
+  void compute_stencils(const Particles& p);
+  LatticeGrid grid_;
+  bool uniform_;
+  MappingKernel kernel_;
+  int W_ = 0;
+  double max_phi_;
+  std::vector<int> sx_, sy_, sz_;     // stencil start cells (unwrapped)
+  std::vector<double> wx_, wy_, wz_;  // weights, W per particle
+  std::vector<std::int64_t> ix_, iy_, iz_;  // wrapped x index, y and z row offsets, W per particle
+  std::vector<double> phi_, phic_, phic_prev_, fsx_, fsy_, fsz_;
+  bool have_prev_ = false;
+  double global_phi_ = 0;
+};
+
+}  // namespace slurry

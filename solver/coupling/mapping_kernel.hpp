@@ -1,0 +1,45 @@
+// Clipped fourth-order polynomial mapping kernel (eq. 9) and its exact cell weights (PHYSICS.md Sec. 3).
+#pragma once
+#include <cmath>
+
+namespace slurry {
+
+class MappingKernel {
+ public:
+  explicit MappingKernel(double lambda) : l_(lambda) {}
+  double lambda() const { return l_; }
+  // Number of cells a 1-D stencil can touch: cells from floor(k - lambda) to floor(k + lambda).
+  int width() const { return static_cast<int>(std::floor(2.0 * l_)) + 2; }
+
+  // mu(xi), eq. 9
+  double mu(double xi) const {
+    if (std::abs(xi) > l_) return 0.0;
+    const double l2 = l_ * l_;
+    return 15.0 / 16.0 * (xi * xi * xi * xi / (l2 * l2 * l_) - 2.0 * xi * xi / (l2 * l_) + 1.0 / l_);
+  }
+  // Antiderivative M(xi) clipped to [-lambda, lambda]: M(lambda) - M(-lambda) = 1.
+  double antiderivative(double xi) const {
+    xi = std::fmin(std::fmax(xi, -l_), l_);
+    const double a = xi / l_, a2 = a * a;
+    return 15.0 / 16.0 * a * (a2 * a2 / 5.0 - 2.0 * a2 / 3.0 + 1.0);
+  }
+  // 1-D weights of cells [i, i+1] for a particle at kappa (grid units, cell i centred at i + 1/2).
+  // Writes width() weights starting at cell `start` (not yet wrapped); unused tail entries are 0.
+  void weights(double kappa, int& start, double* w) const {
+    start = static_cast<int>(std::floor(kappa - l_));
+    const int last = static_cast<int>(std::floor(kappa + l_));
+    const int W = width();
+    double prev = antiderivative(start - kappa);
+    for (int k = 0; k < W; ++k) {
+      if (start + k > last) { w[k] = 0.0; continue; }
+      const double next = antiderivative(start + k + 1 - kappa);
+      w[k] = next - prev;
+      prev = next;
+    }
+  }
+
+ private:
+  double l_;
+};
+
+}  // namespace slurry

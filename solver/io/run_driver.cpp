@@ -1,0 +1,296 @@
+#include "io/run_driver.hpp"
+
+#include <omp.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "io/h5archive.hpp"
+#include "io/series.hpp"
+#include "io/snapshot.hpp"
+#include "io/spec.hpp"
+#include "scenes/lattice_units.hpp"
+#include "scenes/periodic_settling.hpp"
+
+namespace slurry {
+namespace fs = std::filesystem;
+namespace {
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+void on_signal(int sig) { g_stop_signal = sig; }
+
+void install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+void write_atomic(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream o(tmp, std::ios::trunc);
+    o << text;
+    o.flush();
+    if (!o) throw io::IoError(fmt::format("{}: cannot write", tmp.string()));
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw io::IoError(fmt::format("{}: cannot rename: {}", path.string(), ec.message()));
+}
+
+std::string resolved_spec_text(const RunSpec& spec, const LatticeUnits& lu) {
+  YAML::Node root = YAML::Clone(spec.resolved);
+  YAML::Node derived = YAML::Load(lattice_units_json(spec, lu));
+  root["derived"] = derived;
+  root["solver_version"] = SLURRY_VERSION;
+  YAML::Emitter e;
+  e << root;
+  return std::string("# Fully resolved run spec written by slurry ") + SLURRY_VERSION + "\n" + e.c_str() + "\n";
+}
+
+std::string fmt_duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "--:--:--";
+  const long t = std::lround(s);
+  return fmt::format("{:02d}:{:02d}:{:02d}", t / 3600, (t / 60) % 60, t % 60);
+}
+
+double cpu_seconds() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+long peak_rss_bytes() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss * 1024L;
+}
+
+std::vector<fs::path> restart_files(const fs::path& dir) {
+  std::vector<fs::path> v;
+  std::error_code ec;
+  if (!fs::exists(dir / "restart", ec)) return v;
+  for (const auto& e : fs::directory_iterator(dir / "restart", ec)) {
+    const auto name = e.path().filename().string();
+    if (name.rfind("restart_", 0) == 0 && e.path().extension() == ".h5") v.push_back(e.path());
+  }
+  std::sort(v.begin(), v.end());  // zero-padded step numbers: lexical order is step order
+  return v;
+}
+
+struct Driver {
+  RunSpec spec;
+  LatticeUnits lu;
+  fs::path dir;
+  std::unique_ptr<PeriodicSettling> scene;
+  std::unique_ptr<io::SeriesWriter> series;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  double cpu0 = cpu_seconds();
+  double cpu_before = 0, wall_before = 0;  // carried over from earlier attempts (progress only)
+  std::int64_t step0 = 0;
+  int threads = 1;
+
+  void write_restart() {
+    const fs::path path = dir / "restart" / fmt::format("restart_{:010d}.h5", scene->steps_done());
+    io::H5Writer w(path.string(), "slurry-restart", 1);
+    scene->save(w);
+    w.put_i64("series_position", {series->rows(), series->bytes()});
+    w.put_string("spec", resolved_spec_text(spec, lu));
+    w.put_string("solver_version", SLURRY_VERSION);
+    w.put("cost", {cpu_before + cpu_seconds() - cpu0, wall_before + elapsed()});
+    w.commit();
+    auto files = restart_files(dir);
+    for (std::size_t i = 0; i + 3 < files.size(); ++i) fs::remove(files[i]);
+  }
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  void progress(const std::string& state, const std::string& message, bool line) {
+    const double wall = elapsed();
+    const std::int64_t done = scene->steps_done() - step0;
+    const double sps = wall > 0 ? done / wall : 0.0;
+    const double mlups = sps * double(lu.n_cells) * 1e-6;
+    const double eta = sps > 0 ? double(lu.total_steps - scene->steps_done()) / sps : -1;
+    const double t = double(scene->steps_done()) / lu.steps_per_time_unit;
+    const double t_end = double(lu.total_steps) / lu.steps_per_time_unit;
+    std::string msg = message;
+    std::replace(msg.begin(), msg.end(), '"', '\'');
+    write_atomic(dir / "progress.json",
+                 fmt::format("{{\"state\": \"{}\", \"step\": {}, \"total_steps\": {}, \"t\": {:.4f}, \"t_end\": {:.4f}, "
+                             "\"mlups\": {:.4f}, \"steps_per_s\": {:.3f}, \"eta_s\": {:.1f}, \"wall_s\": {:.3f}, "
+                             "\"core_seconds\": {:.3f}, \"cell_updates\": {}, \"peak_rss_bytes\": {}, \"threads\": {}, "
+                             "\"pid\": {}, \"message\": \"{}\"}}\n",
+                             state, scene->steps_done(), lu.total_steps, t, t_end, mlups, sps, eta,
+                             wall_before + wall, cpu_before + cpu_seconds() - cpu0,
+                             scene->steps_done() * lu.n_cells, peak_rss_bytes(), threads, getpid(), msg));
+    if (line)
+      fmt::print(stderr, "[slurry] {:>9} step {}/{} ({:.0f}%)  t = {:.2f}/{:.2f} d/u_inf  {:.2f} MLUPS  {:.1f} steps/s  ETA {}\n",
+                 state, scene->steps_done(), lu.total_steps, 100.0 * scene->steps_done() / std::max<std::int64_t>(1, lu.total_steps),
+                 t, t_end, mlups, sps, fmt_duration(eta));
+  }
+
+  int loop() {
+    install_signal_handlers();
+    auto last = std::chrono::steady_clock::now();
+    progress("running", "", true);
+    while (scene->steps_done() < lu.total_steps) {
+      if (g_stop_signal) {
+        write_restart();
+        const std::string m = fmt::format("interrupted by signal {} at step {}; restart file written",
+                                          int(g_stop_signal), scene->steps_done());
+        progress("interrupted", m, true);
+        spdlog::warn("{}", m);
+        return kInterrupted;
+      }
+      scene->step();
+      const std::int64_t s = scene->steps_done();
+      if (!scene->failure().empty()) {
+        const std::string m = "diverged: " + scene->failure();
+        series->append(scene->sample());
+        progress("diverged", m, true);
+        spdlog::error("{}", m);
+        return kDiverged;
+      }
+      if (s % lu.sample_interval == 0) series->append(scene->sample());
+      if (lu.snapshot_interval > 0 && s % lu.snapshot_interval == 0) snapshot();
+      if (s % lu.restart_interval == 0 || s == lu.total_steps) write_restart();
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - last).count() >= spec.progress_every) {
+        progress("running", "", true);
+        last = now;
+      }
+    }
+    progress("finished", "", true);
+    return kFinished;
+  }
+
+  void snapshot() {
+    const auto& p = scene->particles();
+    const auto& L = scene->lattice();
+    const double U = lu.u_inf;
+    std::vector<double> ux(L.ux()), uy(L.uy()), uz(L.uz());
+    for (auto* v : {&ux, &uy, &uz}) for (double& x : *v) x /= U;
+    std::vector<double> pux(p.ux), puy(p.uy), puz(p.uz);
+    for (auto* v : {&pux, &puy, &puz}) for (double& x : *v) x /= U;
+    fs::create_directories(dir / "snapshots");
+    io::SnapshotFields f{lu.nx, lu.ny, lu.nz, 1.0 / lu.d, ux.data(), uy.data(), uz.data(),
+                         scene->coupling().solids_fraction().data(), p.size(), p.x.data(), p.y.data(), p.z.data(),
+                         pux.data(), puy.data(), puz.data(), 1.0};
+    // positions in units of d (dx = Delta/d), velocities / u_inf
+    std::vector<double> px(p.x), py(p.y), pz(p.z);
+    for (auto* v : {&px, &py, &pz}) for (double& x : *v) x /= lu.d;
+    f.px = px.data(), f.py = py.data(), f.pz = pz.data();
+    io::write_snapshot((dir / "snapshots").string(), scene->steps_done(), double(scene->steps_done()) / lu.steps_per_time_unit, f);
+  }
+};
+
+void set_threads(const RunSpec& spec, int& threads) {
+  if (spec.threads > 0) omp_set_num_threads(spec.threads);
+  threads = omp_get_max_threads();
+}
+
+template <class F>
+int guarded(F&& f) {
+  try {
+    return f();
+  } catch (const SpecError& e) {
+    fmt::print(stderr, "slurry: bad spec: {}\n", e.what());
+    return kBadSpec;
+  } catch (const io::CorruptFile& e) {
+    fmt::print(stderr, "slurry: unreadable file: {}\n", e.what());
+    return kIoError;
+  } catch (const io::IoError& e) {
+    fmt::print(stderr, "slurry: I/O error: {}\n", e.what());
+    return kIoError;
+  } catch (const fs::filesystem_error& e) {
+    fmt::print(stderr, "slurry: I/O error: {}\n", e.what());
+    return kIoError;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "slurry: error: {}\n", e.what());
+    return kIoError;
+  }
+}
+
+}  // namespace
+
+int run_new(const std::string& spec_path, const std::string& out_dir, const std::vector<std::string>& overrides) {
+  return guarded([&] {
+    Driver d;
+    d.spec = load_run_spec(spec_path, overrides);
+    d.lu = derive_lattice_units(d.spec);  // refuses unstable parameters before anything is written
+    d.dir = out_dir;
+    std::error_code ec;
+    if (fs::exists(d.dir / "spec.yaml", ec))
+      throw io::IoError(fmt::format("{} already holds a run; use 'slurry resume {}' or another --out", out_dir, out_dir));
+    fs::create_directories(d.dir / "restart");
+    set_threads(d.spec, d.threads);
+    spdlog::info("periodic settling box {}x{}x{} cells, {} particles (phi = {:.4f}), tau = {:.4f}, {} steps, {} threads",
+                 d.lu.nx, d.lu.ny, d.lu.nz, d.lu.n_particles, d.lu.solids_fraction, d.lu.tau, d.lu.total_steps, d.threads);
+    d.scene = std::make_unique<PeriodicSettling>(d.spec, d.lu);
+    d.scene->initialise();
+    write_atomic(d.dir / "spec.yaml", resolved_spec_text(d.spec, d.lu));
+    d.series = std::make_unique<io::SeriesWriter>((d.dir / "series.csv").string(), -1);
+    d.series->append(d.scene->sample());
+    return d.loop();
+  });
+}
+
+int run_resume(const std::string& dir_s, const std::vector<std::string>& overrides) {
+  return guarded([&] {
+    static const std::vector<std::string> allowed = {"run.duration", "run.threads", "run.restart_every",
+                                                     "run.progress_every", "run.snapshot_every"};
+    for (const auto& o : overrides) {
+      const auto key = o.substr(0, o.find('='));
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+        throw SpecError(fmt::format("--set {}: resume may change only run.duration, run.threads, run.restart_every, "
+                                    "run.progress_every, run.snapshot_every; a changed physics key is a new run",
+                                    key));
+    }
+    Driver d;
+    d.dir = dir_s;
+    if (!fs::exists(d.dir / "spec.yaml")) throw io::IoError(fmt::format("{}: no spec.yaml: not a run directory", dir_s));
+    d.spec = load_run_spec((d.dir / "spec.yaml").string(), overrides);
+    d.lu = derive_lattice_units(d.spec);
+    set_threads(d.spec, d.threads);
+    d.scene = std::make_unique<PeriodicSettling>(d.spec, d.lu);
+    auto files = restart_files(d.dir);
+    bool loaded = false;
+    for (auto it = files.rbegin(); it != files.rend() && !loaded; ++it) {
+      try {
+        io::H5Reader r(it->string(), "slurry-restart", 1);
+        d.scene->load(r);
+        auto pos = r.get_i64("series_position");
+        auto cost = r.get_f64("cost");
+        d.cpu_before = cost.at(0), d.wall_before = cost.at(1);
+        d.series = std::make_unique<io::SeriesWriter>((d.dir / "series.csv").string(), pos.at(1));
+        spdlog::info("resuming from {} at step {}", it->filename().string(), d.scene->steps_done());
+        loaded = true;
+      } catch (const io::CorruptFile& e) {
+        spdlog::warn("restart file {} is not usable ({}); falling back to the previous one", it->string(), e.what());
+        d.scene = std::make_unique<PeriodicSettling>(d.spec, d.lu);
+      }
+    }
+    if (!loaded) {
+      spdlog::warn("{}: no valid restart file; starting the run from the beginning", dir_s);
+      d.scene->initialise();
+      d.series = std::make_unique<io::SeriesWriter>((d.dir / "series.csv").string(), -1);
+      d.series->append(d.scene->sample());
+    }
+    write_atomic(d.dir / "spec.yaml", resolved_spec_text(d.spec, d.lu));
+    d.step0 = d.scene->steps_done();
+    return d.loop();
+  });
+}
+
+}  // namespace slurry

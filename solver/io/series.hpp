@@ -1,0 +1,30 @@
+// Time series (series.csv, schemas/run_dir.md): one row per sample, appended and flushed.
+#pragma once
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+#include "scenes/periodic_settling.hpp"
+
+namespace slurry::io {
+
+inline constexpr const char* kSeriesHeader =
+    "t,step,us,us_seen,ux,uy,uz,upx,upy,upz,mean_ux,mean_upx,momentum_x,momentum_y,momentum_z,"
+    "momentum_correction_x,liquid_mass,max_u_lattice,max_overlap_d,clipped_cells";
+
+class SeriesWriter {
+ public:
+  // Opens path for appending; if bytes >= 0 the file is first truncated to that length (resume).
+  SeriesWriter(const std::string& path, std::int64_t truncate_to);
+  ~SeriesWriter();
+  void append(const Sample& s);   // throws IoError if the row cannot be written in full
+  std::int64_t bytes() const { return bytes_; }
+  std::int64_t rows() const { return rows_; }
+
+ private:
+  std::string path_;
+  std::FILE* f_ = nullptr;
+  std::int64_t bytes_ = 0, rows_ = 0;
+};
+
+}  // namespace slurry::io

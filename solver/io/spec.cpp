@@ -1,0 +1,245 @@
+// Schema-driven run-spec validation: unknown keys (with the closest valid name), types, ranges.
+#include "io/spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "run_spec_schema.hpp"
+
+namespace slurry {
+namespace {
+
+struct KeySchema {
+  std::string path, type, unit;
+  YAML::Node node;
+};
+
+const std::map<std::string, KeySchema>& schema_table() {
+  static const std::map<std::string, KeySchema> s = [] {
+    std::map<std::string, KeySchema> m;
+    YAML::Node root = YAML::Load(schema::kRunSpecSchema);
+    for (const auto& kv : root["keys"]) {
+      KeySchema k;
+      k.path = kv.first.as<std::string>();
+      k.node = kv.second;
+      k.type = kv.second["type"].as<std::string>();
+      k.unit = kv.second["unit"] ? kv.second["unit"].as<std::string>() : "-";
+      m[k.path] = k;
+    }
+    return m;
+  }();
+  return s;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string closest_key(const std::string& key) {
+  std::string best;
+  std::size_t best_d = std::numeric_limits<std::size_t>::max();
+  for (const auto& [k, _] : schema_table()) {
+    // compare against the full path and against its last component
+    std::size_t d = edit_distance(key, k);
+    auto dot = k.rfind('.');
+    auto kd = key.rfind('.');
+    if (dot != std::string::npos)
+      d = std::min(d, edit_distance(key.substr(kd == std::string::npos ? 0 : kd + 1), k.substr(dot + 1)) + 1);
+    if (d < best_d) best_d = d, best = k;
+  }
+  return best;
+}
+
+std::string where(const YAML::Node& n, const std::string& src) {
+  if (!n.Mark().is_null()) return fmt::format("{}:{}:{}: ", src, n.Mark().line + 1, n.Mark().column + 1);
+  return src.empty() ? "" : src + ": ";
+}
+
+std::string range_text(const YAML::Node& s) {
+  std::string lo = s["min"] ? "[" + s["min"].as<std::string>()
+                 : s["min_exclusive"] ? "(" + s["min_exclusive"].as<std::string>() : "(-inf";
+  std::string hi = s["max"] ? s["max"].as<std::string>() + "]"
+                 : s["max_exclusive"] ? s["max_exclusive"].as<std::string>() + ")" : "inf)";
+  return lo + ", " + hi;
+}
+
+// Validates one scalar against its schema entry; returns the canonical YAML value.
+YAML::Node check_value(const KeySchema& k, const YAML::Node& v, const std::string& loc) {
+  const YAML::Node& s = k.node;
+  if (!v.IsScalar())
+    throw SpecError(fmt::format("{}{}: expected a {} value, got a {}", loc, k.path, k.type,
+                                v.IsMap() ? "map" : v.IsSequence() ? "list" : "null"));
+  const std::string text = v.Scalar();
+  auto bad_type = [&](const char* what) {
+    return SpecError(fmt::format("{}{} = '{}': expected {}", loc, k.path, text, what));
+  };
+  if (k.type == "boolean") {
+    bool b;
+    if (!YAML::convert<bool>::decode(v, b)) throw bad_type("true or false");
+    return YAML::Node(b);
+  }
+  if (k.type == "enum" || k.type == "string") {
+    if (k.type == "enum") {
+      std::vector<std::string> vals = s["values"].as<std::vector<std::string>>();
+      if (std::find(vals.begin(), vals.end(), text) == vals.end()) {
+        std::string all;
+        for (auto& x : vals) all += (all.empty() ? "" : ", ") + x;
+        throw SpecError(fmt::format("{}{} = '{}': allowed values are {}", loc, k.path, text, all));
+      }
+    }
+    return YAML::Node(text);
+  }
+  double x;
+  if (k.type == "number_or_inf" && (text == "inf" || text == ".inf" || text == "infinity"))
+    return YAML::Node("inf");
+  if (k.type == "integer") {
+    long long i;
+    std::size_t pos = 0;
+    try { i = std::stoll(text, &pos); } catch (...) { throw bad_type("an integer"); }
+    if (pos != text.size()) throw bad_type("an integer");
+    x = static_cast<double>(i);
+  } else {
+    std::size_t pos = 0;
+    try { x = std::stod(text, &pos); } catch (...) {
+      throw bad_type(k.type == "number_or_inf" ? "a number or inf" : "a number");
+    }
+    if (pos != text.size() || !std::isfinite(x))
+      throw bad_type(k.type == "number_or_inf" ? "a number or inf" : "a finite number");
+  }
+  bool ok = true;
+  if (s["min"] && x < s["min"].as<double>()) ok = false;
+  if (s["min_exclusive"] && x <= s["min_exclusive"].as<double>()) ok = false;
+  if (s["max"] && x > s["max"].as<double>()) ok = false;
+  if (s["max_exclusive"] && x >= s["max_exclusive"].as<double>()) ok = false;
+  if (!ok)
+    throw SpecError(fmt::format("{}{} = {}: outside the allowed range {}{}", loc, k.path, text, range_text(s),
+                                k.unit == "-" ? "" : " " + k.unit));
+  if (k.type == "integer") return YAML::Node(static_cast<long long>(x));
+  return YAML::Node(x);
+}
+
+void flatten(const YAML::Node& n, const std::string& prefix, std::map<std::string, YAML::Node>& out,
+             const std::string& src) {
+  for (const auto& kv : n) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    if (path == "derived" || path == "solver_version") continue;  // written by the solver itself
+    if (schema_table().count(path)) {
+      out[path] = kv.second;
+      continue;
+    }
+    if (kv.second.IsMap()) {
+      bool is_prefix = false;
+      for (const auto& [k, _] : schema_table()) is_prefix |= k.rfind(path + ".", 0) == 0;
+      if (is_prefix) {
+        flatten(kv.second, path, out, src);
+        continue;
+      }
+    }
+    throw SpecError(fmt::format("{}unknown key '{}'; did you mean '{}'?", where(kv.first, src), path,
+                                closest_key(path)));
+  }
+}
+
+void set_path(YAML::Node root, const std::string& path, const YAML::Node& v) {
+  auto dot = path.find('.');
+  if (dot == std::string::npos) {
+    root[path] = v;
+    return;
+  }
+  YAML::Node child = root[path.substr(0, dot)];
+  set_path(child, path.substr(dot + 1), v);
+}
+
+}  // namespace
+
+std::vector<std::string> schema_keys() {
+  std::vector<std::string> ks;
+  for (const auto& [k, _] : schema_table()) ks.push_back(k);
+  return ks;
+}
+
+RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::string>& overrides,
+                       const std::string& src) {
+  YAML::Node user;
+  try {
+    user = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw SpecError(fmt::format("{}:{}:{}: YAML syntax error: {}", src, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+  std::map<std::string, YAML::Node> given;
+  if (user.IsMap()) flatten(user, "", given, src);
+  else if (!user.IsNull()) throw SpecError(fmt::format("{}: a run spec must be a YAML map of keys", src));
+  std::map<std::string, std::string> locs;
+  for (auto& [k, v] : given) locs[k] = where(v, src);
+  for (const auto& o : overrides) {
+    auto eq = o.find('=');
+    if (eq == std::string::npos)
+      throw SpecError(fmt::format("--set '{}': expected key.path=value", o));
+    const std::string key = o.substr(0, eq);
+    if (!schema_table().count(key))
+      throw SpecError(fmt::format("--set: unknown key '{}'; did you mean '{}'?", key, closest_key(key)));
+    given[key] = YAML::Node(o.substr(eq + 1));
+    locs[key] = "--set: ";
+  }
+  RunSpec r;
+  YAML::Node resolved(YAML::NodeType::Map);
+  std::map<std::string, YAML::Node> val;
+  for (const auto& [path, k] : schema_table()) {
+    YAML::Node v = given.count(path) ? check_value(k, given[path], locs[path]) : YAML::Clone(k.node["default"]);
+    val[path] = v;
+    set_path(resolved, path, v);
+  }
+  auto num = [&](const char* p) { return val[p].as<std::string>() == "inf" ? INFINITY : val[p].as<double>(); };
+  r.scene = val["scene"].as<std::string>();
+  r.solids_fraction = num("suspension.solids_fraction");
+  r.density_ratio = num("suspension.density_ratio");
+  r.re_inf = num("suspension.re_inf");
+  r.d_over_nx = num("suspension.d_over_nx");
+  r.d_over_dx = num("numerics.d_over_dx");
+  r.lambda_over_d = num("numerics.lambda_over_d");
+  r.u_inf_lattice = num("numerics.u_inf_lattice");
+  r.trt_magic = num("numerics.trt_magic");
+  r.min_tau_margin = num("numerics.min_tau_margin");
+  r.speed_guard = num("numerics.speed_guard");
+  r.drag_beta = num("physics.drag.beta");
+  r.drag_superficial_re = val["physics.drag.reynolds"].as<std::string>() == "superficial";
+  r.contacts = val["physics.contacts"].as<bool>();
+  r.lubrication = val["physics.lubrication"].as<bool>();
+  r.rotation = val["physics.rotation"].as<bool>();
+  r.momentum_remedy = val["physics.momentum_remedy"].as<std::string>() == "liquid_impulse";
+  r.contact_time_steps = num("physics.contact_time_steps");
+  r.max_solids_fraction_cell = num("physics.max_solids_fraction_cell");
+  r.duration = num("run.duration");
+  r.seed = val["run.seed"].as<unsigned long long>();
+  r.sample_every = num("run.sample_every");
+  r.restart_every = num("run.restart_every");
+  r.snapshot_every = num("run.snapshot_every");
+  r.threads = val["run.threads"].as<int>();
+  r.progress_every = num("run.progress_every");
+  r.resolved = resolved;
+  return r;
+}
+
+RunSpec load_run_spec(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SpecError(fmt::format("{}: cannot open the spec file", path));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_run_spec(ss.str(), overrides, path);
+}
+
+}  // namespace slurry

@@ -1,0 +1,47 @@
+// Run spec: parsed and validated against schemas/run_spec.yaml (compiled in), then resolved.
+#pragma once
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace slurry {
+
+// A bad spec: the message names the key path, the value and the allowed range. Exit code 2.
+struct SpecError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct RunSpec {
+  std::string scene = "periodic_settling";
+  // suspension
+  double solids_fraction = 0.35, density_ratio = 4.0, re_inf = 1.85, d_over_nx = 1.0 / 24.0;
+  // numerics
+  double d_over_dx = 1.0, lambda_over_d = 1.5;  // lambda_over_d = +inf: uniform mapping
+  double u_inf_lattice = 0.02, trt_magic = 0.1875, min_tau_margin = 0.002, speed_guard = 0.25;
+  // physics
+  double drag_beta = 2.65;
+  bool drag_superficial_re = false;  // physics.drag.reynolds == superficial
+  bool contacts = true, lubrication = true, rotation = false;
+  bool momentum_remedy = true;  // liquid_impulse
+  double contact_time_steps = 10.0, max_solids_fraction_cell = 0.9;
+  // run
+  double duration = 50.0, sample_every = 0.1, restart_every = 10.0, snapshot_every = 0.0;
+  double progress_every = 2.0;
+  unsigned long long seed = 1;
+  int threads = 0;
+
+  YAML::Node resolved;  // every schema key with its value (nested maps)
+};
+
+// Parses YAML text (file contents) plus "key.path=value" overrides. Throws SpecError.
+RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::string>& overrides,
+                       const std::string& source_name);
+RunSpec load_run_spec(const std::string& path, const std::vector<std::string>& overrides);
+
+// All schema key paths (for "did you mean").
+std::vector<std::string> schema_keys();
+
+}  // namespace slurry

@@ -1,0 +1,67 @@
+// The lattice core: D3Q19 TRT with Guo forcing and a mass source (eqs. 3-4, PHYSICS.md Sec. 11).
+// Knows nothing of particles: it takes per-cell liquid fraction and force fields, or none.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+namespace slurry {
+
+struct LatticeGrid {
+  int nx, ny, nz;
+  std::int64_t n() const { return std::int64_t(nx) * ny * nz; }
+  std::int64_t index(int x, int y, int z) const { return x + std::int64_t(nx) * (y + std::int64_t(ny) * z); }
+};
+
+// Inputs of one collide-stream step. Null pointers mean "not present" (single phase, no field force).
+struct LatticeSources {
+  double body_force[3] = {0, 0, 0};     // uniform force density added to every cell (rho u per step)
+  const double* force_x = nullptr;      // per-cell force density, added to body_force
+  const double* force_y = nullptr;
+  const double* force_z = nullptr;
+  const double* liquid_fraction = nullptr;       // phi_c at this step
+  const double* liquid_fraction_prev = nullptr;  // phi_c at the previous step (backward Euler d phi_c/dt)
+};
+
+class Lattice {
+ public:
+  Lattice(LatticeGrid grid, double tau, double trt_magic);
+  const LatticeGrid& grid() const { return grid_; }
+  double tau() const { return tau_plus_; }
+
+  // One fused collide + stream (pull) step. Updates rho/u to the values used in this collision.
+  void step(const LatticeSources& src);
+
+  // Velocity of the coming step before particle forces act: (j + F_body/2) / rho from the streamed
+  // populations. The coupling interpolates this (not the previous step's field): a lagged liquid
+  // velocity makes the two-way drag exchange unstable in dense regions.
+  void predict_velocity(const double body_force[3], std::vector<double>& ux, std::vector<double>& uy,
+                        std::vector<double>& uz) const;
+
+  // Macroscopic fields of the last collision: rho and the second-order velocity (incl. half force).
+  const std::vector<double>& rho() const { return rho_; }
+  const std::vector<double>& ux() const { return ux_; }
+  const std::vector<double>& uy() const { return uy_; }
+  const std::vector<double>& uz() const { return uz_; }
+
+  // Set equilibrium at density rho0 and velocity u (fills the macroscopic fields too).
+  void initialise(double rho0, double u0x, double u0y, double u0z);
+  void initialise_fields(const std::vector<double>& rho, const std::vector<double>& ux,
+                         const std::vector<double>& uy, const std::vector<double>& uz);
+
+  // Populations of the current time level, SoA: f[q * n + cell]. For restart files.
+  std::vector<double>& populations() { return f_[cur_]; }
+  const std::vector<double>& populations() const { return f_[cur_]; }
+  std::vector<double>& rho_mut() { return rho_; }
+  std::vector<double>& ux_mut() { return ux_; }
+  std::vector<double>& uy_mut() { return uy_; }
+  std::vector<double>& uz_mut() { return uz_; }
+
+ private:
+  LatticeGrid grid_;
+  double tau_plus_, omega_plus_, omega_minus_;
+  std::vector<double> f_[2];
+  int cur_ = 0;
+  std::vector<double> rho_, ux_, uy_, uz_;
+};
+
+}  // namespace slurry

@@ -1,0 +1,74 @@
+// slurry: volume-averaged lattice-Boltzmann / point-particle simulator (command-line entry).
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "io/run_driver.hpp"
+#include "io/spec.hpp"
+#include "scenes/lattice_units.hpp"
+
+int main(int argc, char** argv) {
+  auto logger = spdlog::stderr_color_mt("slurry");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("[slurry] %^%l%$: %v");
+
+  CLI::App app{"slurry " SLURRY_VERSION ": dense solid-liquid suspensions, lattice Boltzmann + point particles"};
+  app.require_subcommand(1);
+  std::string spec_path, out_dir, dir;
+  std::vector<std::string> sets;
+  bool csv = false;
+
+  auto* run = app.add_subcommand("run", "Run a spec into a new run directory");
+  run->add_option("spec", spec_path, "Run spec (YAML)")->required();
+  run->add_option("--out", out_dir, "Run directory to create")->required();
+  run->add_option("--set", sets, "Override a spec key: key.path=value (repeatable)");
+
+  auto* resume = app.add_subcommand("resume", "Continue a run from its newest valid restart file");
+  resume->add_option("dir", dir, "Run directory")->required();
+  resume->add_option("--set", sets, "Extend or retune: run.duration=T, run.threads=N, ...");
+
+  auto* info = app.add_subcommand("info", "Print the derived lattice parameters as JSON, without running");
+  info->add_option("spec", spec_path, "Run spec (YAML)")->required();
+  info->add_option("--set", sets, "Override a spec key: key.path=value (repeatable)");
+
+  auto* series = app.add_subcommand("series", "Print a run's time series");
+  series->add_option("dir", dir, "Run directory")->required();
+  series->add_flag("--csv", csv, "CSV output (the default and only format for now)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : slurry::kUsage;
+  }
+
+  if (*run) return slurry::run_new(spec_path, out_dir, sets);
+  if (*resume) return slurry::run_resume(dir, sets);
+  if (*info) {
+    try {
+      auto spec = slurry::load_run_spec(spec_path, sets);
+      auto lu = slurry::derive_lattice_units(spec);
+      fmt::print("{}\n", slurry::lattice_units_json(spec, lu));
+      return 0;
+    } catch (const slurry::SpecError& e) {
+      fmt::print(stderr, "slurry: bad spec: {}\n", e.what());
+      return slurry::kBadSpec;
+    }
+  }
+  if (*series) {
+    std::ifstream in(dir + "/series.csv");
+    if (!in) {
+      fmt::print(stderr, "slurry: {}/series.csv: cannot open\n", dir);
+      return slurry::kIoError;
+    }
+    std::cout << in.rdbuf();
+    return 0;
+  }
+  return slurry::kUsage;
+}

@@ -1,0 +1,28 @@
+// Cell-list neighbour search on the periodic box: pairs with centre distance below a cut-off.
+#pragma once
+#include <vector>
+
+#include "particles/particles.hpp"
+
+namespace slurry {
+
+struct Pair {
+  int i, j;
+  double nx, ny, nz;  // unit vector from i to j (minimum image)
+  double dist;        // centre distance
+};
+
+class NeighbourSearch {
+ public:
+  explicit NeighbourSearch(double cutoff) : cutoff_(cutoff) {}
+  // Rebuilds the pair list; pairs are ordered by (cell of i, i, j) and each appears once.
+  const std::vector<Pair>& find_pairs(const Particles& p);
+  const std::vector<Pair>& pairs() const { return pairs_; }
+
+ private:
+  double cutoff_;
+  std::vector<int> head_, next_;
+  std::vector<Pair> pairs_;
+};
+
+}  // namespace slurry

@@ -1,0 +1,36 @@
+// Particle state, structure of arrays. Knows nothing of the lattice.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+namespace slurry {
+
+struct Particles {
+  double diameter = 1, mass = 1;
+  double box[3] = {1, 1, 1};  // periodic box lengths
+  std::vector<double> x, y, z;      // centres
+  std::vector<double> ux, uy, uz;   // linear velocities
+  std::vector<double> fx, fy, fz;   // non-hydrodynamic force of this step (gravity, contacts)
+  std::vector<double> wx, wy, wz;   // angular velocities; empty unless the scene has rotation
+
+  std::size_t size() const { return x.size(); }
+  void resize(std::size_t n, bool rotation) {
+    for (auto* v : {&x, &y, &z, &ux, &uy, &uz, &fx, &fy, &fz}) v->assign(n, 0.0);
+    if (rotation) for (auto* v : {&wx, &wy, &wz}) v->assign(n, 0.0);
+  }
+};
+
+// Minimum-image wrap of a separation component.
+inline double min_image(double d, double L) {
+  if (d > 0.5 * L) return d - L;
+  if (d < -0.5 * L) return d + L;
+  return d;
+}
+inline double wrap(double x, double L) {
+  if (x >= L) x -= L;
+  if (x < 0) x += L;
+  if (x >= L) x = 0;  // x was -tiny: x + L rounds to L
+  return x;
+}
+
+}  // namespace slurry

@@ -1,0 +1,78 @@
+#include "scenes/lattice_units.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace slurry {
+
+LatticeUnits derive_lattice_units(const RunSpec& s) {
+  LatticeUnits lu;
+  lu.d = s.d_over_dx;
+  const double nx_real = s.d_over_dx / s.d_over_nx;
+  lu.nx = static_cast<int>(std::lround(nx_real));
+  if (std::abs(nx_real - lu.nx) > 1e-6 * nx_real || lu.nx % 2 != 0 || lu.nx < 4)
+    throw SpecError(fmt::format(
+        "numerics.d_over_dx / suspension.d_over_nx = {:.6g} cells: the box length nx must be an even whole "
+        "number of cells >= 4 (ny = nz = nx/2); choose d_over_nx = d_over_dx / nx, e.g. {:.10g} for nx = {}",
+        nx_real, s.d_over_dx / (2 * std::max(2L, std::lround(nx_real / 2))), 2 * std::max(2L, std::lround(nx_real / 2))));
+  lu.ny = lu.nz = lu.nx / 2;
+  lu.n_cells = std::int64_t(lu.nx) * lu.ny * lu.nz;
+  const double vp = M_PI * lu.d * lu.d * lu.d / 6.0;
+  lu.n_particles = std::llround(s.solids_fraction * double(lu.n_cells) / vp);
+  if (lu.n_particles < 1)
+    throw SpecError(fmt::format("suspension.solids_fraction = {}: gives no particle in a box of {} cells",
+                                s.solids_fraction, lu.n_cells));
+  lu.solids_fraction = double(lu.n_particles) * vp / double(lu.n_cells);
+  lu.lambda = std::isinf(s.lambda_over_d) ? INFINITY : s.lambda_over_d * lu.d;
+  if (!std::isinf(lu.lambda) && 2 * lu.lambda >= lu.ny)
+    throw SpecError(fmt::format("numerics.lambda_over_d = {}: the kernel width 2 lambda = {:.3g} cells must be "
+                                "below the box width ny = {} cells; use a smaller lambda_over_d or a larger box",
+                                s.lambda_over_d, 2 * lu.lambda, lu.ny));
+  lu.u_inf = s.u_inf_lattice;
+  lu.nu = lu.u_inf * lu.d / s.re_inf;
+  lu.tau = 3.0 * lu.nu + 0.5;
+  if (lu.tau - 0.5 < s.min_tau_margin)
+    throw SpecError(fmt::format(
+        "derived tau - 1/2 = {:.3g} (nu = u_inf d / Re_inf = {:.3g}) is below the stability floor "
+        "numerics.min_tau_margin = {}: raise numerics.u_inf_lattice (now {}) or numerics.d_over_dx (now {})",
+        lu.tau - 0.5, lu.nu, s.min_tau_margin, s.u_inf_lattice, s.d_over_dx));
+  if (lu.tau > 5.0)
+    throw SpecError(fmt::format("derived tau = {:.3g} exceeds 5 (inaccurate, slow): lower numerics.u_inf_lattice "
+                                "(now {}) or raise suspension.re_inf", lu.tau, s.u_inf_lattice));
+  lu.rho_s = s.density_ratio;
+  lu.particle_mass = lu.rho_s * vp;
+  // eq. A1: g (rho_s - rho) pi d^3/6 = 3 pi rho nu d u_inf (1 + 0.15 Re^0.687)
+  lu.g = 18.0 * lu.nu * lu.u_inf * schiller_naumann(s.re_inf) / ((lu.rho_s - 1.0) * lu.d * lu.d);
+  lu.steps_per_time_unit = lu.d / lu.u_inf;
+  lu.total_steps = std::llround(s.duration * lu.steps_per_time_unit);
+  auto interval = [&](double t) { return std::max<std::int64_t>(1, std::llround(t * lu.steps_per_time_unit)); };
+  lu.sample_interval = interval(s.sample_every);
+  lu.restart_interval = interval(s.restart_every);
+  lu.snapshot_interval = s.snapshot_every > 0 ? interval(s.snapshot_every) : 0;
+  const double tc = s.contact_time_steps;
+  lu.contact_stiffness = M_PI * M_PI * lu.particle_mass / (tc * tc);
+  // populations (2 x 19) + rho, u (4) + phi_c and previous (2) + force (3) doubles per cell
+  double per_cell = (38 + 4 + 2 + 3) * 8.0 + (s.rotation ? 24.0 : 0.0);
+  double per_particle = 13 * 8.0 + (s.rotation ? 48.0 : 0.0);
+  lu.memory_bytes = per_cell * double(lu.n_cells) + per_particle * double(lu.n_particles);
+  return lu;
+}
+
+std::string lattice_units_json(const RunSpec& s, const LatticeUnits& lu) {
+  std::string modules = "\"lattice\", \"coupling\"";
+  if (s.contacts) modules += ", \"contacts\"";
+  if (s.lubrication) modules += ", \"lubrication\"";
+  if (s.rotation) modules += ", \"rotation\"";
+  if (s.momentum_remedy) modules += ", \"momentum_remedy\"";
+  return fmt::format(
+      "{{\"scene\": \"{}\", \"cells\": [{}, {}, {}], \"n_cells\": {}, \"particles\": {}, "
+      "\"solids_fraction_actual\": {:.6f}, \"d_lattice\": {}, \"lambda_lattice\": {}, \"tau\": {:.6f}, "
+      "\"nu_lattice\": {:.6g}, \"g_lattice\": {:.6g}, \"u_inf_lattice\": {}, \"steps_per_d_over_u_inf\": {:.6g}, "
+      "\"total_steps\": {}, \"contact_stiffness_lattice\": {:.6g}, \"memory_bytes\": {:.0f}, \"modules\": [{}]}}",
+      s.scene, lu.nx, lu.ny, lu.nz, lu.n_cells, lu.n_particles, lu.solids_fraction, lu.d,
+      std::isinf(lu.lambda) ? std::string("\"inf\"") : fmt::format("{}", lu.lambda), lu.tau, lu.nu, lu.g, lu.u_inf,
+      lu.steps_per_time_unit, lu.total_steps, lu.contact_stiffness, lu.memory_bytes, modules);
+}
+
+}  // namespace slurry

@@ -1,0 +1,41 @@
+// Lattice parameters derived from the dimensionless inputs (PHYSICS.md Sec. 2), in one place.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "io/spec.hpp"
+
+namespace slurry {
+
+struct LatticeUnits {
+  int nx = 0, ny = 0, nz = 0;   // cells; Delta = 1, Delta_t = 1, rho = 1
+  std::int64_t n_cells = 0;
+  std::int64_t n_particles = 0;
+  double solids_fraction = 0;   // actual phi = N pi d^3 / (6 V)
+  double d = 0;                 // diameter, Delta
+  double lambda = 0;            // kernel half width, Delta (inf = uniform)
+  double u_inf = 0;             // Delta/Delta_t
+  double nu = 0;                // Delta^2/Delta_t
+  double tau = 0;               // relaxation time of the shear mode, Delta_t
+  double g = 0;                 // gravity, Delta/Delta_t^2
+  double rho_s = 0;             // particle density (liquid rho = 1)
+  double particle_mass = 0;     // rho_s pi d^3 / 6
+  double steps_per_time_unit = 0;  // time steps per d/u_inf
+  std::int64_t total_steps = 0;
+  std::int64_t sample_interval = 1, restart_interval = 1, snapshot_interval = 0;
+  double contact_stiffness = 0; // k = pi^2 m / t_c^2
+  double memory_bytes = 0;      // estimate of the run's allocation
+};
+
+// Throws SpecError when the domain is not a whole even number of cells or tau leaves the stable region.
+LatticeUnits derive_lattice_units(const RunSpec& spec);
+
+// Schiller-Naumann correction 1 + 0.15 Re^0.687.
+inline double schiller_naumann(double re);
+
+std::string lattice_units_json(const RunSpec& spec, const LatticeUnits& lu);
+
+}  // namespace slurry
+
+#include <cmath>
+inline double slurry::schiller_naumann(double re) { return 1.0 + 0.15 * std::pow(re, 0.687); }

@@ -1,0 +1,244 @@
+#include "scenes/periodic_settling.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "io/h5archive.hpp"
+#include "particles/packing.hpp"
+
+namespace slurry {
+
+PeriodicSettling::PeriodicSettling(const RunSpec& spec, const LatticeUnits& lu)
+    : spec_(spec), lu_(lu), lattice_({lu.nx, lu.ny, lu.nz}, lu.tau, spec.trt_magic),
+      coupling_({lu.nx, lu.ny, lu.nz}, lu.lambda, spec.max_solids_fraction_cell),
+      drag_{lu.nu, lu.d, spec.drag_beta, spec.drag_superficial_re} {
+  p_.diameter = lu.d;
+  p_.mass = lu.particle_mass;
+  p_.box[0] = lu.nx, p_.box[1] = lu.ny, p_.box[2] = lu.nz;
+  if (spec.contacts || spec.lubrication) neighbours_.emplace(1.1 * lu.d);  // lubrication acts for s < d/10
+  if (spec.contacts) contacts_.emplace(SoftSphereContact{lu.contact_stiffness});
+  if (spec.lubrication) lubrication_.emplace(Lubrication{lu.nu});
+  const double phi = lu.solids_fraction, vp = M_PI * lu.d * lu.d * lu.d / 6.0;
+  // eq. 5: net gravity -(rho_s - rho_m) g V_p e_x with rho_m = phi rho_s + (1 - phi) rho
+  net_gravity_ = -(1.0 - phi) * (lu.rho_s - 1.0) * lu.g * vp;
+  liquid_body_force_ = lu.g * phi * (lu.rho_s - 1.0);
+}
+
+void PeriodicSettling::initialise() {
+  p_.resize(0, spec_.rotation);
+  if (spec_.rotation) p_.wx.assign(1, 0.0);  // marks rotation for the packing's resize
+  build_random_packing(p_, static_cast<std::size_t>(lu_.n_particles), spec_.seed);
+  if (spec_.rotation) {
+    vort_x_.assign(lu_.n_cells, 0.0), vort_y_.assign(lu_.n_cells, 0.0), vort_z_.assign(lu_.n_cells, 0.0);
+  }
+  lattice_.initialise(1.0, 0, 0, 0);
+  coupling_.set_has_previous(false);
+  coupling_.map_solids_fraction(p_);
+  double mom[3];
+  measure_momentum(mom, liquid_mass0_);
+  total_mass_ = liquid_mass0_ + p_.mass * double(p_.size());
+  step_ = 0;
+}
+
+void PeriodicSettling::measure_momentum(double out[3], double& liquid_mass) const {
+  const auto& phic = coupling_.liquid_fraction();
+  const auto &r = lattice_.rho(), &ux = lattice_.ux(), &uy = lattice_.uy(), &uz = lattice_.uz();
+  double mx = 0, my = 0, mz = 0, m = 0;
+  const std::int64_t n = lu_.n_cells;
+  for (std::int64_t i = 0; i < n; ++i) {  // serial: a fixed summation order keeps runs bit-reproducible
+    const double w = phic[i] * r[i];
+    m += w, mx += w * ux[i], my += w * uy[i], mz += w * uz[i];
+  }
+  double px = 0, py = 0, pz = 0;
+  for (std::size_t k = 0; k < p_.size(); ++k) px += p_.ux[k], py += p_.uy[k], pz += p_.uz[k];
+  out[0] = mx + p_.mass * px, out[1] = my + p_.mass * py, out[2] = mz + p_.mass * pz;
+  liquid_mass = m;
+}
+
+double PeriodicSettling::total_momentum_x() const {
+  double m[3], lm;
+  measure_momentum(m, lm);
+  return m[0];
+}
+
+void PeriodicSettling::rotate() {
+  // vorticity of the liquid by central differences, interpolated with the kernel; torque of Sec. 2.5
+  const int nx = lu_.nx, ny = lu_.ny, nz = lu_.nz;
+  const LatticeGrid g{nx, ny, nz};
+  const auto &ux = lattice_.ux(), &uy = lattice_.uy(), &uz = lattice_.uz();
+#pragma omp parallel for schedule(static)
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        const int xp = (x + 1) % nx, xm = (x + nx - 1) % nx, yp = (y + 1) % ny, ym = (y + ny - 1) % ny;
+        const int zp = (z + 1) % nz, zm = (z + nz - 1) % nz;
+        const auto i = g.index(x, y, z);
+        vort_x_[i] = 0.5 * (uz[g.index(x, yp, z)] - uz[g.index(x, ym, z)] - uy[g.index(x, y, zp)] + uy[g.index(x, y, zm)]);
+        vort_y_[i] = 0.5 * (ux[g.index(x, y, zp)] - ux[g.index(x, y, zm)] - uz[g.index(xp, y, z)] + uz[g.index(xm, y, z)]);
+        vort_z_[i] = 0.5 * (uy[g.index(xp, y, z)] - uy[g.index(xm, y, z)] - ux[g.index(x, yp, z)] + ux[g.index(x, ym, z)]);
+      }
+  std::vector<double> ox(p_.size()), oy(p_.size()), oz(p_.size());
+  coupling_.interpolate_field(vort_x_, ox);
+  coupling_.interpolate_field(vort_y_, oy);
+  coupling_.interpolate_field(vort_z_, oz);
+  // I dw/dt = pi rho nu d^3 (omega/2 - w_p), I = pi rho_s d^5 / 60: exact relaxation over one step
+  const double d = lu_.d, inertia = M_PI * lu_.rho_s * std::pow(d, 5) / 60.0;
+  const double a = std::exp(-M_PI * lu_.nu * d * d * d / inertia);
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    p_.wx[k] = 0.5 * ox[k] + (p_.wx[k] - 0.5 * ox[k]) * a;
+    p_.wy[k] = 0.5 * oy[k] + (p_.wy[k] - 0.5 * oy[k]) * a;
+    p_.wz[k] = 0.5 * oz[k] + (p_.wz[k] - 0.5 * oz[k]) * a;
+  }
+}
+
+void PeriodicSettling::step() {
+  const std::size_t N = p_.size();
+  clipped_since_row_ += coupling_.map_solids_fraction(p_);                  // phi, phi_c (eq. 10)
+  const double body[3] = {liquid_body_force_ + correction_[0], correction_[1], correction_[2]};
+  lattice_.predict_velocity(body, u_pred_x_, u_pred_y_, u_pred_z_);
+  coupling_.interpolate(p_, u_pred_x_, u_pred_y_, u_pred_z_);              // u, phi at particles
+  std::fill(p_.fx.begin(), p_.fx.end(), net_gravity_);
+  std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
+  std::fill(p_.fz.begin(), p_.fz.end(), 0.0);
+  const std::vector<Pair>* pairs = neighbours_ ? &neighbours_->find_pairs(p_) : nullptr;
+  if (contacts_) max_overlap_since_row_ = std::max(max_overlap_since_row_, (*contacts_)(p_, *pairs));
+  coupling_.apply_drag(p_, drag_, 1.0);                 // eq. 5 with F_h = F_D (eq. 8), implicit
+  if (lubrication_) (*lubrication_)(p_, *pairs, 1.0);   // radial lubrication, implicit per pair
+  coupling_.spread_drag();                              // -F_D to the lattice (eq. 4)
+
+  LatticeSources src;
+  for (int a = 0; a < 3; ++a) src.body_force[a] = body[a];
+  src.force_x = coupling_.force_x(), src.force_y = coupling_.force_y(), src.force_z = coupling_.force_z();
+  if (!coupling_.uniform()) {  // uniform mapping: phi_c constant, the mass source vanishes exactly
+    src.liquid_fraction = coupling_.liquid_fraction().data();
+    src.liquid_fraction_prev = coupling_.liquid_fraction_prev().data();
+  }
+  lattice_.step(src);
+  if (spec_.rotation) rotate();
+  for (std::size_t k = 0; k < N; ++k) {  // eq. 7
+    p_.x[k] = wrap(p_.x[k] + p_.ux[k], p_.box[0]);
+    p_.y[k] = wrap(p_.y[k] + p_.uy[k], p_.box[1]);
+    p_.z[k] = wrap(p_.z[k] + p_.uz[k], p_.box[2]);
+  }
+  coupling_.end_step();
+  ++step_;
+
+  double mom[3], lm;
+  measure_momentum(mom, lm);
+  if (spec_.momentum_remedy) {
+    // liquid body force that brings the box momentum back to zero next step (PHYSICS.md Sec. 5)
+    double liquid_volume = 0;
+    for (double v : coupling_.liquid_fraction()) liquid_volume += v;
+    for (int a = 0; a < 3; ++a) correction_[a] = -mom[a] / liquid_volume;
+    correction_since_row_ += -mom[0];
+  }
+  // guards: NaN anywhere, or a speed beyond the incompressibility limit
+  double umax2 = 0;
+  const auto &ux = lattice_.ux(), &uy = lattice_.uy(), &uz = lattice_.uz();
+  const std::int64_t n = lu_.n_cells;
+#pragma omp parallel for reduction(max : umax2) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) umax2 = std::max(umax2, ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i]);
+  for (std::size_t k = 0; k < N; ++k)
+    umax2 = std::max(umax2, p_.ux[k] * p_.ux[k] + p_.uy[k] * p_.uy[k] + p_.uz[k] * p_.uz[k]);
+  if (!std::isfinite(umax2) || !std::isfinite(lm) || !std::isfinite(mom[0]))
+    failure_ = fmt::format("NaN in the liquid or particle velocities at step {}", step_);
+  else if (std::sqrt(umax2) > spec_.speed_guard)
+    failure_ = fmt::format("speed guard: max |u| = {:.4g} Delta/Delta_t exceeds numerics.speed_guard = {} at step {}",
+                           std::sqrt(umax2), spec_.speed_guard, step_);
+}
+
+Sample PeriodicSettling::sample() {
+  Sample s{};
+  s.step = step_;
+  s.t = double(step_) / lu_.steps_per_time_unit;
+  const auto& phic = coupling_.liquid_fraction();
+  const auto &ux = lattice_.ux(), &uy = lattice_.uy(), &uz = lattice_.uz();
+  double w = 0, sx = 0, sxx = 0, syy = 0, szz = 0;
+  for (std::int64_t i = 0; i < lu_.n_cells; ++i) {  // liquid averages weighted by phi_c
+    w += phic[i], sx += phic[i] * ux[i];
+    sxx += phic[i] * ux[i] * ux[i], syy += phic[i] * uy[i] * uy[i], szz += phic[i] * uz[i] * uz[i];
+  }
+  const double U = lu_.u_inf, phi = lu_.solids_fraction;
+  const double mux = sx / w;
+  s.ux = std::sqrt(std::max(0.0, sxx / w - mux * mux)) / U;
+  s.uy = std::sqrt(syy / w) / U, s.uz = std::sqrt(szz / w) / U;
+  const double N = double(p_.size());
+  double px = 0, pxx = 0, pyy = 0, pzz = 0, seen = 0;
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    px += p_.ux[k], pxx += p_.ux[k] * p_.ux[k], pyy += p_.uy[k] * p_.uy[k], pzz += p_.uz[k] * p_.uz[k];
+    seen += coupling_.u_seen_x.empty() ? 0.0 : coupling_.u_seen_x[k];
+  }
+  const double mpx = px / N;
+  s.upx = std::sqrt(std::max(0.0, pxx / N - mpx * mpx)) / U;
+  s.upy = std::sqrt(pyy / N) / U, s.upz = std::sqrt(pzz / N) / U;
+  s.us = (1.0 - phi) * std::abs(mux - mpx) / U;
+  s.us_seen = (1.0 - phi) * std::abs(seen / N - mpx) / U;
+  s.mean_ux = mux / U, s.mean_upx = mpx / U;
+  double mom[3], lm;
+  measure_momentum(mom, lm);
+  for (int a = 0; a < 3; ++a) s.momentum[a] = mom[a] / (total_mass_ * U);
+  s.momentum_correction_x = correction_since_row_ / (total_mass_ * U);
+  s.liquid_mass = lm / liquid_mass0_;
+  double umax2 = 0;
+  for (std::int64_t i = 0; i < lu_.n_cells; ++i) umax2 = std::max(umax2, ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i]);
+  for (std::size_t k = 0; k < p_.size(); ++k)
+    umax2 = std::max(umax2, p_.ux[k] * p_.ux[k] + p_.uy[k] * p_.uy[k] + p_.uz[k] * p_.uz[k]);
+  s.max_u_lattice = std::sqrt(umax2);
+  s.max_overlap_d = max_overlap_since_row_;
+  s.clipped_cells = clipped_since_row_;
+  correction_since_row_ = 0, max_overlap_since_row_ = 0, clipped_since_row_ = 0;
+  return s;
+}
+
+void PeriodicSettling::save(io::H5Writer& w) const {
+  w.put_i64("step", {step_});
+  w.put("populations", lattice_.populations());
+  w.put("rho", lattice_.rho()), w.put("ux", lattice_.ux()), w.put("uy", lattice_.uy()), w.put("uz", lattice_.uz());
+  w.put("liquid_fraction_prev", coupling_.liquid_fraction_prev());
+  w.put("px", p_.x), w.put("py", p_.y), w.put("pz", p_.z);
+  w.put("pux", p_.ux), w.put("puy", p_.uy), w.put("puz", p_.uz);
+  if (spec_.rotation) w.put("pwx", p_.wx), w.put("pwy", p_.wy), w.put("pwz", p_.wz);
+  w.put("correction", std::vector<double>(correction_, correction_ + 3));
+  w.put("accumulators", {correction_since_row_, max_overlap_since_row_, liquid_mass0_, total_mass_});
+  w.put_i64("clipped_since_row", {clipped_since_row_});
+}
+
+void PeriodicSettling::load(const io::H5Reader& r) {
+  auto expect = [&](const std::vector<double>& v, std::size_t n, const char* name) {
+    if (v.size() != n)
+      throw io::CorruptFile(fmt::format("restart dataset '{}' has {} values, the spec needs {}", name, v.size(), n));
+    return v;
+  };
+  const std::size_t n = lu_.n_cells, N = lu_.n_particles;
+  step_ = r.get_i64("step").at(0);
+  lattice_.populations() = expect(r.get_f64("populations"), 19 * n, "populations");
+  lattice_.rho_mut() = expect(r.get_f64("rho"), n, "rho");
+  lattice_.ux_mut() = expect(r.get_f64("ux"), n, "ux");
+  lattice_.uy_mut() = expect(r.get_f64("uy"), n, "uy");
+  lattice_.uz_mut() = expect(r.get_f64("uz"), n, "uz");
+  coupling_.liquid_fraction_prev_mut() = expect(r.get_f64("liquid_fraction_prev"), n, "liquid_fraction_prev");
+  coupling_.set_has_previous(true);
+  p_.resize(N, spec_.rotation);
+  p_.x = expect(r.get_f64("px"), N, "px"), p_.y = expect(r.get_f64("py"), N, "py"), p_.z = expect(r.get_f64("pz"), N, "pz");
+  p_.ux = expect(r.get_f64("pux"), N, "pux"), p_.uy = expect(r.get_f64("puy"), N, "puy");
+  p_.uz = expect(r.get_f64("puz"), N, "puz");
+  if (spec_.rotation) {
+    p_.wx = expect(r.get_f64("pwx"), N, "pwx"), p_.wy = expect(r.get_f64("pwy"), N, "pwy");
+    p_.wz = expect(r.get_f64("pwz"), N, "pwz");
+    vort_x_.assign(n, 0.0), vort_y_.assign(n, 0.0), vort_z_.assign(n, 0.0);
+  }
+  auto c = expect(r.get_f64("correction"), 3, "correction");
+  std::copy(c.begin(), c.end(), correction_);
+  auto acc = expect(r.get_f64("accumulators"), 4, "accumulators");
+  correction_since_row_ = acc[0], max_overlap_since_row_ = acc[1], liquid_mass0_ = acc[2], total_mass_ = acc[3];
+  clipped_since_row_ = r.get_i64("clipped_since_row").at(0);
+  // recompute the interpolation state the next step reads (u_seen used by sample())
+  coupling_.map_solids_fraction(p_);
+  const double body[3] = {liquid_body_force_ + correction_[0], correction_[1], correction_[2]};
+  lattice_.predict_velocity(body, u_pred_x_, u_pred_y_, u_pred_z_);
+  coupling_.interpolate(p_, u_pred_x_, u_pred_y_, u_pred_z_);
+}
+
+}  // namespace slurry

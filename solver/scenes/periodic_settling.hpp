@@ -1,0 +1,74 @@
+// Scene: fully periodic settling box (Sec. 2.1). Composes the lattice core with the modules the
+// spec enables; a module that is off is never constructed and allocates nothing.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coupling/coupling.hpp"
+#include "lattice/lattice.hpp"
+#include "particles/contacts.hpp"
+#include "particles/neighbour_search.hpp"
+#include "particles/particles.hpp"
+#include "scenes/lattice_units.hpp"
+
+namespace slurry {
+namespace io { class H5Writer; class H5Reader; }
+
+// One time-series row (schemas/run_dir.md); velocities / u_inf.
+struct Sample {
+  double t; std::int64_t step;
+  double us, us_seen, ux, uy, uz, upx, upy, upz, mean_ux, mean_upx;
+  double momentum[3], momentum_correction_x, liquid_mass, max_u_lattice, max_overlap_d;
+  std::int64_t clipped_cells;
+};
+
+class PeriodicSettling {
+ public:
+  PeriodicSettling(const RunSpec& spec, const LatticeUnits& lu);
+  // Builds the initial packing (seeded) and puts liquid and particles at rest.
+  void initialise();
+  void step();
+  Sample sample();  // also resets the "since the previous row" accumulators
+
+  std::int64_t steps_done() const { return step_; }
+  // Empty string while the run is inside the stable region, else the cause (NaN, speed guard).
+  const std::string& failure() const { return failure_; }
+
+  void save(io::H5Writer& w) const;
+  void load(const io::H5Reader& r);
+
+  const Particles& particles() const { return p_; }
+  const Lattice& lattice() const { return lattice_; }
+  const Coupling& coupling() const { return coupling_; }
+  const LatticeUnits& units() const { return lu_; }
+  double total_momentum_x() const;  // lattice units, liquid + particles
+
+ private:
+  void measure_momentum(double out[3], double& liquid_mass) const;
+  void rotate();
+  RunSpec spec_;
+  LatticeUnits lu_;
+  Lattice lattice_;
+  Particles p_;
+  Coupling coupling_;
+  DragLaw drag_;
+  std::optional<NeighbourSearch> neighbours_;
+  std::optional<SoftSphereContact> contacts_;
+  std::optional<Lubrication> lubrication_;
+  std::vector<double> vort_x_, vort_y_, vort_z_;  // rotation only
+  std::vector<double> u_pred_x_, u_pred_y_, u_pred_z_;  // liquid velocity the coupling sees
+  double net_gravity_ = 0;        // -(rho_s - rho_m) g V_p on each particle
+  double liquid_body_force_ = 0;  // g (rho_m - rho), per unit liquid volume (PHYSICS.md Sec. 5)
+  double correction_[3] = {0, 0, 0};       // remedy: uniform force density on the liquid next step
+  double correction_since_row_ = 0;        // momentum added by the remedy since the last row (x)
+  double max_overlap_since_row_ = 0;
+  std::int64_t clipped_since_row_ = 0;
+  double liquid_mass0_ = 0, total_mass_ = 0;
+  std::int64_t step_ = 0;
+  std::string failure_;
+};
+
+}  // namespace slurry
