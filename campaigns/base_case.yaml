@@ -1,0 +1,13 @@
+# The paper's Fig. 5 study: resolution d/Delta {2, 1, 0.75} x kernel width lambda/d {1, 1.5, 2, 3,
+# inf (uniform mapping)} at the base case phi = 0.35, Re_inf = 1.85, rho_s/rho = 4 (15 runs).
+# Benchmarks: paper_resolved (us ~ 0.135), eq. A3 for lambda = inf, hindered-settling correlations.
+name: base_case
+description: "Paper Fig. 5: d/Delta x lambda/d at the base case."
+base:
+  suspension: {solids_fraction: 0.35, density_ratio: 4.0, re_inf: 1.85}
+  physics:
+    drag: {beta: 2.65, reynolds: interstitial}
+  run: {duration: 100.0, sample_every: 0.1, restart_every: 10.0, seed: 1}
+sweep:
+  numerics.d_over_dx: [2.0, 1.0, 0.75]
+  numerics.lambda_over_d: [1.0, 1.5, 2.0, 3.0, inf]

@@ -1,0 +1,366 @@
+// campaign: the campaign manager (specs -> runs -> database -> tables and reports).
+// Data goes to stdout, logs to stderr; exit codes in util.hpp and pipeline/README.md.
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "benchmarks.hpp"
+#include "campaign_spec.hpp"
+#include "database.hpp"
+#include "manager.hpp"
+#include "queries.hpp"
+#include "report.hpp"
+#include "util.hpp"
+
+namespace fs = std::filesystem;
+using namespace slurry::pipe;
+
+namespace {
+
+struct Globals {
+  std::string runs_dir = "runs", db, solver, solver_version, benchmarks;
+  bool verbose = false, quiet = false;
+};
+
+bool is_spec_file(const std::string& a) {
+  return (a.ends_with(".yaml") || a.ends_with(".yml")) && fs::is_regular_file(a);
+}
+
+// A campaign argument: a spec file, or a name under --runs-dir (or --db).
+struct Located {
+  std::string name, db;
+  std::optional<CampaignSpec> spec;
+};
+
+Located locate(const Globals& g, const std::string& arg) {
+  Located l;
+  if (is_spec_file(arg)) {
+    l.spec = load_campaign(arg);
+    l.name = l.spec->name;
+    l.db = g.db.empty() ? paths_for(*l.spec).db : g.db;
+  } else {
+    l.name = arg;
+    l.db = g.db.empty() ? (fs::path(g.runs_dir) / arg / "campaign.db").string() : g.db;
+  }
+  if (!fs::exists(l.db)) throw UsageError(fmt::format("no database for campaign '{}' at {} (submit it first, or pass --db / --runs-dir)", arg, l.db));
+  return l;
+}
+
+// All campaign databases under --runs-dir (or --db).
+std::vector<std::string> all_dbs(const Globals& g) {
+  if (!g.db.empty()) return {g.db};
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (auto& e : fs::directory_iterator(g.runs_dir, ec))
+    if (fs::exists(e.path() / "campaign.db")) out.push_back((e.path() / "campaign.db").string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+CampaignSpec stored_spec(Db& db, const std::string& name) {
+  auto info = db.campaign_info(name);
+  if (!info) throw UsageError("campaign '" + name + "' is not in the database");
+  CampaignSpec c = parse_campaign((*info)[1], (*info)[0]);
+  c.path = (*info)[0];
+  c.root = (*info)[2];
+  return c;
+}
+
+SubmitOptions make_opts(const Globals& g, const char* argv0, bool need_solver) {
+  SubmitOptions o;
+  o.solver = find_solver(g.solver, argv0);
+  if (o.solver.empty() && need_solver) throw UsageError("no solver found: pass --solver PATH or set SLURRY_BIN");
+  if (o.solver.empty()) spdlog::warn("no solver found: run ids use the version '{}', predicted costs are unknown", solver_version(""));
+  o.solver_version = g.solver_version.empty() ? solver_version(o.solver) : g.solver_version;
+  return o;
+}
+
+int do_submit(const CampaignSpec& c, SubmitOptions o, bool dry) {
+  Manager m(c, o);
+  auto plan = m.plan();
+  if (dry) {
+    Table t;
+    t.columns = {"idx", "run", "action"};
+    std::vector<std::string> keys = c.swept_keys();
+    t.columns.insert(t.columns.end(), keys.begin(), keys.end());
+    t.columns.insert(t.columns.end(), {"predicted_core_s", "note"});
+    double total = 0;
+    for (auto& p : plan) {
+      std::vector<std::string> row{std::to_string(p.plan.idx), p.id, p.action};
+      for (auto& k : keys) row.push_back(p.plan.spec.at(k));
+      row.push_back(p.predicted_core_s >= 0 ? fmt_num(p.predicted_core_s, 3) : "?");
+      row.push_back(p.note);
+      if (p.predicted_core_s > 0 && p.action != "done" && p.action != "skip" && p.action != "running") total += p.predicted_core_s;
+      t.add(row);
+    }
+    std::cout << t.render("table");
+    spdlog::info("{} runs; predicted cost of the work left: {} core-s ({} with --jobs {}); database {}", plan.size(),
+                 fmt_num(total, 3), fmt_num(total / o.jobs, 3) + " s wall", o.jobs, m.paths().db);
+    return kOk;
+  }
+  install_stop_handlers();
+  return m.run();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto logger = spdlog::stderr_color_mt("campaign");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("[campaign] %^%l%$: %v");
+
+  CLI::App app{"campaign: runs, resumes and analyses slurry campaigns"};
+  app.require_subcommand(1);
+  Globals g;
+  app.add_option("--runs-dir", g.runs_dir, "Where campaigns named without a spec file live (default runs)");
+  app.add_option("--db", g.db, "Campaign database (default <root>/campaign.db)");
+  app.add_option("--solver", g.solver, "slurry executable (default $SLURRY_BIN, ../solver/slurry next to campaign, PATH)");
+  app.add_option("--solver-version", g.solver_version, "Solver version used in run ids (default: `slurry --version`)");
+  app.add_option("--benchmarks", g.benchmarks, "Benchmark directory (default $SLURRY_BENCHMARKS or reports/benchmarks)");
+  app.add_flag("-v,--verbose", g.verbose, "Debug logging");
+  app.add_flag("-q,--quiet", g.quiet, "Warnings and errors only");
+
+  std::string spec, camp, run_arg, where, format = "table", bench, out_dir, until;
+  int jobs = 1, lines = 0;
+  bool dry = false, watch = false, failed = false, diverged = false;
+  std::vector<std::string> cancel_runs;
+  double progress_every = 2.0;
+
+  auto* submit = app.add_subcommand("submit", "Expand a campaign spec, record its runs and run what is not done");
+  submit->add_option("spec", spec, "Campaign spec (YAML)")->required();
+  submit->add_option("-j,--jobs", jobs, "Runs in parallel")->check(CLI::Range(1, 1024));
+  submit->add_flag("--dry-run", dry, "Print runs, ids, actions and predicted cost; run nothing");
+  submit->add_option("--until-error", until, "Extend runs until the relative error of us is below this (e.g. 2%)");
+  submit->add_option("--progress-every", progress_every, "Seconds between progress lines (0: none)");
+
+  auto* status = app.add_subcommand("status", "Runs by state with progress; exit 3 while any is unfinished or failed");
+  status->add_option("campaign", camp, "Campaign name or spec (default: all under --runs-dir)");
+  status->add_flag("--watch", watch, "Refresh every 2 s until all runs are finished");
+  status->add_option("--format", format, "table|csv|json|md");
+
+  auto* resume = app.add_subcommand("resume", "Run the campaign's unfinished runs again (interrupted ones resume)");
+  resume->add_option("campaign", camp, "Campaign name or spec")->required();
+  resume->add_option("-j,--jobs", jobs, "Runs in parallel")->check(CLI::Range(1, 1024));
+  resume->add_option("--until-error", until, "As for submit");
+
+  auto* retry = app.add_subcommand("retry", "Run failed (and, if asked, diverged) runs again");
+  retry->add_option("campaign", camp, "Campaign name or spec")->required();
+  retry->add_flag("--failed", failed, "Retry failed runs");
+  retry->add_flag("--diverged", diverged, "Also retry diverged runs (after changing what made them diverge)");
+  retry->add_option("-j,--jobs", jobs, "Runs in parallel")->check(CLI::Range(1, 1024));
+
+  auto* cancel = app.add_subcommand("cancel", "Cancel pending/interrupted runs and stop running ones (restart kept)");
+  cancel->add_option("campaign", camp, "Campaign name or spec")->required();
+  cancel->add_option("--run", cancel_runs, "Only these runs (id or prefix)");
+
+  auto* show = app.add_subcommand("show", "A run: spec, state, attempts, statistics, cost");
+  show->add_option("run", run_arg, "Run id (or unique prefix)")->required();
+  auto* logs = app.add_subcommand("logs", "Print a run's stderr.log");
+  logs->add_option("run", run_arg, "Run id (or unique prefix)")->required();
+  logs->add_option("-n,--lines", lines, "Only the last N lines");
+
+  auto* results = app.add_subcommand("results", "One row per run: swept keys, observables (mean, err, n_eff), cost");
+  results->add_option("campaign", camp, "Campaign name or spec")->required();
+  results->add_option("--where", where, "Filter, e.g. 'numerics.d_over_dx=1 and status=done'");
+  results->add_option("--format", format, "table|csv|json|md");
+
+  auto* compare = app.add_subcommand("compare", "Each run against the benchmark values matching its parameters");
+  compare->add_option("campaign", camp, "Campaign name or spec")->required();
+  compare->add_option("--benchmark", bench, "Only this benchmark set");
+  compare->add_option("--format", format, "table|csv|json|md");
+  compare->add_option("--where", where, "Filter rows");
+
+  auto* cost = app.add_subcommand("cost", "Core-seconds per d/u_inf against error, per setting, with the Pareto front");
+  cost->add_option("campaign", camp, "Campaign name or spec")->required();
+  cost->add_option("--benchmark", bench, "Benchmark for the error column (default paper_resolved, then eq. A3, then Garside & Al-Dibouni)");
+  cost->add_option("--format", format, "table|csv|json|md");
+
+  auto* report = app.add_subcommand("report", "Markdown report with tables and PNG plots (gnuplot)");
+  report->add_option("campaign", camp, "Campaign name or spec")->required();
+  report->add_option("-o,--out", out_dir, "Output directory (default <root>/report)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kOk : kUsage;
+  }
+  if (g.verbose) spdlog::set_level(spdlog::level::debug);
+  if (g.quiet) spdlog::set_level(spdlog::level::warn);
+
+  try {
+    auto bench_dir = [&] { return g.benchmarks.empty() ? default_benchmark_dir() : g.benchmarks; };
+    if (*submit) {
+      CampaignSpec c = load_campaign(spec);
+      SubmitOptions o = make_opts(g, argv[0], !dry);
+      o.jobs = jobs;
+      o.progress_every = progress_every;
+      o.dry_run = dry;
+      if (!until.empty()) o.until_error = parse_fraction(until);
+      return do_submit(c, o, dry);
+    }
+    if (*resume || *retry) {
+      if (*retry && !failed && !diverged) throw UsageError("retry: say what to retry: --failed and/or --diverged");
+      Located l = locate(g, camp);
+      CampaignSpec c = [&] {
+        Db db(l.db);
+        return stored_spec(db, l.name);
+      }();
+      SubmitOptions o = make_opts(g, argv[0], true);
+      o.jobs = jobs;
+      o.retry_failed = failed;
+      o.retry_diverged = diverged;
+      if (!until.empty()) o.until_error = parse_fraction(until);
+      return do_submit(c, o, false);
+    }
+    if (*status) {
+      std::vector<std::pair<std::string, std::string>> targets;  // db, name
+      if (!camp.empty()) {
+        Located l = locate(g, camp);
+        targets.push_back({l.db, l.name});
+      } else {
+        for (auto& d : all_dbs(g)) {
+          Db db(d);
+          for (auto& n : db.campaigns()) targets.push_back({d, n});
+        }
+        if (targets.empty()) throw UsageError("no campaigns under " + g.runs_dir);
+      }
+      while (true) {
+        int unfinished = 0;
+        std::string out;
+        for (auto& [d, n] : targets) {
+          Db db(d);
+          auto v = load_views(db, n);
+          std::map<std::string, int> counts;
+          for (auto& r : v) {
+            counts[r.row.state]++;
+            if (r.row.state != "done" && r.row.state != "not_steady") ++unfinished;
+          }
+          std::string summary;
+          for (auto& [s, k] : counts) summary += fmt::format(" {} {}", k, s);
+          if (format == "table" || format == "md") out += fmt::format("# campaign {} ({} runs):{}\n", n, v.size(), summary);
+          out += status_table(v).render(format);
+        }
+        if (watch && ::isatty(1)) std::cout << "\033[H\033[2J";
+        std::cout << out << std::flush;
+        if (!watch || unfinished == 0) return unfinished ? kRunsFailed : kOk;
+        bool anything_running = false;
+        for (auto& [d, n] : targets) {
+          Db db(d);
+          for (auto& r : db.runs(n)) anything_running |= r.state == "running";
+        }
+        if (!anything_running) return kRunsFailed;  // nothing will change by waiting
+        std::this_thread::sleep_for(std::chrono::seconds(2));
+      }
+    }
+    if (*cancel) {
+      Located l = locate(g, camp);
+      Db db(l.db);
+      int n = 0;
+      for (auto& r : db.runs(l.name)) {
+        if (!cancel_runs.empty() &&
+            std::none_of(cancel_runs.begin(), cancel_runs.end(), [&](const std::string& p) { return r.id.starts_with(p); }))
+          continue;
+        if (r.state == "pending" || r.state == "interrupted") {
+          db.set_state(r.id, "cancelled", "cancelled by user");
+          ++n;
+        } else if (r.state == "running") {
+          db.set_state(r.id, "cancelled", "cancelled by user");
+          if (r.lease_host == hostname() && r.solver_pid > 0) ::kill(static_cast<pid_t>(r.solver_pid), SIGTERM);
+          else spdlog::warn("run {} runs on {}: its manager stops it at the next heartbeat", r.id, r.lease_host);
+          ++n;
+        }
+      }
+      spdlog::info("{} run(s) cancelled", n);
+      return kOk;
+    }
+    if (*show || *logs) {
+      std::optional<RunRow> found;
+      std::string found_db;
+      for (auto& d : all_dbs(g)) {
+        Db db(d);
+        if (auto r = db.run(run_arg)) {
+          if (found) throw UsageError("run prefix '" + run_arg + "' is ambiguous");
+          found = r, found_db = d;
+        }
+      }
+      if (!found) throw UsageError("no run '" + run_arg + "' under " + (g.db.empty() ? g.runs_dir : g.db));
+      if (*logs) {
+        std::string path = (fs::path(found->dir) / "stderr.log").string();
+        if (!fs::exists(path)) throw UsageError("run " + found->id + " has no stderr.log yet");
+        std::cout << (lines > 0 ? tail_file(path, lines) : read_file(path));
+        return kOk;
+      }
+      Db db(found_db);
+      auto& r = *found;
+      std::cout << fmt::format("run:       {}\ncampaign:  {}\nstate:     {}\nreason:    {}\ndir:       {}\nparams:    {}\nsolver:    {}\n",
+                               r.id, r.campaign, r.state, r.reason, r.dir, r.params, r.solver_version);
+      if (r.state == "running") std::cout << fmt::format("lease:     pid {} on {}, solver pid {}\n", r.lease_pid, r.lease_host, r.solver_pid);
+      if (r.duration_override) std::cout << fmt::format("run.duration extended to {}\n", *r.duration_override);
+      std::cout << "\n## spec\n" << r.spec << "\n## attempts\n";
+      Table at;
+      at.columns = {"n", "command", "start", "wall_s", "host", "pid", "exit_code", "outcome", "reason"};
+      for (auto& a : db.attempts(r.id))
+        at.add({std::to_string(a.n), a.command, fmt::format("{:.0f}", a.start_time), a.wall_s ? fmt_num(*a.wall_s) : "",
+                a.host, std::to_string(a.pid), a.exit_code ? std::to_string(*a.exit_code) : "", a.outcome, a.reason});
+      std::cout << at.render("table");
+      auto atts = db.attempts(r.id);
+      if (!atts.empty() && !atts.back().stderr_tail.empty() && r.state != "done")
+        std::cout << "\n## last lines of stderr (attempt " << atts.back().n << ")\n" << atts.back().stderr_tail;
+      std::cout << "\n## statistics\n";
+      Table st;
+      st.columns = {"observable", "mean", "err", "err_batch", "tau_int", "window_start", "n_samples", "n_eff", "flags"};
+      for (auto& s : db.statistics(r.id))
+        st.add({s.observable, fmt_num(s.mean, 6), fmt_num(s.err), fmt_num(s.err_batch), fmt_num(s.tau_int),
+                fmt_num(s.window_start), std::to_string(s.n_samples), fmt_num(s.n_eff), s.flags});
+      std::cout << st.render("table");
+      if (auto c = db.cost(r.id))
+        std::cout << fmt::format("\n## cost\ncore_seconds {}  wall_s {}  cell_updates {}  peak_rss_bytes {}  simulated {} d/u_inf  attempts {}\n",
+                                 fmt_num(c->core_seconds), fmt_num(c->wall_s), fmt_num(c->cell_updates),
+                                 fmt_num(c->peak_rss_bytes), fmt_num(c->simulated), c->attempts);
+      return kOk;
+    }
+    if (*results || *compare || *cost || *report) {
+      Located l = locate(g, camp);
+      Db db(l.db);
+      auto v = load_views(db, l.name);
+      if (*results) {
+        std::cout << filter_rows(results_table(v), where).render(format);
+        return kOk;
+      }
+      auto b = load_benchmarks(bench_dir());
+      if (*compare) {
+        std::cout << filter_rows(compare_table(v, b, bench), where).render(format == "table" ? "md" : format);
+        return kOk;
+      }
+      if (*cost) {
+        std::cout << cost_table(v, b, bench).render(format == "table" ? "md" : format);
+        return kOk;
+      }
+      if (out_dir.empty()) out_dir = (fs::path(l.db).parent_path() / "report").string();
+      std::cout << write_report(l.name, v, b, out_dir) << "\n";
+      return kOk;
+    }
+  } catch (const SpecError& e) {
+    spdlog::error("{}", e.what());
+    return kBadSpec;
+  } catch (const UsageError& e) {
+    spdlog::error("{}", e.what());
+    return kUsage;
+  } catch (const DbBusy& e) {
+    spdlog::error("database busy: {}", e.what());
+    return kDbBusy;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return kInternal;
+  }
+  return kUsage;
+}

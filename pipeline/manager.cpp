@@ -1,0 +1,478 @@
+#include "manager.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "identity.hpp"
+#include "util.hpp"
+
+namespace fs = std::filesystem;
+
+namespace slurry::pipe {
+
+namespace {
+
+std::atomic<int> g_stop{0};
+void on_signal(int) { g_stop = 1; }
+
+std::string shell_quote(const std::string& s) {
+  std::string o = "'";
+  for (char c : s) o += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return o + "'";
+}
+
+// Runs a command and captures its stdout (stderr discarded). Returns the exit code.
+int capture(const std::vector<std::string>& argv, std::string& out) {
+  std::string cmd;
+  for (auto& a : argv) cmd += shell_quote(a) + " ";
+  cmd += "2>/dev/null";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return -1;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  int st = ::pclose(p);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+std::string params_json(const std::map<std::string, std::string>& p) {
+  std::string o = "{";
+  for (auto& [k, v] : p) o += fmt::format("{}\"{}\": \"{}\"", o.size() > 1 ? ", " : "", json_escape(k), json_escape(v));
+  return o + "}";
+}
+
+std::string argv_text(const std::vector<std::string>& a) {
+  std::string o;
+  for (auto& x : a) o += (o.empty() ? "" : " ") + x;
+  return o;
+}
+
+std::string last_line(const std::string& text) {
+  auto lines = split(trim(text), '\n');
+  return lines.empty() ? "" : trim(lines.back());
+}
+
+}  // namespace
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+  ::sigaction(SIGHUP, &sa, nullptr);
+}
+bool stop_requested() { return g_stop != 0; }
+
+std::string find_solver(const std::string& option, const std::string& argv0) {
+  auto ok = [](const fs::path& p) { return !p.empty() && fs::exists(p) && ::access(p.c_str(), X_OK) == 0; };
+  if (!option.empty()) {
+    if (!ok(option)) throw UsageError("--solver " + option + ": not an executable file");
+    return fs::absolute(option).string();
+  }
+  if (const char* e = std::getenv("SLURRY_BIN"); e && *e) {
+    if (!ok(e)) throw UsageError(std::string("$SLURRY_BIN=") + e + ": not an executable file");
+    return fs::absolute(e).string();
+  }
+  std::error_code ec;
+  fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) self = fs::absolute(argv0);
+  for (fs::path c : {self.parent_path() / ".." / "solver" / "slurry", self.parent_path() / "slurry"})
+    if (ok(c)) return fs::weakly_canonical(c).string();
+  if (const char* path = std::getenv("PATH"))
+    for (auto& d : split(path, ':'))
+      if (ok(fs::path(d) / "slurry")) return (fs::path(d) / "slurry").string();
+  return "";
+}
+
+std::string solver_version(const std::string& solver) {
+  std::string out;
+  if (!solver.empty() && capture({solver, "--version"}, out) == 0 && !trim(out).empty())
+    return trim(split(trim(out), '\n').front());
+  return std::string("slurry-") + SLURRY_PIPELINE_VERSION;
+}
+
+CampaignPaths paths_for(const CampaignSpec& c) {
+  CampaignPaths p;
+  p.root = fs::absolute(c.root).lexically_normal().string();
+  p.db = (fs::path(p.root) / "campaign.db").string();
+  return p;
+}
+
+const std::vector<std::string>& observables() {
+  static const std::vector<std::string> o{"us", "us_seen", "ux", "uy", "uz", "uyz", "upx", "upy", "upz", "upyz"};
+  return o;
+}
+
+std::vector<StatRow> analyse_run(const std::string& run_id, const std::string& dir, double min_n_eff) {
+  Series s = read_series((fs::path(dir) / "series.csv").string());
+  std::vector<StatRow> out;
+  if (s.rows() == 0) return out;
+  std::size_t start = 0;
+  for (const char* k : {"us", "ux", "upx"})
+    if (auto* c = s.col(k)) start = std::max(start, detect_start(*c));
+  const std::vector<double>* t = s.col("t");
+  for (auto& o : observables()) {
+    auto* c = s.col(o);
+    if (!c) continue;
+    SeriesStats st = window_stats(*c, start, min_n_eff);
+    StatRow r;
+    r.run_id = run_id;
+    r.observable = o;
+    r.mean = st.mean;
+    r.err = st.err;
+    r.err_batch = st.err_batch;
+    r.tau_int = st.tau_int;
+    r.window_index = static_cast<long long>(st.start);
+    r.window_start = t && st.start < t->size() ? (*t)[st.start] : NAN;
+    r.n_samples = static_cast<long long>(st.n);
+    r.n_eff = st.n_eff;
+    r.flags = st.flags_text();
+    out.push_back(r);
+  }
+  return out;
+}
+
+Manager::Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<Executor> exec)
+    : spec_(spec), opts_(std::move(opts)), exec_(std::move(exec)), host_(hostname()), pid_(::getpid()) {
+  if (!exec_) exec_ = std::make_unique<LocalExecutor>();
+  if (!opts_.until_error) opts_.until_error = spec_.until_error;
+  paths_ = paths_for(spec_);
+  fs::create_directories(paths_.root);
+  db_ = std::make_unique<Db>(paths_.db);
+}
+
+double Manager::predict(const PlannedRun& p) {
+  if (opts_.solver.empty()) return -1;
+  std::string tmp = fmt::format("/tmp/campaign-info-{}-{}.yaml", ::getpid(), p.id);
+  write_file_atomic(tmp, to_yaml(p.plan.spec));
+  std::string out;
+  int rc = capture({opts_.solver, "info", tmp}, out);
+  fs::remove(tmp);
+  if (rc != 0) return -1;
+  try {
+    YAML::Node n = parse_json(out);
+    double steps = n["total_steps"].as<double>(), cells = n["n_cells"].as<double>(),
+           parts = n["particles"].as<double>(0.0);
+    // Default model: 20 M cell updates per core-second, a particle costs ~50 cell updates
+    // (kernel stencil, drag, contacts). Calibrated below against finished runs of the campaign.
+    return steps * (cells + 50.0 * parts) / 20e6;
+  } catch (...) {
+    return -1;
+  }
+}
+
+std::vector<PlannedRun> Manager::plan() {
+  auto orphans = db_->recover_orphans();
+  for (auto& o : orphans) spdlog::warn("run {}: orphaned by a dead manager, now interrupted (resumable)", o);
+  auto runs = expand(spec_);
+  planned_.clear();
+  db_->transaction([&] {
+    db_->upsert_campaign(spec_.name, spec_.path, spec_.text, paths_.root);
+    for (auto& r : runs) {
+      PlannedRun p;
+      p.plan = r;
+      p.id = run_id(r.spec, opts_.solver_version);
+      p.dir = (fs::path(paths_.root) / p.id).string();
+      RunRow row;
+      row.id = p.id;
+      row.campaign = spec_.name;
+      row.idx = static_cast<long long>(r.idx);
+      row.spec = to_yaml(r.spec);
+      row.canonical = canonical_text(r.spec);
+      row.params = params_json(r.params);
+      row.solver_version = opts_.solver_version;
+      row.dir = p.dir;
+      db_->insert_run(row);
+      planned_.push_back(p);
+    }
+  });
+  double actual = 0, predicted = 0;
+  for (auto& p : planned_) {
+    auto row = db_->run(p.id);
+    const std::string st = row ? row->state : "pending";
+    bool has_restart = !restart_files(p.dir).empty();
+    if (opts_.dry_run) p.predicted_core_s = predict(p);
+    if (st == "done" || st == "not_steady") {
+      p.action = "done";
+      if (opts_.until_error) {
+        for (auto& s : db_->statistics(p.id))
+          if (s.observable == "us" && (s.err > *opts_.until_error * std::abs(s.mean) || st == "not_steady"))
+            p.action = "extend";
+      }
+      if (auto c = db_->cost(p.id); c && p.predicted_core_s > 0) actual += c->core_seconds, predicted += p.predicted_core_s;
+      if (st == "not_steady" && p.action == "done") p.note = "not steady (extend with --until-error)";
+    } else if (st == "pending" || st == "cancelled") {
+      p.action = has_restart ? "resume" : "new";
+    } else if (st == "interrupted") {
+      p.action = has_restart ? "resume" : "rerun";
+      p.note = row->reason;
+    } else if (st == "failed") {
+      p.action = opts_.retry_failed ? (has_restart ? "retry-resume" : "retry") : "skip";
+      p.note = "failed: " + row->reason;
+    } else if (st == "diverged") {
+      p.action = opts_.retry_diverged ? (has_restart ? "retry-resume" : "retry") : "skip";
+      p.note = "diverged: " + row->reason + (opts_.retry_diverged ? "" : " (not retried; use retry --diverged)");
+    } else if (st == "running") {
+      p.action = "running";
+      p.note = fmt::format("held by pid {} on {}", row->lease_pid, row->lease_host);
+    }
+  }
+  if (predicted > 0 && actual > 0)  // calibrate the cost model on this campaign's finished runs
+    for (auto& p : planned_)
+      if (p.predicted_core_s > 0) p.predicted_core_s *= actual / predicted;
+  return planned_;
+}
+
+bool Manager::start(const PlannedRun& p, int n_extend) {
+  std::vector<std::string> from{"pending", "interrupted", "cancelled"};
+  if (opts_.retry_failed) from.push_back("failed");
+  if (opts_.retry_diverged) from.push_back("diverged");
+  if (p.action == "extend") from.insert(from.end(), {"done", "not_steady"});
+  if (!db_->claim(p.id, from, pid_, host_)) {
+    spdlog::info("run {}: taken by another manager or no longer runnable, skipped", p.id);
+    return false;
+  }
+  try {
+    fs::create_directories(p.dir);
+    const std::string input = (fs::path(p.dir) / "input.yaml").string();
+    write_file_atomic(input, to_yaml(p.plan.spec));
+    auto row = db_->run(p.id);
+    auto prior = db_->attempts(p.id);
+    std::vector<std::string> argv{opts_.solver};
+    std::string command;
+    if (!restart_files(p.dir).empty()) {
+      command = "resume";
+      argv.insert(argv.end(), {"resume", p.dir});
+    } else {
+      // No restart file: start from scratch; keep what an earlier attempt left for inspection.
+      std::vector<std::string> leftovers;
+      for (const char* f : {"spec.yaml", "series.csv", "progress.json", "snapshots", "restart"})
+        if (fs::exists(fs::path(p.dir) / f)) leftovers.push_back(f);
+      if (!leftovers.empty()) {
+        fs::path keep = fs::path(p.dir) / "previous" / fmt::format("attempt_{}", prior.size());
+        fs::create_directories(keep);
+        for (auto& f : leftovers) fs::rename(fs::path(p.dir) / f, keep / f);
+        spdlog::warn("run {}: no restart file, starting from scratch (earlier output moved to {})", p.id, keep.string());
+      }
+      command = "run";
+      argv.insert(argv.end(), {"run", input, "--out", p.dir});
+    }
+    if (row && row->duration_override) argv.insert(argv.end(), {"--set", fmt::format("run.duration={}", *row->duration_override)});
+    if (p.plan.spec.at("run.threads") == "0") {
+      unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+      argv.insert(argv.end(), {"--set", fmt::format("run.threads={}", std::max(1u, hw / static_cast<unsigned>(opts_.jobs)))});
+    }
+    Job j{p.id, argv, (fs::path(p.dir) / "stderr.log").string(), (fs::path(p.dir) / "stdout.log").string()};
+    {
+      std::FILE* f = std::fopen(j.stderr_path.c_str(), "a");
+      if (f) {
+        std::fprintf(f, "=== campaign attempt %zu %s: %s\n", prior.size() + 1, now_iso().c_str(), argv_text(argv).c_str());
+        std::fclose(f);
+      }
+    }
+    long long pid = exec_->start(j);
+    db_->set_solver_pid(p.id, pid);
+    AttemptRow a;
+    a.run_id = p.id;
+    a.command = command;
+    a.argv = argv_text(argv);
+    a.start_time = now_unix();
+    a.host = host_;
+    a.manager_pid = pid_;
+    a.pid = pid;
+    long long aid = db_->start_attempt(a);
+    active_.push_back({p.id, p.dir, command, aid, pid, n_extend});
+    spdlog::info("run {}: {} (pid {})", p.id, command, pid);
+    return true;
+  } catch (const std::exception& e) {
+    db_->release(p.id, "failed", std::string("could not start: ") + e.what());
+    spdlog::error("run {}: could not start: {}", p.id, e.what());
+    return false;
+  }
+}
+
+bool Manager::finish(const JobResult& r, Active a) {
+  auto prog = read_progress((fs::path(a.dir) / "progress.json").string());
+  std::string tail = tail_file((fs::path(a.dir) / "stderr.log").string(), 20);
+  std::string state, reason;
+  const std::string msg = prog && !prog->message.empty() ? prog->message : last_line(tail);
+  switch (r.exit_code) {
+    case 0: state = "done"; break;
+    case 1: state = "failed", reason = "solver usage error: " + msg; break;
+    case 2: state = "failed", reason = "bad spec: " + msg; break;
+    case 3: state = "diverged", reason = msg.empty() ? "diverged (no message)" : msg; break;
+    case 4: state = "failed", reason = "I/O error: " + msg; break;
+    case 5: state = "interrupted", reason = "interrupted (SIGINT/SIGTERM), restart file written"; break;
+    case 127: state = "failed", reason = "cannot execute solver " + opts_.solver; break;
+    default:
+      if (r.exit_code < 0) state = "interrupted", reason = fmt::format("solver killed by signal {}", -r.exit_code);
+      else state = "failed", reason = fmt::format("solver exit code {}: {}", r.exit_code, msg);
+  }
+  bool again = false;
+  if (state == "done") {
+    auto stats = analyse_run(a.run_id, a.dir);
+    db_->store_statistics(stats);
+    for (auto& s : stats)
+      if (s.observable == "us") {
+        if (s.flags.find("not_steady") != std::string::npos) {
+          state = "not_steady";
+          reason = fmt::format("quasi-steady window from t = {} leaves n_eff = {:.1f} < 20", fmt_num(s.window_start), s.n_eff);
+        }
+        double rel = std::abs(s.mean) > 0 ? s.err / std::abs(s.mean) : INFINITY;
+        if (opts_.until_error && (rel > *opts_.until_error || state == "not_steady") && a.n_extend < opts_.max_extensions) {
+          auto row = db_->run(a.run_id);
+          FlatSpec spec;
+          for (auto& p : planned_)
+            if (p.id == a.run_id) spec = p.plan.spec;
+          double base_T = num(spec, "run.duration");
+          double T = row && row->duration_override ? *row->duration_override : base_T;
+          double t_end = prog ? prog->t : T;
+          double win = std::max(t_end - s.window_start, 1e-9);
+          double factor = std::max(std::pow(rel / *opts_.until_error, 2), s.n_eff > 0 ? 24.0 / s.n_eff : 2.0);
+          double newT = std::ceil(s.window_start + win * factor * 1.1);
+          newT = std::min(newT, base_T * spec_.max_extend_factor);
+          if (newT > T * 1.01) {
+            db_->set_duration_override(a.run_id, newT);
+            reason = fmt::format("us rel. error {:.2g} > target {:.2g}: extending run.duration {} -> {}", rel,
+                                 *opts_.until_error, fmt_num(T), fmt_num(newT));
+            spdlog::info("run {}: {}", a.run_id, reason);
+            state = "interrupted";
+            again = true;
+          } else {
+            reason += (reason.empty() ? "" : "; ") +
+                      fmt::format("us rel. error {:.2g} above target but run.duration is at its cap {}", rel, fmt_num(T));
+          }
+        }
+      }
+  }
+  AttemptRow at;
+  at.id = a.attempt_id;
+  at.end_time = now_unix();
+  at.exit_code = r.exit_code;
+  at.outcome = state;
+  at.reason = reason;
+  at.stderr_tail = tail;
+  at.core_seconds = r.core_seconds > 0 ? r.core_seconds : (prog ? prog->core_seconds : 0);
+  at.wall_s = r.wall_s;
+  at.cell_updates = prog ? prog->cell_updates : 0;
+  at.peak_rss_bytes = std::max(r.peak_rss_bytes, prog ? prog->peak_rss_bytes : 0);
+  at.pid = r.pid;
+  db_->finish_attempt(at);
+  // cancel may have marked the run while it ran: keep that.
+  auto now = db_->run(a.run_id);
+  if (now && now->state == "cancelled") state = "cancelled", reason = "cancelled", again = false;
+  db_->release(a.run_id, state, reason);
+  CostRow c;
+  c.run_id = a.run_id;
+  for (auto& x : db_->attempts(a.run_id)) {
+    c.core_seconds += x.core_seconds.value_or(0);
+    c.wall_s += x.wall_s.value_or(0);
+    c.cell_updates += x.cell_updates.value_or(0);
+    c.peak_rss_bytes = std::max(c.peak_rss_bytes, x.peak_rss_bytes.value_or(0));
+    c.attempts++;
+  }
+  Series s = read_series((fs::path(a.dir) / "series.csv").string());
+  if (auto* t = s.col("t"); t && !t->empty()) c.simulated = t->back();
+  else if (prog) c.simulated = prog->t;
+  db_->store_cost(c);
+  auto lvl = state == "done" ? spdlog::level::info : spdlog::level::warn;
+  spdlog::log(lvl, "run {}: {} (exit {}){}{}", a.run_id, state, r.exit_code, reason.empty() ? "" : ": ", reason);
+  return again;
+}
+
+void Manager::print_progress(std::size_t queued, bool final_line) {
+  std::size_t done = 0, total = planned_.size();
+  for (auto& p : planned_)
+    if (auto row = db_->run(p.id); row && (row->state == "done" || row->state == "not_steady")) ++done;
+  std::string line = fmt::format("[campaign {}] {}/{} done, {} running, {} queued", spec_.name, done, total,
+                                 active_.size(), queued);
+  double eta = 0;
+  for (auto& a : active_) {
+    auto pr = read_progress((fs::path(a.dir) / "progress.json").string());
+    if (!pr) {
+      line += fmt::format(" | {} starting", a.run_id.substr(0, 8));
+      continue;
+    }
+    double pct = pr->total_steps > 0 ? 100.0 * pr->step / pr->total_steps : 0;
+    line += fmt::format(" | {} {} {:.0f}/{:.0f} ({:.0f}%) {:.0f} steps/s ETA {:.0f}s", a.run_id.substr(0, 8), a.command,
+                        pr->step, pr->total_steps, pct, pr->steps_per_s, pr->eta_s);
+    eta = std::max(eta, pr->eta_s);
+  }
+  if (!active_.empty()) line += fmt::format(" | ETA(active) {:.0f}s", eta);
+  if (::isatty(2)) fmt::print(stderr, "\r\033[K{}{}", line, final_line ? "\n" : "");
+  else fmt::print(stderr, "{}\n", line);
+  std::fflush(stderr);
+}
+
+int Manager::run() {
+  if (opts_.solver.empty()) throw UsageError("no solver found: pass --solver PATH or set SLURRY_BIN");
+  if (planned_.empty()) plan();
+  std::vector<std::pair<PlannedRun, int>> queue;
+  for (auto& p : planned_)
+    if (p.action == "new" || p.action == "resume" || p.action == "rerun" || p.action == "retry" ||
+        p.action == "retry-resume" || p.action == "extend")
+      queue.push_back({p, 0});
+    else if (p.action == "skip")
+      spdlog::warn("run {}: {}", p.id, p.note);
+  std::size_t qi = 0;
+  double last_beat = now_unix(), last_progress = 0;
+  bool stopping = false;
+  while (true) {
+    if (stop_requested() && !stopping) {
+      stopping = true;
+      spdlog::warn("stop requested: asking {} solver(s) to write a restart file and stop", active_.size());
+      for (auto& a : active_) exec_->terminate(a.pid);
+    }
+    while (!stopping && active_.size() < static_cast<std::size_t>(opts_.jobs) && qi < queue.size()) {
+      auto [p, n] = queue[qi++];
+      start(p, n);
+    }
+    for (auto& r : exec_->poll()) {
+      auto it = std::find_if(active_.begin(), active_.end(), [&](const Active& a) { return a.pid == r.pid; });
+      if (it == active_.end()) continue;
+      Active a = *it;
+      active_.erase(it);
+      if (finish(r, a) && !stopping) {
+        for (auto& p : planned_)
+          if (p.id == a.run_id) {
+            PlannedRun q = p;
+            q.action = "resume";
+            queue.push_back({q, a.n_extend + 1});
+          }
+      }
+    }
+    double now = now_unix();
+    if (now - last_beat > 5) db_->heartbeat(pid_, host_), last_beat = now;
+    bool finished = active_.empty() && (qi >= queue.size() || stopping);
+    if (opts_.progress_every > 0 && (now - last_progress >= (::isatty(2) ? opts_.progress_every : 5 * opts_.progress_every) || finished)) {
+      print_progress(queue.size() - qi, finished);
+      last_progress = now;
+    }
+    if (finished) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  int bad = 0;
+  std::size_t nsteady = 0;
+  for (auto& p : planned_) {
+    auto row = db_->run(p.id);
+    if (!row || (row->state != "done" && row->state != "not_steady")) ++bad;
+    if (row && row->state == "not_steady") ++nsteady;
+  }
+  if (nsteady) spdlog::warn("{} run(s) not steady by their end (see `campaign status`)", nsteady);
+  if (bad) spdlog::warn("{} of {} run(s) not finished", bad, planned_.size());
+  return bad ? kRunsFailed : kOk;
+}
+
+}  // namespace slurry::pipe

@@ -1,0 +1,87 @@
+// The campaign manager: records a campaign's runs in its database, decides per run what to do
+// (new / done / resume / retry / extend), runs them through an Executor with leases, ingests the
+// results (statistics, cost) and shows aggregated progress.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "campaign_spec.hpp"
+#include "database.hpp"
+#include "executor.hpp"
+#include "series.hpp"
+#include "statistics.hpp"
+
+namespace slurry::pipe {
+
+struct SubmitOptions {
+  int jobs = 1;
+  bool dry_run = false;
+  std::optional<double> until_error;  // target relative error of us
+  bool retry_failed = false, retry_diverged = false;
+  std::string solver;          // solver executable (resolved)
+  std::string solver_version;  // used in run ids
+  double progress_every = 2.0; // s
+  int max_extensions = 4;
+};
+
+// The solver: --solver, $SLURRY_BIN, next to the campaign binary (../solver/slurry), PATH.
+std::string find_solver(const std::string& option, const std::string& argv0);
+// First line of `solver --version`, or "slurry-<project version>" if the solver has no such flag.
+std::string solver_version(const std::string& solver);
+
+struct CampaignPaths {
+  std::string root, db;
+};
+CampaignPaths paths_for(const CampaignSpec& c);
+
+// Observables analysed from series.csv (plus derived uyz, upyz).
+const std::vector<std::string>& observables();
+// Statistics of one run directory's series with a common window (detected on us, ux, upx).
+std::vector<StatRow> analyse_run(const std::string& run_id, const std::string& dir, double min_n_eff = 20.0);
+
+struct PlannedRun {
+  RunPlan plan;
+  std::string id, dir, action, note;
+  double predicted_core_s = -1;
+};
+
+class Manager {
+ public:
+  Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<Executor> exec = nullptr);
+  // Records the campaign, recovers orphans and plans each run.
+  std::vector<PlannedRun> plan();
+  // Runs everything actionable; returns the campaign exit code.
+  int run();
+  Db& db() { return *db_; }
+  const CampaignPaths& paths() const { return paths_; }
+
+ private:
+  struct Active {
+    std::string run_id, dir, command;
+    long long attempt_id = 0, pid = 0;
+    int n_extend = 0;
+  };
+  CampaignSpec spec_;
+  SubmitOptions opts_;
+  CampaignPaths paths_;
+  std::unique_ptr<Db> db_;
+  std::unique_ptr<Executor> exec_;
+  std::vector<PlannedRun> planned_;
+  std::vector<Active> active_;
+  std::string host_;
+  long long pid_;
+
+  bool start(const PlannedRun& p, int n_extend);
+  // Returns true if the run should be queued again (extension).
+  bool finish(const JobResult& r, Active a);
+  void print_progress(std::size_t queued, bool final_line);
+  double predict(const PlannedRun& p);
+};
+
+// Sends stop requests to a running manager's loop (signal handler side).
+void install_stop_handlers();
+bool stop_requested();
+
+}  // namespace slurry::pipe

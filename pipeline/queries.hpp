@@ -1,0 +1,34 @@
+// Tables built from the database: status, results, compare (against benchmarks), cost.
+#pragma once
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "benchmarks.hpp"
+#include "database.hpp"
+#include "run_schema.hpp"
+#include "table.hpp"
+
+namespace slurry::pipe {
+
+struct RunView {
+  RunRow row;
+  FlatSpec spec;
+  std::map<std::string, std::string> params;
+  std::map<std::string, StatRow> stats;
+  std::optional<CostRow> cost;
+  const StatRow* stat(const std::string& o) const;
+};
+
+std::vector<RunView> load_views(Db& db, const std::string& campaign);
+std::vector<std::string> swept_keys(const std::vector<RunView>& v);
+
+Table status_table(const std::vector<RunView>& v);
+Table results_table(const std::vector<RunView>& v);
+// "col OP value [and col OP value ...]" with OP in = == != < <= > >=. Throws UsageError.
+Table filter_rows(const Table& t, const std::string& where);
+Table compare_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>& b, const std::string& only);
+Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>& b, const std::string& benchmark);
+
+}  // namespace slurry::pipe

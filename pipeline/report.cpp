@@ -1,0 +1,214 @@
+#include "report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "series.hpp"
+#include "util.hpp"
+
+namespace fs = std::filesystem;
+
+namespace slurry::pipe {
+
+namespace {
+
+// Runs gnuplot on a script; tries the cairo PNG terminal first, then libgd's png.
+bool gnuplot(const fs::path& dir, const std::string& name, const std::string& body, const std::string& size = "800,560") {
+  for (const char* term : {"pngcairo", "png"}) {
+    std::string script = fmt::format("set terminal {} size {} noenhanced\nset output '{}.png'\n{}", term, size, name, body);
+    fs::path gp = dir / (name + ".gp");
+    std::ofstream(gp) << script;
+    std::string cmd = fmt::format("cd '{}' && gnuplot '{}.gp' 2>>gnuplot.log", dir.string(), name);
+    if (std::system(cmd.c_str()) == 0 && fs::exists(dir / (name + ".png")) && fs::file_size(dir / (name + ".png")) > 0)
+      return true;
+  }
+  spdlog::warn("gnuplot failed for {} (see {}/gnuplot.log)", name, dir.string());
+  return false;
+}
+
+double lam_x(double lam) { return std::isinf(lam) ? 4.0 : lam; }  // uniform mapping plotted at 4
+
+std::string md_escape_cols(const Table& t, const std::vector<std::string>& keep) {
+  Table s;
+  for (auto& c : keep)
+    if (t.col(c) >= 0) s.columns.push_back(c);
+  for (auto& r : t.rows) {
+    std::vector<std::string> row;
+    for (auto& c : s.columns) row.push_back(r[t.col(c)]);
+    s.add(row);
+  }
+  return s.render("md");
+}
+
+}  // namespace
+
+std::string write_report(const std::string& campaign, const std::vector<RunView>& v, const std::vector<BenchmarkSet>& b,
+                         const std::string& out_dir) {
+  fs::path dir = fs::absolute(out_dir);
+  fs::create_directories(dir);
+  auto keys = swept_keys(v);
+  std::vector<std::string> pngs;
+  std::string md = fmt::format("# Campaign `{}`\n\nGenerated {} by `campaign report`. {} runs.\n\n", campaign, now_iso(), v.size());
+  std::map<std::string, int> counts;
+  for (auto& r : v) counts[r.row.state]++;
+  md += "| state | runs |\n|---|---|\n";
+  for (auto& [s, n] : counts) md += fmt::format("| {} | {} |\n", s, n);
+  md += "\nVelocities are divided by u_inf; `us` is the superficial slip (1 - phi)|<u_x> - <u_px>|, `us_seen` the slip "
+        "seen by the drag (PHYSICS.md Sec. 8). Errors are one standard error from the integrated autocorrelation time "
+        "(Sokal window) over the quasi-steady window (MSER-5 / max effective samples); `n_eff` is the number of "
+        "effective samples of `us` in that window.\n\n";
+
+  // Time series with the detected window.
+  int nts = 0;
+  for (auto& r : v) {
+    if (nts >= 16) break;
+    Series s = read_series((fs::path(r.row.dir) / "series.csv").string());
+    auto* us = r.stat("us");
+    if (s.rows() == 0 || !us || !s.col("us")) continue;
+    fs::path dat = dir / fmt::format("ts_{}.dat", r.row.id);
+    {
+      std::ofstream f(dat);
+      f << "# t us us_seen ux upx\n";
+      for (std::size_t i = 0; i < s.rows(); ++i)
+        f << fmt::format("{} {} {} {} {}\n", s.data["t"][i], s.data["us"][i], s.col("us_seen") ? s.data["us_seen"][i] : NAN,
+                         s.col("ux") ? s.data["ux"][i] : NAN, s.col("upx") ? s.data["upx"][i] : NAN);
+    }
+    std::string title;
+    for (auto& k : keys) title += fmt::format("{}={} ", k.substr(k.rfind('.') + 1), r.spec.at(k));
+    std::string body = fmt::format(
+        "set title '{} {}'\nset xlabel 't u_inf/d'\nset ylabel 'velocity / u_inf'\nset key outside right\n"
+        "set arrow from {},graph 0 to {},graph 1 nohead dt 2 lc rgb 'black'\n"
+        "set label 'window' at {},graph 0.95 offset 1,0\n"
+        "plot '{}' u 1:2 w l lw 1.5 t 'us', '' u 1:3 w l t 'us_seen', '' u 1:4 w l t \"u'x\", '' u 1:5 w l t \"u'px\", "
+        "{} w l dt 3 lc rgb 'black' t 'mean us'\n",
+        r.row.id.substr(0, 8), title, us->window_start, us->window_start, us->window_start, dat.filename().string(), us->mean);
+    if (gnuplot(dir, "ts_" + r.row.id, body, "800,400")) pngs.push_back("ts_" + r.row.id + ".png"), ++nts;
+  }
+
+  auto has = [&](const std::string& k) { return std::find(keys.begin(), keys.end(), k) != keys.end(); };
+  std::string plots_md;
+  // Slip and fluctuations against lambda/d, one line per resolution (Figs. 4-5).
+  if (has("numerics.lambda_over_d")) {
+    std::map<std::string, std::vector<const RunView*>> by_res;
+    for (auto& r : v)
+      if (r.stat("us")) by_res[r.spec.at("numerics.d_over_dx")].push_back(&r);
+    std::string plot_us = "plot ", plot_f[4] = {"plot ", "plot ", "plot ", "plot "};
+    const char* fobs[4] = {"ux", "uyz", "upx", "upyz"};
+    for (auto& [res, runs] : by_res) {
+      std::string name = fmt::format("lam_d{}.dat", res);
+      std::ofstream f(dir / name);
+      std::vector<const RunView*> sorted = runs;
+      std::sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) {
+        return num(a->spec, "numerics.lambda_over_d") < num(b->spec, "numerics.lambda_over_d");
+      });
+      f << "# lambda_over_d(inf->4) us us_err us_seen us_seen_err ux ux_err uyz uyz_err upx upx_err upyz upyz_err\n";
+      for (auto* r : sorted) {
+        f << lam_x(num(r->spec, "numerics.lambda_over_d"));
+        for (auto o : {"us", "us_seen", "ux", "uyz", "upx", "upyz"}) {
+          auto* s = r->stat(o);
+          f << " " << (s ? s->mean : NAN) << " " << (s ? s->err : NAN);
+        }
+        f << "\n";
+      }
+      plot_us += fmt::format("'{}' u 1:2:3 w yerrorlines t 'us, d/Delta={}', '' u 1:4:5 w yerrorlines dt 2 t 'us_seen, d/Delta={}', ",
+                             name, res, res);
+      for (int i = 0; i < 4; ++i) plot_f[i] += fmt::format("'{}' u 1:{}:{} w yerrorlines t 'd/Delta={}', ", name, 6 + 2 * i, 7 + 2 * i, res);
+    }
+    // Reference lines for the base parameters of the first run.
+    std::string refs;
+    if (!v.empty())
+      for (auto& set : b)
+        for (auto& ref : references_for(set, v.front().spec))
+          if (ref.observable == "us" && (set.name == "paper_resolved" || set.kind == "correlation"))
+            refs += fmt::format("{} w l dt 4 t '{} {}', ", ref.value, set.name, fmt_num(ref.value, 3));
+    FlatSpec uni = v.empty() ? FlatSpec{} : v.front().spec;
+    if (!uni.empty()) {
+      uni["numerics.lambda_over_d"] = "inf";
+      for (auto& set : b)
+        if (set.model == "a3_uniform_mapping")
+          for (auto& ref : references_for(set, uni)) refs += fmt::format("{} w l dt 3 lc rgb 'black' t 'eq. A3 {}', ", ref.value, fmt_num(ref.value, 4));
+    }
+    std::string xt = "set xtics ('1' 1, '1.5' 1.5, '2' 2, '2.5' 2.5, '3' 3, 'inf' 4)\nset xrange [0.8:4.2]\nset xlabel 'lambda/d'\n";
+    if (by_res.size() &&
+        gnuplot(dir, "slip_vs_lambda", xt + "set ylabel 'slip / u_inf'\nset key outside right\n" + plot_us + refs.substr(0, refs.size()) + "NaN notitle\n", "900,560"))
+      plots_md += "### Slip against lambda/d per resolution\n\n![slip](slip_vs_lambda.png)\n\n";
+    std::string mp = "set multiplot layout 2,2\n" + xt;
+    for (int i = 0; i < 4; ++i) mp += fmt::format("set title \"{}' / u_inf\"\nset key top right\n{}NaN notitle\n", fobs[i], plot_f[i]);
+    mp += "unset multiplot\n";
+    if (by_res.size() && gnuplot(dir, "fluctuations_vs_lambda", mp, "1000,760"))
+      plots_md += "### Fluctuations against lambda/d per resolution\n\n![fluctuations](fluctuations_vs_lambda.png)\n\n";
+  }
+  // Slip against phi per Re_inf (Fig. 6), with the correlations.
+  if (has("suspension.solids_fraction")) {
+    std::map<double, std::vector<const RunView*>> by_re;
+    for (auto& r : v)
+      if (r.stat("us")) by_re[num(r.spec, "suspension.re_inf")].push_back(&r);
+    std::string p = "plot ", pf = "plot ";
+    int k = 1;
+    for (auto& [re, runs] : by_re) {
+      std::string name = fmt::format("phi_re{}.dat", re);
+      std::ofstream f(dir / name);
+      std::vector<const RunView*> sorted = runs;
+      std::sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) {
+        return num(a->spec, "suspension.solids_fraction") < num(b->spec, "suspension.solids_fraction");
+      });
+      f << "# phi us us_err us_seen us_seen_err ux ux_err upx upx_err garside rz\n";
+      for (auto* r : sorted) {
+        double phi = num(r->spec, "suspension.solids_fraction");
+        f << phi;
+        for (auto o : {"us", "us_seen", "ux", "upx"}) {
+          auto* s = r->stat(o);
+          f << " " << (s ? s->mean : NAN) << " " << (s ? s->err : NAN);
+        }
+        f << " " << garside_al_dibouni(phi, re) << " " << std::pow(1 - phi, richardson_zaki_n(re)) << "\n";
+      }
+      p += fmt::format("'{0}' u 1:2:3 w yerrorlines lc {1} t 'us, Re_inf={2}', '{0}' u 1:10 w l dt 2 lc {1} t 'Garside-Al-Dibouni', "
+                       "'{0}' u 1:11 w l dt 3 lc {1} t 'Richardson-Zaki', ",
+                       name, k, re);
+      pf += fmt::format("'{0}' u 1:6:7 w yerrorlines lc {1} t \"u'x Re_inf={2}\", '{0}' u 1:8:9 w yerrorlines dt 2 lc {1} t \"u'px Re_inf={2}\", ",
+                        name, k, re);
+      ++k;
+    }
+    if (!by_re.empty() && gnuplot(dir, "slip_vs_phi", "set xlabel 'phi'\nset ylabel 'us / u_inf'\nset key outside right\n" + p + "NaN notitle\n", "900,560"))
+      plots_md += "### Slip against phi per Re_inf\n\n![slip vs phi](slip_vs_phi.png)\n\n";
+    if (!by_re.empty() && gnuplot(dir, "fluctuations_vs_phi", "set xlabel 'phi'\nset ylabel 'fluctuation / u_inf'\nset key outside right\n" + pf + "NaN notitle\n", "900,560"))
+      plots_md += "### Fluctuations against phi per Re_inf\n\n![fluctuations vs phi](fluctuations_vs_phi.png)\n\n";
+  }
+
+  Table res = results_table(v);
+  std::vector<std::string> cols{"run", "status"};
+  cols.insert(cols.end(), keys.begin(), keys.end());
+  for (auto c : {"us", "us_err", "us_seen", "us_seen_err", "upx", "upx_err", "upyz", "upyz_err", "ux", "uyz", "window_start",
+                 "n_eff", "core_seconds", "flags"})
+    cols.push_back(c);
+  md += "## Results\n\n" + md_escape_cols(res, cols) + "\n";
+  Table cmp = compare_table(v, b, "");
+  std::vector<std::string> ccols{"run"};
+  ccols.insert(ccols.end(), keys.begin(), keys.end());
+  for (auto c : {"benchmark", "observable", "value", "err", "reference", "ref_err", "deviation_pct", "z", "note"}) ccols.push_back(c);
+  md += "## Comparison with benchmarks\n\n" + md_escape_cols(cmp, ccols) + "\n";
+  md += "## Cost and accuracy\n\nCore-seconds per d/u_inf simulated; error against the benchmark (paper_resolved where it "
+        "applies, else eq. A3, else Garside & Al-Dibouni) and against the finest setting (largest d/Delta) of the same "
+        "lambda/d; `pareto` marks the settings no other setting beats in both cost and error.\n\n" +
+        cost_table(v, b, "").render("md") + "\n";
+  md += "## Plots\n\n" + plots_md;
+  if (!pngs.empty()) {
+    md += "### Time series (dashed line: start of the detected quasi-steady window)\n\n";
+    for (auto& p : pngs) md += fmt::format("![{}]({})\n\n", p, p);
+  }
+  md += "### Cross-section\n\nNot produced yet: it needs a section export of a snapshot from `slurry` (liquid velocity "
+        "and particle positions on a plane); the pipeline does not read the solver's HDF5 files itself.\n";
+  fs::path out = dir / "report.md";
+  write_file_atomic(out.string(), md);
+  return out.string();
+}
+
+}  // namespace slurry::pipe
