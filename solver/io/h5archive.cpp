@@ -140,6 +140,64 @@ std::string dir_of(const std::string& path) {
   return path.substr(0, p);
 }
 
+// Bob Jenkins' lookup3 hashlittle(), byte-wise, as HDF5 uses for metadata checksums.
+std::uint32_t lookup3(const unsigned char* k, std::size_t length, std::uint32_t initval) {
+  auto rot = [](std::uint32_t x, int r) { return (x << r) | (x >> (32 - r)); };
+  std::uint32_t a, b, c;
+  a = b = c = 0xdeadbeefU + static_cast<std::uint32_t>(length) + initval;
+  auto w = [&](std::size_t i) { return static_cast<std::uint32_t>(k[i]); };
+  while (length > 12) {
+    a += w(0) + (w(1) << 8) + (w(2) << 16) + (w(3) << 24);
+    b += w(4) + (w(5) << 8) + (w(6) << 16) + (w(7) << 24);
+    c += w(8) + (w(9) << 8) + (w(10) << 16) + (w(11) << 24);
+    a -= c; a ^= rot(c, 4);  c += b;
+    b -= a; b ^= rot(a, 6);  a += c;
+    c -= b; c ^= rot(b, 8);  b += a;
+    a -= c; a ^= rot(c, 16); c += b;
+    b -= a; b ^= rot(a, 19); a += c;
+    c -= b; c ^= rot(b, 4);  b += a;
+    length -= 12;
+    k += 12;
+  }
+  switch (length) {
+    case 12: c += w(11) << 24; [[fallthrough]];
+    case 11: c += w(10) << 16; [[fallthrough]];
+    case 10: c += w(9) << 8; [[fallthrough]];
+    case 9: c += w(8); [[fallthrough]];
+    case 8: b += w(7) << 24; [[fallthrough]];
+    case 7: b += w(6) << 16; [[fallthrough]];
+    case 6: b += w(5) << 8; [[fallthrough]];
+    case 5: b += w(4); [[fallthrough]];
+    case 4: a += w(3) << 24; [[fallthrough]];
+    case 3: a += w(2) << 16; [[fallthrough]];
+    case 2: a += w(1) << 8; [[fallthrough]];
+    case 1: a += w(0); break;
+    case 0: return c;
+  }
+  c ^= b; c -= rot(b, 14);
+  a ^= c; a -= rot(c, 11);
+  b ^= a; b -= rot(a, 25);
+  c ^= b; c -= rot(b, 16);
+  a ^= c; a -= rot(c, 4);
+  b ^= a; b -= rot(a, 14);
+  c ^= b; c -= rot(b, 24);
+  return c;
+}
+
+// HDF5 1.10.8's H5Fget_file_image() leaves a stale checksum in version 2/3 superblocks (the image
+// of a file still open for writing). Recompute it; a no-op when the stored checksum is right.
+// Superblock v2/v3 at offset 0: signature(8) version(1) sizeof_offsets(1) sizeof_lengths(1)
+// flags(1) base/extension/EOF/root addresses (4 x sizeof_offsets) checksum(4).
+void fix_superblock_checksum(std::vector<unsigned char>& img) {
+  static const unsigned char sig[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+  if (img.size() < 12 || std::memcmp(img.data(), sig, 8) != 0) return;
+  if (img[8] != 2 && img[8] != 3) return;
+  const std::size_t body = 12 + 4 * static_cast<std::size_t>(img[9]);
+  if (img.size() < body + 4) return;
+  const std::uint32_t c = lookup3(img.data(), body, 0);
+  for (int i = 0; i < 4; ++i) img[body + static_cast<std::size_t>(i)] = static_cast<unsigned char>(c >> (8 * i));
+}
+
 }  // namespace
 
 std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t h) noexcept {
@@ -149,6 +207,49 @@ std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t h) noexcept
     h *= 0x100000001b3ULL;
   }
   return h;
+}
+
+void write_file_atomically(const std::string& path, const void* data, std::size_t n, bool durable) {
+  const std::string tmp = path + ".tmp";
+  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw IoError(tmp + ": cannot create: " + errno_text(errno));
+  auto fail = [&](const std::string& what, int e) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw IoError(tmp + ": " + what + ": " + errno_text(e));
+  };
+  const auto* p = static_cast<const unsigned char*>(data);
+  std::size_t done = 0;
+  while (done < n) {
+    const ssize_t w = ::write(fd, p + done, n - done);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      fail("write failed after " + std::to_string(done) + " of " + std::to_string(n) + " bytes", errno);
+    }
+    if (w == 0) fail("write made no progress", EIO);
+    done += static_cast<std::size_t>(w);
+  }
+  if (durable && ::fsync(fd) != 0) fail("fsync failed", errno);
+  if (::close(fd) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    throw IoError(tmp + ": close failed: " + errno_text(e));
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    throw IoError(path + ": renaming " + tmp + " into place failed: " + errno_text(e));
+  }
+  if (!durable) return;
+  const std::string dir = dir_of(path);
+  int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd < 0) throw IoError(path + ": written, but opening directory " + dir + " for fsync failed: " + errno_text(errno));
+  if (::fsync(dfd) != 0 && errno != EINVAL && errno != EROFS) {
+    const int e = errno;
+    ::close(dfd);
+    throw IoError(path + ": written, but fsync of directory " + dir + " failed: " + errno_text(e));
+  }
+  ::close(dfd);
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -230,15 +331,21 @@ H5Writer::H5Writer(std::string final_path, std::string format_name, int format_v
   I.format_name = std::move(format_name);
   I.format_version = format_version;
 
-  // Probe with plain POSIX first so that the exception carries the real errno text.
+  // Create the .tmp now so that a bad directory / permissions fail fast. The archive itself is
+  // built in memory (HDF5 core driver) and written to the .tmp with plain POSIX calls in commit():
+  // HDF5 never sees a failing disk write, whose recovery path in 1.10 leaves a broken file id that
+  // crashes the library at exit; and the error message carries the real errno text.
   int fd = ::open(I.tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw IoError(I.tmp + ": cannot create: " + errno_text(errno));
   ::close(fd);
 
   Hid fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
   H5Pset_link_creation_order(fcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+  H5Pset_obj_track_times(fcpl, 0);  // no timestamps in the root group: identical content -> identical bytes
   Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  // v2 object headers / superblock: HDF5 checksums its own metadata, so damage there is detected.
+  H5Pset_fapl_core(fapl, 4u << 20, /*backing_store=*/0);
+  // v2 superblock / object headers: HDF5 checksums its own metadata, so damage there is refused
+  // cleanly (with v0/v1 metadata, HDF5 1.10 can segfault on a corrupted header byte).
   H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
   H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
   I.file = H5Fcreate(I.tmp.c_str(), H5F_ACC_TRUNC, fcpl, fapl);
@@ -301,20 +408,16 @@ void H5Writer::commit() {
     I.write_attr_i64(kAttrFormatVersion, I.format_version);
     I.write_attr_u64(kAttrCount, I.count);
     I.write_attr_u64(kAttrChecksum, I.hash);
+    if (H5Fflush(I.file, H5F_SCOPE_LOCAL) < 0) I.fail("flushing HDF5 metadata", hdf5_reason());
+    const ssize_t size = H5Fget_file_image(I.file, nullptr, 0);
+    if (size <= 0) I.fail("getting HDF5 file image", hdf5_reason());
+    std::vector<unsigned char> image(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(I.file, image.data(), image.size()) != size) I.fail("getting HDF5 file image", hdf5_reason());
+    fix_superblock_checksum(image);
     hid_t f = I.file;
     I.file = -1;
-    if (H5Fclose(f) < 0) I.fail("closing (flushing) HDF5 file", hdf5_reason());
-
-    int fd = ::open(I.tmp.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) I.fail("reopening for fsync", errno_text(errno));
-    if (::fsync(fd) != 0) {
-      int e = errno;
-      ::close(fd);
-      I.fail("fsync", errno_text(e));
-    }
-    if (::close(fd) != 0) I.fail("close after fsync", errno_text(errno));
-    if (::rename(I.tmp.c_str(), I.path.c_str()) != 0)
-      throw IoError(I.path + ": renaming " + I.tmp + " into place failed: " + errno_text(errno));
+    H5Fclose(f);  // in-memory file: nothing can fail that matters any more
+    write_file_atomically(I.path, image.data(), image.size(), /*durable=*/true);
   } catch (...) {
     I.failed = true;
     I.close_and_remove();
@@ -322,15 +425,6 @@ void H5Writer::commit() {
     throw;
   }
   I.committed = true;
-  const std::string dir = dir_of(I.path);
-  int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd < 0) throw IoError(I.path + ": committed, but opening directory " + dir + " for fsync failed: " + errno_text(errno));
-  if (::fsync(dfd) != 0 && errno != EINVAL && errno != EROFS) {
-    int e = errno;
-    ::close(dfd);
-    throw IoError(I.path + ": committed, but fsync of directory " + dir + " failed: " + errno_text(e));
-  }
-  ::close(dfd);
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -10,6 +10,10 @@
 // verified bytes in memory (the file is closed again before the constructor returns) and turns
 // every problem with the file into CorruptFile.
 //
+// The writer builds the archive in memory (HDF5 core driver) and writes it with plain POSIX calls in
+// commit(): peak memory is about twice the archive size during commit(), and a failing disk (ENOSPC,
+// EFBIG, EIO) is reported with its errno text without ever putting HDF5 into an error state.
+//
 // Threading: the HDF5 library is serialised internally; do not share one H5Writer between threads.
 #pragma once
 
@@ -37,6 +41,11 @@ struct CorruptFile : std::runtime_error {
 // for callers that want to fingerprint data the same way the archive does.
 std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t h = 0xcbf29ce484222325ULL) noexcept;
 
+// Writes n bytes to path + ".tmp" and renames it onto path (atomic replace). With durable, fsyncs the
+// file before and the directory after the rename. Throws IoError("<file>: <step>: <strerror>") and
+// removes the .tmp on failure (if only the directory fsync fails, the complete file stays in place).
+void write_file_atomically(const std::string& path, const void* data, std::size_t n, bool durable);
+
 class H5Writer {
  public:
   // Creates (truncates) final_path + ".tmp". Throws IoError if it cannot be created.
@@ -50,8 +59,8 @@ class H5Writer {
   H5Writer& operator=(H5Writer&&) noexcept;
 
   // Dataset names: non-empty, no '/', unique within the archive, not "." (std::invalid_argument
-  // otherwise; also after commit()). HDF5 write failures throw IoError (the .tmp is kept until the
-  // destructor removes it). data may be null when n == 0.
+  // otherwise; std::logic_error after commit()). The data is copied at once (the caller may free it).
+  // data may be null when n == 0.
   void put(const std::string& name, const double* data, std::size_t n);
   void put(const std::string& name, const std::vector<double>& v);
   void put_i64(const std::string& name, const std::vector<std::int64_t>& v);

@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <system_error>
 #include <vector>
@@ -75,8 +74,11 @@ struct SnapInfo {
 // Writer for one snapshot file (tmp name); all failures -> IoError naming the file.
 class SnapFile {
  public:
+  // Built in memory (core driver); image() hands the finished file to plain POSIX writes, so a full
+  // disk never puts HDF5 into an error state (see h5archive.hpp).
   explicit SnapFile(std::string path) : path_(std::move(path)) {
     Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    H5Pset_fapl_core(fapl, 4u << 20, /*backing_store=*/0);
     H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
     file_ = H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
     if (file_ < 0) fail("cannot create HDF5 file");
@@ -114,10 +116,15 @@ class SnapFile {
     H5Tset_size(t, s.size());
     attr(name, t, t, s.data());
   }
-  void close() {
-    hid_t f = file_;
+  std::vector<unsigned char> image() {
+    if (H5Fflush(file_, H5F_SCOPE_LOCAL) < 0) fail("flushing HDF5 metadata");
+    const ssize_t size = H5Fget_file_image(file_, nullptr, 0);
+    if (size <= 0) fail("getting HDF5 file image");
+    std::vector<unsigned char> img(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(file_, img.data(), img.size()) != size) fail("getting HDF5 file image");
+    H5Fclose(file_);
     file_ = -1;
-    if (H5Fclose(f) < 0) fail("closing (flushing) HDF5 file");
+    return img;
   }
 
  private:
@@ -211,37 +218,6 @@ void append_grid(std::string& x, const SnapInfo& s) {
   x += "      </Grid>\n";
 }
 
-void write_text_atomically(const fs::path& target, const std::string& text) {
-  const fs::path tmp = target.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(tmp.string() + ": cannot create: " + std::strerror(errno));
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) {
-      const int e = errno;
-      out.close();
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw IoError(tmp.string() + ": write failed: " + std::strerror(e));
-    }
-    out.close();
-    if (!out) {
-      const int e = errno;
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw IoError(tmp.string() + ": close failed: " + std::strerror(e));
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    std::error_code ec2;
-    fs::remove(tmp, ec2);
-    throw IoError(target.string() + ": rename from " + tmp.string() + " failed: " + ec.message());
-  }
-}
-
 }  // namespace
 
 std::string snapshot_file_name(std::int64_t step) {
@@ -279,7 +255,7 @@ std::size_t write_xdmf_index(const std::string& dir) {
   x += "    </Grid>\n";
   x += "  </Domain>\n";
   x += "</Xdmf>\n";
-  write_text_atomically(fs::path(dir) / kXdmfIndexName, x);
+  write_file_atomically((fs::path(dir) / kXdmfIndexName).string(), x.data(), x.size(), /*durable=*/false);
   return snaps.size();
 }
 
@@ -299,9 +275,9 @@ void write_snapshot(const std::string& dir, std::int64_t step, double time, cons
   if (ec) throw IoError(dir + ": cannot create directory: " + ec.message());
 
   const fs::path final_path = fs::path(dir) / snapshot_file_name(step);
-  const std::string tmp = final_path.string() + ".tmp";
-  try {
-    SnapFile s(tmp);
+  std::vector<unsigned char> img;
+  {
+    SnapFile s(final_path.string());
     const hsize_t cells[3] = {static_cast<hsize_t>(f.nz), static_cast<hsize_t>(f.ny), static_cast<hsize_t>(f.nx)};
     s.dataset("ux", 3, cells, f.ux);
     s.dataset("uy", 3, cells, f.uy);
@@ -329,18 +305,9 @@ void write_snapshot(const std::string& dir, std::int64_t step, double time, cons
     s.attr("n_particles", H5T_STD_U64LE, H5T_NATIVE_UINT64, &n);
     s.attr("particle_diameter", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &f.diameter);
     s.attr("origin", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, origin, 3);
-    s.close();
-  } catch (...) {
-    std::error_code ec2;
-    fs::remove(tmp, ec2);
-    throw;
+    img = s.image();
   }
-  fs::rename(tmp, final_path, ec);
-  if (ec) {
-    std::error_code ec2;
-    fs::remove(tmp, ec2);
-    throw IoError(final_path.string() + ": rename from " + tmp + " failed: " + ec.message());
-  }
+  write_file_atomically(final_path.string(), img.data(), img.size(), /*durable=*/false);
   write_xdmf_index(dir);
 }
 
