@@ -125,23 +125,33 @@ void Coupling::interpolate_field(const std::vector<double>& f, std::vector<doubl
   }
 }
 
-void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt) {
+void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const double liquid_accel[3]) {
   const std::size_t N = p.size();
   drag_x.resize(N), drag_y.resize(N), drag_z.resize(N);
-  const double m = p.mass;
+  const double m = p.mass, vp = M_PI * p.diameter * p.diameter * p.diameter / 6.0;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < N; ++k) {
+    // Two-body exact integration of the linear drag: particle (mass m) and the liquid it drags
+    // along, of effective mass M = V_p rho phi_c / phi (each particle's share of the liquid: exact
+    // for the collective mode, which is what an explicit liquid side makes unstable at low Re).
+    // The relative velocity r = u - u_p obeys dr/dt = a_l - a_p - alpha r, alpha = K (1/m + 1/M).
     const double rx = u_seen_x[k] - p.ux[k], ry = u_seen_y[k] - p.uy[k], rz = u_seen_z[k] - p.uz[k];
-    const double K = law.coefficient(std::sqrt(rx * rx + ry * ry + rz * rz), phi_seen[k]);
-    const double a = std::exp(-K * dt / m);  // exact relaxation of the linear drag part
-    const double tx = u_seen_x[k] + p.fx[k] / K, ty = u_seen_y[k] + p.fy[k] / K, tz = u_seen_z[k] + p.fz[k] / K;
-    const double nx = tx + (p.ux[k] - tx) * a, ny = ty + (p.uy[k] - ty) * a, nz = tz + (p.uz[k] - tz) * a;
-    // the drag impulse is what the velocity change needs beyond the other forces: exactly what
-    // the liquid gets back, whatever the integrator (PHYSICS.md Sec. 6)
-    drag_x[k] = m * (nx - p.ux[k]) / dt - p.fx[k];
-    drag_y[k] = m * (ny - p.uy[k]) / dt - p.fy[k];
-    drag_z[k] = m * (nz - p.uz[k]) / dt - p.fz[k];
-    p.ux[k] = nx, p.uy[k] = ny, p.uz[k] = nz;
+    const double phi = std::fmin(phi_seen[k], max_phi_);
+    const double K = law.coefficient(std::sqrt(rx * rx + ry * ry + rz * rz), phi);
+    const double inv_M = phi / ((1.0 - phi) * vp * law.rho);
+    const double alpha = K * (1.0 / m + inv_M) * dt;
+    const double decay = alpha > 1e-12 ? (1.0 - std::exp(-alpha)) / alpha : 1.0;  // mean of exp over the step
+    auto mean_r = [&](double r0, double al, double f) {
+      const double r_inf = (al - f / m) * dt / alpha;  // (a_l - a_p) / alpha
+      return r_inf + (r0 - r_inf) * decay;
+    };
+    drag_x[k] = K * mean_r(rx, liquid_accel[0], p.fx[k]);
+    drag_y[k] = K * mean_r(ry, liquid_accel[1], p.fy[k]);
+    drag_z[k] = K * mean_r(rz, liquid_accel[2], p.fz[k]);
+    // the particle takes exactly the impulse the liquid gives back (PHYSICS.md Sec. 6)
+    p.ux[k] += (drag_x[k] + p.fx[k]) * dt / m;
+    p.uy[k] += (drag_y[k] + p.fy[k]) * dt / m;
+    p.uz[k] += (drag_z[k] + p.fz[k]) * dt / m;
   }
 }
 

@@ -24,9 +24,11 @@ class Coupling {
   // Interpolate the liquid velocity and solids fraction to every particle.
   void interpolate(const Particles& p, const std::vector<double>& ux, const std::vector<double>& uy,
                    const std::vector<double>& uz);
-  // Drag, integrated exactly for the linear part: u_p relaxes to u + F_other/K over dt.
-  // Updates p.u*, stores the drag force of the step in drag_*; F_other = p.f* (gravity, contacts).
-  void apply_drag(Particles& p, const DragLaw& law, double dt);
+  // Drag, integrated exactly for its linear part together with the liquid's response (see .cpp).
+  // u_seen must be the bare liquid velocity j/rho of the step; liquid_accel the acceleration of
+  // the liquid by its body force. Updates p.u*, stores the mean drag force of the step in drag_*;
+  // F_other = p.f* (gravity, contacts).
+  void apply_drag(Particles& p, const DragLaw& law, double dt, const double liquid_accel[3]);
   // Spread -F_D / Delta^3 with the kernel weights; the lattice force field is fs / phi_c (eq. 4).
   void spread_drag();
   // Interpolate an arbitrary cell field to the particles (vorticity for rotation).
@@ -36,6 +38,9 @@ class Coupling {
   const std::vector<double>& liquid_fraction_prev() const { return phic_prev_; }
   std::vector<double>& liquid_fraction_prev_mut() { return phic_prev_; }
   const std::vector<double>& solids_fraction() const { return phi_; }
+  void set_force(std::vector<double> x, std::vector<double> y, std::vector<double> z) {
+    fsx_ = std::move(x), fsy_ = std::move(y), fsz_ = std::move(z);
+  }
   const double* force_x() const { return fsx_.data(); }
   const double* force_y() const { return fsy_.data(); }
   const double* force_z() const { return fsz_.data(); }

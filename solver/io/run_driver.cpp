@@ -276,7 +276,7 @@ int run_resume(const std::string& dir_s, const std::vector<std::string>& overrid
         d.series = std::make_unique<io::SeriesWriter>((d.dir / "series.csv").string(), pos.at(1));
         spdlog::info("resuming from {} at step {}", it->filename().string(), d.scene->steps_done());
         loaded = true;
-      } catch (const io::CorruptFile& e) {
+      } catch (const std::runtime_error& e) {  // CorruptFile, or IoError for a file that vanished
         spdlog::warn("restart file {} is not usable ({}); falling back to the previous one", it->string(), e.what());
         d.scene = std::make_unique<PeriodicSettling>(d.spec, d.lu);
       }

@@ -40,7 +40,7 @@ void Lattice::initialise_fields(const std::vector<double>& rho, const std::vecto
   }
 }
 
-void Lattice::predict_velocity(const double F[3], std::vector<double>& vx, std::vector<double>& vy,
+void Lattice::predict_velocity(const LatticeSources& s, std::vector<double>& vx, std::vector<double>& vy,
                                std::vector<double>& vz) const {
   const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
   const std::int64_t n = grid_.n();
@@ -61,8 +61,11 @@ void Lattice::predict_velocity(const double F[3], std::vector<double>& vx, std::
           const double f = src[q * n + row_src[q] + xs];
           r0 += f, jx += cx[q] * f, jy += cy[q] * f, jz += cz[q] * f;
         }
+        const std::int64_t i = row + x;
+        double Fx = s.body_force[0], Fy = s.body_force[1], Fz = s.body_force[2];
+        if (s.force_x) Fx += s.force_x[i], Fy += s.force_y[i], Fz += s.force_z[i];
         const double inv = 1.0 / r0;
-        vx[row + x] = (jx + 0.5 * F[0]) * inv, vy[row + x] = (jy + 0.5 * F[1]) * inv, vz[row + x] = (jz + 0.5 * F[2]) * inv;
+        vx[i] = (jx + 0.5 * Fx) * inv, vy[i] = (jy + 0.5 * Fy) * inv, vz[i] = (jz + 0.5 * Fz) * inv;
       }
     }
 }

@@ -96,15 +96,16 @@ void PeriodicSettling::rotate() {
 void PeriodicSettling::step() {
   const std::size_t N = p_.size();
   clipped_since_row_ += coupling_.map_solids_fraction(p_);                  // phi, phi_c (eq. 10)
-  const double body[3] = {liquid_body_force_ + correction_[0], correction_[1], correction_[2]};
-  lattice_.predict_velocity(body, u_pred_x_, u_pred_y_, u_pred_z_);
+  LatticeSources bare;  // no forces: the bare velocity j/rho at the start of the step
+  lattice_.predict_velocity(bare, u_pred_x_, u_pred_y_, u_pred_z_);
   coupling_.interpolate(p_, u_pred_x_, u_pred_y_, u_pred_z_);              // u, phi at particles
   std::fill(p_.fx.begin(), p_.fx.end(), net_gravity_);
   std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
   std::fill(p_.fz.begin(), p_.fz.end(), 0.0);
   const std::vector<Pair>* pairs = neighbours_ ? &neighbours_->find_pairs(p_) : nullptr;
   if (contacts_) max_overlap_since_row_ = std::max(max_overlap_since_row_, (*contacts_)(p_, *pairs));
-  coupling_.apply_drag(p_, drag_, 1.0);                 // eq. 5 with F_h = F_D (eq. 8), implicit
+  const double body[3] = {liquid_body_force_ + correction_[0], correction_[1], correction_[2]};
+  coupling_.apply_drag(p_, drag_, 1.0, body);           // eq. 5 with F_h = F_D (eq. 8), implicit
   if (lubrication_) (*lubrication_)(p_, *pairs, 1.0);   // radial lubrication, implicit per pair
   coupling_.spread_drag();                              // -F_D to the lattice (eq. 4)
 
@@ -197,6 +198,8 @@ void PeriodicSettling::save(io::H5Writer& w) const {
   w.put("populations", lattice_.populations());
   w.put("rho", lattice_.rho()), w.put("ux", lattice_.ux()), w.put("uy", lattice_.uy()), w.put("uz", lattice_.uz());
   w.put("liquid_fraction_prev", coupling_.liquid_fraction_prev());
+  w.put("force_x", coupling_.force_x(), lu_.n_cells), w.put("force_y", coupling_.force_y(), lu_.n_cells);
+  w.put("force_z", coupling_.force_z(), lu_.n_cells);
   w.put("px", p_.x), w.put("py", p_.y), w.put("pz", p_.z);
   w.put("pux", p_.ux), w.put("puy", p_.uy), w.put("puz", p_.uz);
   if (spec_.rotation) w.put("pwx", p_.wx), w.put("pwy", p_.wy), w.put("pwz", p_.wz);
@@ -220,6 +223,8 @@ void PeriodicSettling::load(const io::H5Reader& r) {
   lattice_.uz_mut() = expect(r.get_f64("uz"), n, "uz");
   coupling_.liquid_fraction_prev_mut() = expect(r.get_f64("liquid_fraction_prev"), n, "liquid_fraction_prev");
   coupling_.set_has_previous(true);
+  coupling_.set_force(expect(r.get_f64("force_x"), n, "force_x"), expect(r.get_f64("force_y"), n, "force_y"),
+                      expect(r.get_f64("force_z"), n, "force_z"));
   p_.resize(N, spec_.rotation);
   p_.x = expect(r.get_f64("px"), N, "px"), p_.y = expect(r.get_f64("py"), N, "py"), p_.z = expect(r.get_f64("pz"), N, "pz");
   p_.ux = expect(r.get_f64("pux"), N, "pux"), p_.uy = expect(r.get_f64("puy"), N, "puy");
@@ -236,8 +241,8 @@ void PeriodicSettling::load(const io::H5Reader& r) {
   clipped_since_row_ = r.get_i64("clipped_since_row").at(0);
   // recompute the interpolation state the next step reads (u_seen used by sample())
   coupling_.map_solids_fraction(p_);
-  const double body[3] = {liquid_body_force_ + correction_[0], correction_[1], correction_[2]};
-  lattice_.predict_velocity(body, u_pred_x_, u_pred_y_, u_pred_z_);
+  LatticeSources bare;  // no forces: the bare velocity j/rho at the start of the step
+  lattice_.predict_velocity(bare, u_pred_x_, u_pred_y_, u_pred_z_);
   coupling_.interpolate(p_, u_pred_x_, u_pred_y_, u_pred_z_);
 }
 

@@ -1,0 +1,58 @@
+// Test 7: every corner of phi {0.3, 0.5} x Re_inf {0.1, 10} x d/Delta {0.75, 2} x lambda/d {1, 3}
+// either runs 5 d/u_inf with no NaN and inside the speed guard, or is refused up front with a
+// message that names the knob to turn.
+#include <gtest/gtest.h>
+
+#include "scene_helpers.hpp"
+
+using namespace slurry;
+
+struct Corner { double phi, re_inf, d_over_dx, lambda_over_d; };
+class StabilityCorner : public ::testing::TestWithParam<Corner> {};
+
+TEST_P(StabilityCorner, RunsOrIsRefused) {
+  const auto c = GetParam();
+  // d/nx = 1/24 at d = Delta; at d = 0.75 Delta nx = 18, at d = 2 Delta nx = 48 (PHYSICS.md Sec. 1)
+  auto spec = test::spec_with({fmt::format("suspension.solids_fraction={}", c.phi),
+                               fmt::format("suspension.re_inf={}", c.re_inf),
+                               fmt::format("numerics.d_over_dx={}", c.d_over_dx),
+                               fmt::format("numerics.lambda_over_d={}", c.lambda_over_d)});
+  LatticeUnits lu;
+  try {
+    lu = derive_lattice_units(spec);
+  } catch (const SpecError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("numerics."), std::string::npos) << "refusal must name the knob: " << m;
+    RecordProperty("outcome", "refused: " + m);
+    std::cout << "refused up front: " << m << "\n";
+    return;
+  }
+  PeriodicSettling scene(spec, lu);
+  scene.initialise();
+  const auto steps = std::llround(5 * lu.steps_per_time_unit);
+  double max_u = 0;
+  for (long i = 1; i <= steps && scene.failure().empty(); ++i) {
+    scene.step();
+    if (i % lu.sample_interval == 0) max_u = std::max(max_u, scene.sample().max_u_lattice);
+  }
+  EXPECT_TRUE(scene.failure().empty()) << scene.failure();
+  EXPECT_LT(max_u, spec.speed_guard);
+  std::cout << fmt::format("ran 5 d/u_inf: tau = {:.4f}, max |u| = {:.4f} Delta/Delta_t (guard {})\n", lu.tau, max_u,
+                           spec.speed_guard);
+  RecordProperty("outcome", fmt::format("ran, tau {:.4f}, max_u {:.4f}", lu.tau, max_u));
+}
+
+static std::vector<Corner> corners() {
+  std::vector<Corner> v;
+  for (double phi : {0.3, 0.5})
+    for (double re : {0.1, 10.0})
+      for (double d : {0.75, 2.0})
+        for (double l : {1.0, 3.0}) v.push_back({phi, re, d, l});
+  return v;
+}
+
+INSTANTIATE_TEST_SUITE_P(Extremes, StabilityCorner, ::testing::ValuesIn(corners()), [](const auto& info) {
+  const auto& c = info.param;
+  return fmt::format("phi{}_re{}_d{}_lambda{}", int(c.phi * 100), int(c.re_inf * 10), int(c.d_over_dx * 100),
+                     int(c.lambda_over_d));
+});
