@@ -235,6 +235,34 @@ std::vector<PlannedRun> Manager::plan() {
   return planned_;
 }
 
+std::optional<double> Manager::extended_duration(const std::string& id, const StatRow& s, double t_end, std::string& why) {
+  why.clear();
+  if (!opts_.until_error) return std::nullopt;
+  double rel = std::abs(s.mean) > 0 ? s.err / std::abs(s.mean) : INFINITY;
+  bool unsteady = s.flags.find("not_steady") != std::string::npos;
+  if (rel <= *opts_.until_error && !unsteady) return std::nullopt;
+  FlatSpec spec;
+  for (auto& p : planned_)
+    if (p.id == id) spec = p.plan.spec;
+  auto row = db_->run(id);
+  double base_T = num(spec, "run.duration");
+  double T = row && row->duration_override ? *row->duration_override : base_T;
+  if (!std::isfinite(t_end)) t_end = T;
+  // The error falls as 1/sqrt(window length): the window must grow by (rel/target)^2, and hold
+  // at least ~24 effective samples.
+  double win = std::max(t_end - s.window_start, 1e-9);
+  double factor = std::max(std::pow(rel / *opts_.until_error, 2), s.n_eff > 0 ? 24.0 / s.n_eff : 2.0);
+  double newT = std::min(std::ceil(s.window_start + win * factor * 1.1), base_T * spec_.max_extend_factor);
+  if (newT <= T * 1.01) {
+    why = fmt::format("us rel. error {:.2g} above target {:.2g} but run.duration {} is at its cap ({} x {})", rel,
+                      *opts_.until_error, fmt_num(T), spec_.max_extend_factor, fmt_num(base_T));
+    return std::nullopt;
+  }
+  why = fmt::format("us rel. error {:.2g}{} > target {:.2g}: extending run.duration {} -> {}", rel,
+                    unsteady ? " (not steady)" : "", *opts_.until_error, fmt_num(T), fmt_num(newT));
+  return newT;
+}
+
 bool Manager::start(const PlannedRun& p, int n_extend) {
   std::vector<std::string> from{"pending", "interrupted", "cancelled"};
   if (opts_.retry_failed) from.push_back("failed");
@@ -248,6 +276,25 @@ bool Manager::start(const PlannedRun& p, int n_extend) {
     fs::create_directories(p.dir);
     const std::string input = (fs::path(p.dir) / "input.yaml").string();
     write_file_atomic(input, to_yaml(p.plan.spec));
+    if (p.action == "extend") {
+      std::string why;
+      std::optional<double> T;
+      for (auto& st : db_->statistics(p.id))
+        if (st.observable == "us") {
+          auto c = db_->cost(p.id);
+          T = extended_duration(p.id, st, c ? c->simulated : NAN, why);
+        }
+      if (!T) {
+        std::string back = "done";
+        for (auto& st : db_->statistics(p.id))
+          if (st.observable == "us" && st.flags.find("not_steady") != std::string::npos) back = "not_steady";
+        db_->release(p.id, back, why);
+        spdlog::info("run {}: not extended: {}", p.id, why.empty() ? "error already below target" : why);
+        return false;
+      }
+      db_->set_duration_override(p.id, *T);
+      spdlog::info("run {}: {}", p.id, why);
+    }
     auto row = db_->run(p.id);
     auto prior = db_->attempts(p.id);
     std::vector<std::string> argv{opts_.solver};
@@ -330,29 +377,16 @@ bool Manager::finish(const JobResult& r, Active a) {
           state = "not_steady";
           reason = fmt::format("quasi-steady window from t = {} leaves n_eff = {:.1f} < 20", fmt_num(s.window_start), s.n_eff);
         }
-        double rel = std::abs(s.mean) > 0 ? s.err / std::abs(s.mean) : INFINITY;
-        if (opts_.until_error && (rel > *opts_.until_error || state == "not_steady") && a.n_extend < opts_.max_extensions) {
-          auto row = db_->run(a.run_id);
-          FlatSpec spec;
-          for (auto& p : planned_)
-            if (p.id == a.run_id) spec = p.plan.spec;
-          double base_T = num(spec, "run.duration");
-          double T = row && row->duration_override ? *row->duration_override : base_T;
-          double t_end = prog ? prog->t : T;
-          double win = std::max(t_end - s.window_start, 1e-9);
-          double factor = std::max(std::pow(rel / *opts_.until_error, 2), s.n_eff > 0 ? 24.0 / s.n_eff : 2.0);
-          double newT = std::ceil(s.window_start + win * factor * 1.1);
-          newT = std::min(newT, base_T * spec_.max_extend_factor);
-          if (newT > T * 1.01) {
-            db_->set_duration_override(a.run_id, newT);
-            reason = fmt::format("us rel. error {:.2g} > target {:.2g}: extending run.duration {} -> {}", rel,
-                                 *opts_.until_error, fmt_num(T), fmt_num(newT));
+        if (opts_.until_error && a.n_extend < opts_.max_extensions) {
+          std::string why;
+          if (auto T = extended_duration(a.run_id, s, prog ? prog->t : NAN, why)) {
+            db_->set_duration_override(a.run_id, *T);
+            reason = why;
             spdlog::info("run {}: {}", a.run_id, reason);
             state = "interrupted";
             again = true;
-          } else {
-            reason += (reason.empty() ? "" : "; ") +
-                      fmt::format("us rel. error {:.2g} above target but run.duration is at its cap {}", rel, fmt_num(T));
+          } else if (!why.empty()) {
+            reason += (reason.empty() ? "" : "; ") + why;
           }
         }
       }
@@ -427,7 +461,7 @@ int Manager::run() {
     else if (p.action == "skip")
       spdlog::warn("run {}: {}", p.id, p.note);
   std::size_t qi = 0;
-  double last_beat = now_unix(), last_progress = 0;
+  double last_beat = now_unix(), last_progress = 0, last_wait_note = 0;
   bool stopping = false;
   while (true) {
     if (stop_requested() && !stopping) {
@@ -456,6 +490,29 @@ int Manager::run() {
     double now = now_unix();
     if (now - last_beat > 5) db_->heartbeat(pid_, host_), last_beat = now;
     bool finished = active_.empty() && (qi >= queue.size() || stopping);
+    if (finished && !stopping) {
+      // Runs held by another manager: wait for them; if that manager dies, take them over.
+      std::size_t elsewhere = 0;
+      for (auto& o : db_->recover_orphans())
+        for (auto& p : planned_)
+          if (p.id == o) {
+            spdlog::warn("run {}: its manager died, resuming it here", o);
+            PlannedRun q = p;
+            q.action = "resume";
+            queue.push_back({q, 0});
+          }
+      for (auto& p : planned_)
+        if (auto row = db_->run(p.id); row && row->state == "running") ++elsewhere;
+      if (qi < queue.size()) continue;
+      if (elsewhere) {
+        if (now - last_wait_note > 30) {
+          spdlog::info("waiting for {} run(s) held by another manager", elsewhere);
+          last_wait_note = now;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        continue;
+      }
+    }
     if (opts_.progress_every > 0 && (now - last_progress >= (::isatty(2) ? opts_.progress_every : 5 * opts_.progress_every) || finished)) {
       print_progress(queue.size() - qi, finished);
       last_progress = now;

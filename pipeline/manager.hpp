@@ -74,6 +74,7 @@ class Manager {
   long long pid_;
 
   bool start(const PlannedRun& p, int n_extend);
+  std::optional<double> extended_duration(const std::string& id, const StatRow& us, double t_end, std::string& why);
   // Returns true if the run should be queued again (extension).
   bool finish(const JobResult& r, Active a);
   void print_progress(std::size_t queued, bool final_line);

@@ -102,7 +102,7 @@ SeriesStats window_stats(const std::vector<double>& x, std::size_t start, double
   s.err = std::sqrt(var / s.n_eff);
   s.err_batch = batch_means_error(x, s.start);
   if (s.n_eff < min_n_eff) s.flags.push_back("not_steady");
-  if (s.n < 40) s.flags.push_back("short_window");
+  if (s.n < 40 || s.n < 50 * s.tau_int) s.flags.push_back("short_window");  // tau itself is uncertain
   if (s.err > 0 && std::isfinite(s.err_batch) && (s.err_batch > 2 * s.err || s.err_batch < 0.5 * s.err))
     s.flags.push_back("err_mismatch");
   return s;

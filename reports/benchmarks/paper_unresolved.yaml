@@ -2,8 +2,8 @@ name: paper_unresolved
 kind: unresolved_simulation
 description: "The paper's own unresolved (point-particle, kernel-mapped) results, for regression of this implementation against the published method (not a physical reference)."
 source: "paper Sec. 3.1, Fig. 4 and Appendix A; PHYSICS.md Sec. 9"
-observable: us_seen
-definition: "slip as reported in the paper's unresolved simulations, us/u_inf. The paper does not say whether it is the superficial slip or the slip seen by the drag; for uniform mapping they coincide."
+observable: us
+definition: "superficial slip us/u_inf as reported for the paper's unresolved simulations (PHYSICS.md Sec. 9); for uniform mapping us = us_seen."
 entries:
   - match: {suspension.solids_fraction: 0.35, suspension.re_inf: 1.85, suspension.density_ratio: 4, numerics.lambda_over_d: 1.5}
     value: 0.15

@@ -183,7 +183,7 @@ def main(argv):
     print(f"[slurry] {cmd} from step {start_step} to {total}", file=sys.stderr)
     rng = random.Random(seed * 1000003 + start_step)
     noise = [0.0] * 8
-    a = 0.8
+    a = 0.5
     last_prog = 0
     with open(series, "a") as f:
         while state["step"] < total:
@@ -195,7 +195,7 @@ def main(argv):
                 progress("diverged", msg)
                 return 3
             noise = [a * n + math.sqrt(1 - a * a) * rng.gauss(0, 1) for n in noise]
-            trans = math.exp(-t / 1.0)
+            trans = math.exp(-t / 0.3)
             us = mean_us + 0.05 * trans + 0.005 * noise[0]
             vals = [t, state["step"], us, us * 1.2 + 0.005 * noise[1], 0.1 + 0.005 * noise[2], 0.05 + 0.003 * noise[3],
                     0.05 + 0.003 * noise[4], 0.08 + 0.004 * noise[5], 0.04 + 0.002 * noise[6], 0.04 + 0.002 * noise[7],

@@ -1,0 +1,308 @@
+// End-to-end: the campaign executable driving fake_slurry.py (and the real slurry where built):
+// idempotent submit, two concurrent managers, SIGKILL of the manager or of a solver and resume,
+// diverged runs, --until-error extension.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "database.hpp"
+#include "pipe_test_util.hpp"
+#include "series.hpp"
+#include "util.hpp"
+
+using namespace slurry::pipe;
+using pipetest::sh;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string spec_text(const std::string& name, const std::string& sweep, double duration, double restart_every,
+                      const std::string& extra_base = "") {
+  return fmt::format(
+      "name: {}\nbase:\n  run: {{duration: {}, sample_every: 0.02, restart_every: {}, progress_every: 0.2}}\n{}"
+      "sweep:\n{}",
+      name, duration, restart_every, extra_base, sweep);
+}
+
+struct Campaign {
+  pipetest::TempDir dir;
+  std::string name, solver, env;
+  explicit Campaign(const std::string& n, const std::string& text, std::string solver_ = FAKE_SLURRY,
+                    std::string env_ = "FAKE_SLURRY_SLEEP=0.002")
+      : dir(n), name(n), solver(std::move(solver_)), env(std::move(env_)) {
+    pipetest::write(dir.path + "/spec.yaml", text);
+  }
+  std::string cmd(const std::string& args) const {
+    return fmt::format("cd {} && {} {} {} 2>>{}/campaign.log", dir.path, env, pipetest::campaign_cmd(solver), args, dir.path);
+  }
+  int run(const std::string& args) const { return sh(cmd(args)); }
+  std::string db() const { return dir.path + "/runs/" + name + "/campaign.db"; }
+  // Starts `campaign submit` in the background; returns the manager's pid.
+  pid_t spawn(const std::string& args) const {
+    pid_t pid = fork();
+    if (pid == 0) {
+      std::string c = fmt::format("cd {} && exec env {} {} {} 2>>{}/campaign.log", dir.path, env, pipetest::campaign_cmd(solver), args, dir.path);
+      execl("/bin/sh", "sh", "-c", c.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    return pid;
+  }
+};
+
+template <class F>
+bool wait_for(F cond, double seconds) {
+  auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < seconds) {
+    if (cond()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+int count_lines_starting(const std::string& path, const std::string& prefix) {
+  std::ifstream f(path);
+  std::string l;
+  int n = 0;
+  while (std::getline(f, l)) n += l.rfind(prefix, 0) == 0;
+  return n;
+}
+
+// Every run done; no run started from scratch twice; attempts after the first used `resume`.
+void expect_complete_without_restart_from_scratch(const Campaign& c, std::size_t n_runs, bool fake = true) {
+  // The fake solver's series are long enough to be steady; a short real run may be flagged not_steady.
+  Db db(c.db());
+  auto runs = db.runs(c.name);
+  ASSERT_EQ(runs.size(), n_runs);
+  for (auto& r : runs) {
+    if (fake) EXPECT_EQ(r.state, "done") << r.id << ": " << r.reason;
+    else EXPECT_TRUE(r.state == "done" || r.state == "not_steady") << r.id << ": " << r.state << " " << r.reason;
+    auto at = db.attempts(r.id);
+    ASSERT_FALSE(at.empty());
+    EXPECT_EQ(at[0].command, "run");
+    for (std::size_t i = 1; i < at.size(); ++i) EXPECT_EQ(at[i].command, "resume") << r.id << " attempt " << i + 1;
+    if (fake) EXPECT_EQ(count_lines_starting(r.dir + "/invocations.log", "run "), 1) << r.id;
+    // The time series continues without gaps or repeats.
+    Series s = read_series(r.dir + "/series.csv");
+    auto* t = s.col("t");
+    ASSERT_TRUE(t && !t->empty());
+    for (std::size_t i = 1; i < t->size(); ++i) ASSERT_GT((*t)[i], (*t)[i - 1]) << r.id << " row " << i;
+  }
+}
+
+}  // namespace
+
+TEST(Pipeline, SubmitRunsEverythingAndIsIdempotent) {
+  Campaign c("idem", spec_text("idem", "  numerics.lambda_over_d: [1.5, inf]\n  run.seed: [1, 2]\n", 5, 1));
+  ASSERT_EQ(c.run("submit spec.yaml -j 2 --progress-every 0"), 0);
+  expect_complete_without_restart_from_scratch(c, 4);
+  ASSERT_EQ(c.run("submit spec.yaml -j 2 --progress-every 0"), 0);  // nothing to do
+  ASSERT_EQ(c.run("submit spec.yaml --dry-run > dry.txt"), 0);
+  std::string dry = read_file(c.dir.path + "/dry.txt");
+  EXPECT_EQ(dry.find(" new "), std::string::npos) << dry;
+  EXPECT_NE(dry.find(" done "), std::string::npos) << dry;
+  Db db(c.db());
+  for (auto& r : db.runs("idem")) EXPECT_EQ(db.attempts(r.id).size(), 1u);
+  EXPECT_EQ(c.run("status idem > status.txt"), 0);
+  ASSERT_EQ(c.run("results idem --format csv > results.csv"), 0);
+  std::string head = read_file(c.dir.path + "/results.csv").substr(0, 2000);
+  for (auto col : {"run,status,numerics.lambda_over_d,run.seed,us,us_err,us_seen,us_seen_err,upx,upx_err,upyz,upyz_err,ux,ux_err,uyz",
+                   "window_start", "n_eff", "core_seconds"})
+    EXPECT_NE(head.find(col), std::string::npos) << col << "\n" << head;
+  ASSERT_EQ(c.run("results idem --where 'numerics.lambda_over_d=inf and run.seed=2' --format csv > one.csv"), 0);
+  EXPECT_EQ(count_lines_starting(c.dir.path + "/one.csv", ""), 2);
+  EXPECT_EQ(c.run("results idem --where 'lambda=1'"), kUsage);
+  EXPECT_EQ(c.run("compare idem --format csv > compare.csv"), 0);
+  EXPECT_NE(read_file(c.dir.path + "/compare.csv").find("uniform_mapping_a3"), std::string::npos);
+  EXPECT_EQ(c.run("cost idem > cost.md"), 0);
+  EXPECT_NE(read_file(c.dir.path + "/cost.md").find("pareto"), std::string::npos);
+}
+
+TEST(Pipeline, ChangedSpecIsANewRunNotAnOverwrite) {
+  Campaign c("change", spec_text("change", "  run.seed: [1]\n", 3, 1));
+  ASSERT_EQ(c.run("submit spec.yaml --progress-every 0"), 0);
+  pipetest::write(c.dir.path + "/spec.yaml", spec_text("change", "  run.seed: [1]\n", 4, 1));
+  ASSERT_EQ(c.run("submit spec.yaml --progress-every 0"), 0);
+  Db db(c.db());
+  EXPECT_EQ(db.runs("change").size(), 2u);  // both kept, each with its own directory
+}
+
+TEST(Pipeline, InvalidSpecIsRefusedWithExitCode2) {
+  Campaign c("bad", "name: bad\nsweep:\n  numerics.d_over_dxx: [1]\n");
+  EXPECT_EQ(c.run("submit spec.yaml"), kBadSpec);
+  EXPECT_NE(read_file(c.dir.path + "/campaign.log").find("spec.yaml:3:"), std::string::npos);
+  EXPECT_EQ(c.run("status nosuchcampaign"), kUsage);
+}
+
+TEST(Pipeline, TwoConcurrentManagersRunEachRunExactlyOnce) {
+  Campaign c("twins", spec_text("twins", "  run.seed: [1, 2, 3, 4, 5, 6]\n", 3, 1), FAKE_SLURRY, "FAKE_SLURRY_SLEEP=0.003");
+  std::string a = c.cmd("submit spec.yaml -j 2 --progress-every 0"), b = a;
+  int rc = sh(fmt::format("cd {} && ( ( {} ; echo $? > rc1 ) & ( {} ; echo $? > rc2 ) & wait )", c.dir.path, a, b));
+  ASSERT_EQ(rc, 0);
+  EXPECT_EQ(trim(read_file(c.dir.path + "/rc1")), "0");
+  EXPECT_EQ(trim(read_file(c.dir.path + "/rc2")), "0");
+  expect_complete_without_restart_from_scratch(c, 6);
+  Db db(c.db());
+  std::set<long long> managers;
+  for (auto& r : db.runs("twins")) {
+    auto at = db.attempts(r.id);
+    EXPECT_EQ(at.size(), 1u) << r.id;
+    for (auto& x : at) managers.insert(x.manager_pid);
+    EXPECT_EQ(count_lines_starting(r.dir + "/invocations.log", ""), 1) << r.id;
+  }
+  EXPECT_GE(managers.size(), 1u);
+}
+
+TEST(Pipeline, SigkillOfTheManagerLosesNothingAndRunsResume) {
+  // 4 runs of ~2 s each, 2 at a time; kill the manager while the first two are mid-run.
+  Campaign c("kill", spec_text("kill", "  run.seed: [1, 2, 3, 4]\n", 10, 1), FAKE_SLURRY, "FAKE_SLURRY_SLEEP=0.004");
+  pid_t m = c.spawn("submit spec.yaml -j 2 --progress-every 0");
+  std::vector<std::string> in_flight;
+  bool mid = wait_for(
+      [&] {
+        if (!fs::exists(c.db())) return false;
+        try {
+          Db db(c.db());
+          in_flight.clear();
+          for (auto& r : db.runs("kill")) {
+            if (r.state != "running") continue;
+            auto p = read_progress(r.dir + "/progress.json");
+            if (!p || p->step < 1000 || restart_files(r.dir).empty()) return false;
+            in_flight.push_back(r.id);
+          }
+          return in_flight.size() == 2;
+        } catch (...) {
+          return false;
+        }
+      },
+      30);
+  ASSERT_TRUE(mid);
+  ::kill(m, SIGKILL);
+  waitpid(m, nullptr, 0);
+  {
+    Db db(c.db());
+    for (auto& id : in_flight) EXPECT_EQ(db.run(id)->state, "running");  // stale lease left behind
+  }
+  ASSERT_EQ(c.run("submit spec.yaml -j 2 --progress-every 0"), 0);
+  expect_complete_without_restart_from_scratch(c, 4);
+  Db db(c.db());
+  for (auto& id : in_flight) {
+    auto at = db.attempts(id);
+    ASSERT_EQ(at.size(), 2u) << id;
+    EXPECT_EQ(at[0].outcome, "interrupted");
+    EXPECT_EQ(at[1].command, "resume");
+    EXPECT_EQ(count_lines_starting(db.run(id)->dir + "/invocations.log", "resume "), 1);
+  }
+}
+
+TEST(Pipeline, SigkillOfASolverIsResumedFromItsNewestRestart) {
+  Campaign c("ksolver", spec_text("ksolver", "  run.seed: [1]\n", 6, 1), FAKE_SLURRY, "FAKE_SLURRY_SLEEP=0.005");
+  pid_t m = c.spawn("submit spec.yaml --progress-every 0");
+  long long solver = 0;
+  ASSERT_TRUE(wait_for(
+      [&] {
+        try {
+          Db db(c.db());
+          auto runs = db.runs("ksolver");
+          if (runs.empty() || runs[0].state != "running" || restart_files(runs[0].dir).size() < 2) return false;
+          solver = runs[0].solver_pid;
+          return solver > 0;
+        } catch (...) {
+          return false;
+        }
+      },
+      30));
+  ::kill(static_cast<pid_t>(solver), SIGKILL);
+  int st = 0;
+  waitpid(m, &st, 0);
+  EXPECT_EQ(WEXITSTATUS(st), kRunsFailed);  // the run is interrupted, not done
+  {
+    Db db(c.db());
+    auto r = db.runs("ksolver")[0];
+    EXPECT_EQ(r.state, "interrupted");
+    EXPECT_NE(r.reason.find("signal 9"), std::string::npos) << r.reason;
+  }
+  EXPECT_EQ(c.run("status ksolver > /dev/null"), kRunsFailed);
+  ASSERT_EQ(c.run("resume ksolver --progress-every 0 2>/dev/null || " + pipetest::campaign_cmd(c.solver) + " resume ksolver"), 0);
+  expect_complete_without_restart_from_scratch(c, 1);
+  EXPECT_EQ(c.run("status ksolver > /dev/null"), 0);
+}
+
+TEST(Pipeline, DivergedRunShowsItsCauseAndIsNotRetriedBlindly) {
+  Campaign c("div", spec_text("div", "  suspension.re_inf: [1.85, 45]\n", 3, 1));
+  EXPECT_EQ(c.run("submit spec.yaml --progress-every 0"), kRunsFailed);
+  Db db(c.db());
+  std::string div_id;
+  for (auto& r : db.runs("div"))
+    if (r.state == "diverged") div_id = r.id;
+  ASSERT_FALSE(div_id.empty());
+  EXPECT_NE(db.run(div_id)->reason.find("speed_guard"), std::string::npos) << db.run(div_id)->reason;
+  EXPECT_EQ(c.run("status div > status.txt"), kRunsFailed);
+  EXPECT_NE(read_file(c.dir.path + "/status.txt").find("speed_guard"), std::string::npos);
+  ASSERT_EQ(c.run("show " + div_id.substr(0, 8) + " > show.txt"), 0);
+  EXPECT_NE(read_file(c.dir.path + "/show.txt").find("diverged"), std::string::npos);
+  EXPECT_EQ(c.run("logs " + div_id + " > logs.txt"), 0);
+  EXPECT_NE(read_file(c.dir.path + "/logs.txt").find("speed_guard"), std::string::npos);
+  EXPECT_EQ(c.run("submit spec.yaml --progress-every 0"), kRunsFailed);
+  EXPECT_EQ(c.run("retry div --failed"), kRunsFailed);
+  EXPECT_EQ(db.attempts(div_id).size(), 1u);  // never retried blindly
+  EXPECT_EQ(c.run("retry div --diverged"), kRunsFailed);
+  EXPECT_EQ(db.attempts(div_id).size(), 2u);
+}
+
+TEST(Pipeline, UntilErrorExtendsByResumingWithALongerDuration) {
+  Campaign c("extend", spec_text("extend", "  run.seed: [1]\n", 4, 1));
+  ASSERT_EQ(c.run("submit spec.yaml --progress-every 0"), 0);
+  ASSERT_EQ(c.run("submit spec.yaml --until-error 0.2% --progress-every 0"), 0);
+  Db db(c.db());
+  auto r = db.runs("extend")[0];
+  EXPECT_EQ(r.state, "done");
+  ASSERT_TRUE(r.duration_override.has_value());
+  EXPECT_GT(*r.duration_override, 4.0);
+  auto at = db.attempts(r.id);
+  ASSERT_GE(at.size(), 2u);
+  EXPECT_EQ(at[1].command, "resume");
+  EXPECT_NE(at[1].argv.find("--set run.duration="), std::string::npos) << at[1].argv;
+  EXPECT_GT(db.cost(r.id)->simulated, 4.0);
+  expect_complete_without_restart_from_scratch(c, 1);
+}
+
+TEST(Pipeline, RealSlurryKillAndResume) {
+#ifndef REAL_SLURRY
+  GTEST_SKIP() << "slurry target not configured";
+#else
+  if (!fs::exists(REAL_SLURRY)) GTEST_SKIP() << REAL_SLURRY << " not built";
+  Campaign c("real", spec_text("real", "  numerics.lambda_over_d: [1.5]\n", 4, 0.5, "  suspension: {d_over_nx: 0.125}\n"),
+            REAL_SLURRY, "OMP_NUM_THREADS=1");
+  pid_t m = c.spawn("submit spec.yaml --progress-every 0");
+  std::string dir;
+  ASSERT_TRUE(wait_for(
+      [&] {
+        try {
+          Db db(c.db());
+          auto runs = db.runs("real");
+          if (runs.empty() || runs[0].state != "running" || restart_files(runs[0].dir).empty()) return false;
+          dir = runs[0].dir;
+          return true;
+        } catch (...) {
+          return false;
+        }
+      },
+      120));
+  ::kill(m, SIGKILL);
+  waitpid(m, nullptr, 0);
+  ASSERT_EQ(c.run("submit spec.yaml --progress-every 0"), 0) << read_file(c.dir.path + "/campaign.log");
+  expect_complete_without_restart_from_scratch(c, 1, false);
+  Db db(c.db());
+  auto at = db.attempts(db.runs("real")[0].id);
+  ASSERT_EQ(at.size(), 2u);
+  EXPECT_EQ(at[1].command, "resume");
+#endif
+}
