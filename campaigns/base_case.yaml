@@ -7,7 +7,7 @@ base:
   suspension: {solids_fraction: 0.35, density_ratio: 4.0, re_inf: 1.85}
   physics:
     drag: {beta: 2.65, reynolds: interstitial}
-  run: {duration: 100.0, sample_every: 0.1, restart_every: 10.0, seed: 1}
+  run: {duration: 100.0, sample_every: 0.1, restart_every: 10.0, snapshot_every: 100.0, seed: 1}
 sweep:
   numerics.d_over_dx: [2.0, 1.0, 0.75]
   numerics.lambda_over_d: [1.0, 1.5, 2.0, 3.0, inf]

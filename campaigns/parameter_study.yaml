@@ -5,7 +5,7 @@ description: "Paper Fig. 6: phi x Re_inf at d/Delta = 1, lambda/d = 1.5."
 base:
   suspension: {density_ratio: 4.0}
   numerics: {d_over_dx: 1.0, lambda_over_d: 1.5}
-  run: {duration: 100.0, sample_every: 0.1, restart_every: 10.0, seed: 1}
+  run: {duration: 100.0, sample_every: 0.1, restart_every: 10.0, snapshot_every: 100.0, seed: 1}
 sweep:
   suspension.solids_fraction: [0.3, 0.35, 0.4, 0.45, 0.5]
   suspension.re_inf: [0.1, 1.0, 10.0]

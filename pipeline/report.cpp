@@ -11,6 +11,8 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include "series.hpp"
 #include "util.hpp"
 
@@ -32,6 +34,94 @@ bool gnuplot(const fs::path& dir, const std::string& name, const std::string& bo
   }
   spdlog::warn("gnuplot failed for {} (see {}/gnuplot.log)", name, dir.string());
   return false;
+}
+
+// Reads a dataset of an HDF5 file as text with h5dump (HDF5's own tool): no HDF5 code here.
+std::vector<double> h5_dataset(const fs::path& file, const std::string& name, const fs::path& tmp) {
+  std::string cmd = fmt::format("h5dump -y -w 0 -o '{}' -d '{}' '{}' > /dev/null 2>&1", tmp.string(), name, file.string());
+  std::vector<double> out;
+  if (std::system(cmd.c_str()) != 0) return out;
+  std::ifstream f(tmp);
+  std::string tok;
+  while (std::getline(f, tok, ',')) {
+    std::string t = trim(tok);
+    if (t.empty()) continue;
+    try {
+      out.push_back(std::stod(t));
+    } catch (...) {
+    }
+  }
+  fs::remove(tmp);
+  return out;
+}
+
+// Cross-section through the middle of the box (z = nz/2) of a run's newest snapshot: liquid
+// velocity vectors in the x-y plane and the particles cut by the plane, coloured by speed
+// (paper Figs. 1-2; gravity along -x). Returns false if the run has no snapshot.
+bool cross_section(const RunView& r, const fs::path& dir, std::string& caption) {
+  std::vector<fs::path> snaps;
+  std::error_code ec;
+  for (auto& e : fs::directory_iterator(fs::path(r.row.dir) / "snapshots", ec))
+    if (e.path().extension() == ".h5") snaps.push_back(e.path());
+  if (snaps.empty()) return false;
+  std::sort(snaps.begin(), snaps.end());
+  const fs::path snap = snaps.back();
+  YAML::Node spec;
+  try {
+    spec = YAML::LoadFile((fs::path(r.row.dir) / "spec.yaml").string());
+  } catch (...) {
+    return false;
+  }
+  auto cells = spec["derived"]["cells"];
+  if (!cells || cells.size() != 3) return false;
+  const long nx = cells[0].as<long>(), ny = cells[1].as<long>(), nz = cells[2].as<long>();
+  const double d = spec["derived"]["d_lattice"].as<double>(1.0);
+  fs::path tmp = dir / "h5dump.tmp";
+  auto ux = h5_dataset(snap, "/ux", tmp), uy = h5_dataset(snap, "/uy", tmp);
+  auto px = h5_dataset(snap, "/particles/x", tmp), py = h5_dataset(snap, "/particles/y", tmp),
+       pz = h5_dataset(snap, "/particles/z", tmp), pux = h5_dataset(snap, "/particles/ux", tmp),
+       puy = h5_dataset(snap, "/particles/uy", tmp), puz = h5_dataset(snap, "/particles/uz", tmp);
+  if (ux.size() != static_cast<std::size_t>(nx * ny * nz) || uy.size() != ux.size()) return false;
+  const long k = nz / 2;
+  const double zc = k + 0.5;
+  double umax = 1e-30;
+  for (long j = 0; j < ny; ++j)
+    for (long i = 0; i < nx; ++i) {
+      std::size_t c = static_cast<std::size_t>((k * ny + j) * nx + i);  // [nz][ny][nx], x fastest
+      umax = std::max(umax, std::hypot(ux[c], uy[c]));
+    }
+  {
+    std::ofstream f(dir / "section_liquid.dat");
+    const double scale = 0.9 / umax;  // longest arrow: 0.9 cells
+    for (long j = 0; j < ny; ++j)
+      for (long i = 0; i < nx; ++i) {
+        std::size_t c = static_cast<std::size_t>((k * ny + j) * nx + i);
+        f << fmt::format("{} {} {} {}\n", i + 0.5, j + 0.5, ux[c] * scale, uy[c] * scale);
+      }
+  }
+  std::size_t cut = 0;
+  {
+    std::ofstream f(dir / "section_particles.dat");
+    for (std::size_t p = 0; p < px.size() && p < py.size() && p < pz.size() && p < pux.size(); ++p) {
+      double dz = std::remainder(pz[p] - zc, static_cast<double>(nz));
+      if (std::abs(dz) >= d / 2) continue;
+      double rad = std::sqrt(d * d / 4 - dz * dz);
+      double speed = std::sqrt(pux[p] * pux[p] + (p < puy.size() ? puy[p] * puy[p] : 0) + (p < puz.size() ? puz[p] * puz[p] : 0));
+      f << fmt::format("{} {} {} {}\n", std::fmod(px[p] + nx, nx), std::fmod(py[p] + ny, ny), rad, speed);
+      ++cut;
+    }
+  }
+  std::string body = fmt::format(
+      "set size ratio -1\nset xrange [{0}:0]\nset yrange [0:{1}]\nset xlabel 'x / Delta (gravity to the left)'\n"
+      "set ylabel 'y / Delta'\nset cblabel 'particle speed / u_inf'\nset palette rgbformulae 33,13,10\n"
+      "set title 'run {2}, z = {3} Delta, {4} (arrows: liquid velocity, longest = {5} u_inf)'\n"
+      "plot 'section_particles.dat' u 1:2:3:4 w circles fs transparent solid 0.6 lc palette notitle, "
+      "'section_liquid.dat' u 1:2:3:4 w vectors head size 0.3,20 lc rgb 'black' notitle\n",
+      nx, ny, r.row.id.substr(0, 8), k, snap.stem().string(), fmt_num(umax, 3));
+  if (!gnuplot(dir, "cross_section", body, "1100,650")) return false;
+  caption = fmt::format("Run `{}` ({}), snapshot `{}`: liquid velocity in the plane z = {} Delta, {} particles cut by the plane, coloured by speed.",
+                        r.row.id, r.row.params, snap.filename().string(), k, cut);
+  return true;
 }
 
 double lam_x(double lam) { return std::isinf(lam) ? 4.0 : lam; }  // uniform mapping plotted at 4
@@ -204,8 +294,23 @@ std::string write_report(const std::string& campaign, const std::vector<RunView>
     md += "### Time series (dashed line: start of the detected quasi-steady window)\n\n";
     for (auto& p : pngs) md += fmt::format("![{}]({})\n\n", p, p);
   }
-  md += "### Cross-section\n\nNot produced yet: it needs a section export of a snapshot from `slurry` (liquid velocity "
-        "and particle positions on a plane); the pipeline does not read the solver's HDF5 files itself.\n";
+  // Cross-section of one run: prefer lambda/d = 1.5 at the finest resolution.
+  std::vector<const RunView*> order;
+  for (auto& r : v) order.push_back(&r);
+  std::stable_sort(order.begin(), order.end(), [](auto* a, auto* b) {
+    auto score = [](const RunView* r) {
+      return (r->spec.at("numerics.lambda_over_d") == "1.5" ? 10.0 : 0.0) + num(r->spec, "numerics.d_over_dx");
+    };
+    return score(a) > score(b);
+  });
+  std::string caption;
+  bool section = false;
+  for (auto* r : order)
+    if ((section = cross_section(*r, dir, caption))) break;
+  md += "### Cross-section\n\n";
+  md += section ? caption + "\n\n![cross-section](cross_section.png)\n"
+                : "No run of this campaign has a snapshot (set `run.snapshot_every` > 0 in the spec; it is not part of the run "
+                  "id, so adding it does not create new runs for finished ones).\n";
   fs::path out = dir / "report.md";
   write_file_atomic(out.string(), md);
   return out.string();

@@ -42,7 +42,7 @@ double tau_int_sokal(const std::vector<double>& x, std::size_t begin, double c) 
   double c0 = 0;
   for (std::size_t i = 0; i < n; ++i) c0 += (y[i] - mean) * (y[i] - mean);
   c0 /= n;
-  if (!(c0 > 0)) return 1.0;
+  if (!(c0 > 1e-24 * (mean * mean + 1e-300))) return 1.0;  // constant to round-off: no correlation to measure
   double tau = 1.0;
   for (std::size_t k = 1; k < n / 2; ++k) {
     double ck = 0;
