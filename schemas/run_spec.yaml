@@ -75,6 +75,13 @@ keys:
     max: 0.5
     unit: "-"
     doc: "Smallest tau - 1/2 accepted (stability floor, measured in tests/test_stability.cpp). Runs below it are refused."
+  numerics.max_weight_overlap:
+    type: number
+    default: 0.05
+    min: 0.0001
+    max: 0.5
+    unit: "d"
+    doc: "Largest accepted contact overlap under one particle's net weight, (1 - phi)(rho_s - rho)/rho_s g t_c^2 / (pi^2 d) (PHYSICS.md Sec. 6). It grows as u_inf_lattice^2 / Re_inf; runs above it are refused (soft contacts let particles interpenetrate and the run diverges)."
   numerics.speed_guard:
     type: number
     default: 0.25

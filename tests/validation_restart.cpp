@@ -40,7 +40,7 @@ void expect_same_state(const fs::path& a, const fs::path& b) {
   io::H5Reader ra(a.string(), "slurry-restart", 1), rb(b.string(), "slurry-restart", 1);
   EXPECT_EQ(ra.get_i64("step"), rb.get_i64("step"));
   for (const char* name : {"populations", "rho", "ux", "uy", "uz", "liquid_fraction_prev", "px", "py", "pz", "pux",
-                           "puy", "puz", "correction", "accumulators"}) {
+                           "puy", "puz", "correction", "accumulators", "remedy", "force_x"}) {
     const auto va = ra.get_f64(name), vb = rb.get_f64(name);
     ASSERT_EQ(va.size(), vb.size()) << name;
     EXPECT_EQ(0, std::memcmp(va.data(), vb.data(), va.size() * sizeof(double))) << name << " differs";

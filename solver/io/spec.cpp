@@ -215,6 +215,7 @@ RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::stri
   r.trt_magic = num("numerics.trt_magic");
   r.min_tau_margin = num("numerics.min_tau_margin");
   r.speed_guard = num("numerics.speed_guard");
+  r.max_weight_overlap = num("numerics.max_weight_overlap");
   r.drag_beta = num("physics.drag.beta");
   r.drag_superficial_re = val["physics.drag.reynolds"].as<std::string>() == "superficial";
   r.contacts = val["physics.contacts"].as<bool>();

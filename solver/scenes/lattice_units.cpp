@@ -52,6 +52,16 @@ LatticeUnits derive_lattice_units(const RunSpec& s) {
   lu.snapshot_interval = s.snapshot_every > 0 ? interval(s.snapshot_every) : 0;
   const double tc = s.contact_time_steps;
   lu.contact_stiffness = M_PI * M_PI * lu.particle_mass / (tc * tc);
+  // PHYSICS.md Sec. 6: net weight (1 - phi)(rho_s - rho) g V_p over k, in units of d
+  lu.weight_overlap = (1.0 - lu.solids_fraction) * (lu.rho_s - 1.0) * lu.g * vp / lu.contact_stiffness / lu.d;
+  if (s.contacts && lu.weight_overlap > s.max_weight_overlap) {
+    const double u_ok = s.u_inf_lattice * std::sqrt(s.max_weight_overlap / lu.weight_overlap);
+    throw SpecError(fmt::format(
+        "numerics.u_inf_lattice = {}: one particle's net weight compresses a contact by {:.3g} d, above "
+        "numerics.max_weight_overlap = {} d (the overlap grows as u_inf_lattice^2 / Re_inf); lower "
+        "numerics.u_inf_lattice to {:.3g} or less",
+        s.u_inf_lattice, lu.weight_overlap, s.max_weight_overlap, 0.99 * u_ok));
+  }
   // populations (2 x 19) + rho, u (4) + phi_c and previous (2) + force (3) doubles per cell
   double per_cell = (38 + 4 + 2 + 3) * 8.0 + (s.rotation ? 24.0 : 0.0);
   double per_particle = 13 * 8.0 + (s.rotation ? 48.0 : 0.0);
@@ -69,10 +79,10 @@ std::string lattice_units_json(const RunSpec& s, const LatticeUnits& lu) {
       "{{\"scene\": \"{}\", \"cells\": [{}, {}, {}], \"n_cells\": {}, \"particles\": {}, "
       "\"solids_fraction_actual\": {:.6f}, \"d_lattice\": {}, \"lambda_lattice\": {}, \"tau\": {:.6f}, "
       "\"nu_lattice\": {:.6g}, \"g_lattice\": {:.6g}, \"u_inf_lattice\": {}, \"steps_per_d_over_u_inf\": {:.6g}, "
-      "\"total_steps\": {}, \"contact_stiffness_lattice\": {:.6g}, \"memory_bytes\": {:.0f}, \"modules\": [{}]}}",
+      "\"total_steps\": {}, \"contact_stiffness_lattice\": {:.6g}, \"weight_overlap_d\": {:.4g}, \"memory_bytes\": {:.0f}, \"modules\": [{}]}}",
       s.scene, lu.nx, lu.ny, lu.nz, lu.n_cells, lu.n_particles, lu.solids_fraction, lu.d,
       std::isinf(lu.lambda) ? std::string("\"inf\"") : fmt::format("{}", lu.lambda), lu.tau, lu.nu, lu.g, lu.u_inf,
-      lu.steps_per_time_unit, lu.total_steps, lu.contact_stiffness, lu.memory_bytes, modules);
+      lu.steps_per_time_unit, lu.total_steps, lu.contact_stiffness, lu.weight_overlap, lu.memory_bytes, modules);
 }
 
 }  // namespace slurry

@@ -24,6 +24,7 @@ struct LatticeUnits {
   std::int64_t total_steps = 0;
   std::int64_t sample_interval = 1, restart_interval = 1, snapshot_interval = 0;
   double contact_stiffness = 0; // k = pi^2 m / t_c^2
+  double weight_overlap = 0;    // contact overlap / d under one particle's net weight
   double memory_bytes = 0;      // estimate of the run's allocation
 };
 

@@ -43,13 +43,19 @@ void PeriodicSettling::initialise() {
 }
 
 void PeriodicSettling::measure_momentum(double out[3], double& liquid_mass) const {
+  // Liquid momentum at the end of the step, like the particles': the lattice velocity of the
+  // collision carries half the step's force (Guo), so the other half is added here.
   const auto& phic = coupling_.liquid_fraction();
   const auto &r = lattice_.rho(), &ux = lattice_.ux(), &uy = lattice_.uy(), &uz = lattice_.uz();
+  const double *fx = coupling_.force_x(), *fy = coupling_.force_y(), *fz = coupling_.force_z();
   double mx = 0, my = 0, mz = 0, m = 0;
   const std::int64_t n = lu_.n_cells;
   for (std::int64_t i = 0; i < n; ++i) {  // serial: a fixed summation order keeps runs bit-reproducible
     const double w = phic[i] * r[i];
-    m += w, mx += w * ux[i], my += w * uy[i], mz += w * uz[i];
+    m += w;
+    mx += w * ux[i] + 0.5 * phic[i] * (last_body_[0] + fx[i]);
+    my += w * uy[i] + 0.5 * phic[i] * (last_body_[1] + fy[i]);
+    mz += w * uz[i] + 0.5 * phic[i] * (last_body_[2] + fz[i]);
   }
   double px = 0, py = 0, pz = 0;
   for (std::size_t k = 0; k < p_.size(); ++k) px += p_.ux[k], py += p_.uy[k], pz += p_.uz[k];
@@ -117,6 +123,7 @@ void PeriodicSettling::step() {
     src.liquid_fraction_prev = coupling_.liquid_fraction_prev().data();
   }
   lattice_.step(src);
+  for (int a = 0; a < 3; ++a) last_body_[a] = body[a];
   if (spec_.rotation) rotate();
   for (std::size_t k = 0; k < N; ++k) {  // eq. 7
     p_.x[k] = wrap(p_.x[k] + p_.ux[k], p_.box[0]);
@@ -129,11 +136,22 @@ void PeriodicSettling::step() {
   double mom[3], lm;
   measure_momentum(mom, lm);
   if (spec_.momentum_remedy) {
-    // liquid body force that brings the box momentum back to zero next step (PHYSICS.md Sec. 5)
+    // The liquid body force is whatever keeps the box momentum at zero (PHYSICS.md Sec. 5): the
+    // impulse c of the coming step cancels the momentum now and the drift expected over the step,
+    // estimated from the last steps (d_n = P_n+1 - P_n - c_n, smoothed). A plain deadbeat c = -P
+    // would always leave one step of drift behind.
     double liquid_volume = 0;
     for (double v : coupling_.liquid_fraction()) liquid_volume += v;
-    for (int a = 0; a < 3; ++a) correction_[a] = -mom[a] / liquid_volume;
-    correction_since_row_ += -mom[0];
+    for (int a = 0; a < 3; ++a) {
+      const double applied = correction_[a] * last_liquid_volume_;
+      const double d = mom[a] - prev_momentum_[a] - applied;
+      drift_[a] = have_drift_ ? drift_[a] + 0.1 * (d - drift_[a]) : d;
+      correction_[a] = (-mom[a] - drift_[a]) / liquid_volume;
+      prev_momentum_[a] = mom[a];
+    }
+    have_drift_ = true;
+    last_liquid_volume_ = liquid_volume;
+    correction_since_row_ += correction_[0] * liquid_volume;
   }
   // guards: NaN anywhere, or a speed beyond the incompressibility limit
   double umax2 = 0;
@@ -205,6 +223,8 @@ void PeriodicSettling::save(io::H5Writer& w) const {
   if (spec_.rotation) w.put("pwx", p_.wx), w.put("pwy", p_.wy), w.put("pwz", p_.wz);
   w.put("correction", std::vector<double>(correction_, correction_ + 3));
   w.put("accumulators", {correction_since_row_, max_overlap_since_row_, liquid_mass0_, total_mass_});
+  w.put("remedy", {prev_momentum_[0], prev_momentum_[1], prev_momentum_[2], drift_[0], drift_[1], drift_[2],
+                   last_liquid_volume_, have_drift_ ? 1.0 : 0.0, last_body_[0], last_body_[1], last_body_[2]});
   w.put_i64("clipped_since_row", {clipped_since_row_});
 }
 
@@ -239,6 +259,10 @@ void PeriodicSettling::load(const io::H5Reader& r) {
   auto acc = expect(r.get_f64("accumulators"), 4, "accumulators");
   correction_since_row_ = acc[0], max_overlap_since_row_ = acc[1], liquid_mass0_ = acc[2], total_mass_ = acc[3];
   clipped_since_row_ = r.get_i64("clipped_since_row").at(0);
+  auto rem = expect(r.get_f64("remedy"), 11, "remedy");
+  for (int a = 0; a < 3; ++a) last_body_[a] = rem[8 + a];
+  for (int a = 0; a < 3; ++a) prev_momentum_[a] = rem[a], drift_[a] = rem[3 + a];
+  last_liquid_volume_ = rem[6], have_drift_ = rem[7] != 0.0;
   // recompute the interpolation state the next step reads (u_seen used by sample())
   coupling_.map_solids_fraction(p_);
   LatticeSources bare;  // no forces: the bare velocity j/rho at the start of the step

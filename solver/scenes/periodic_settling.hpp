@@ -64,6 +64,9 @@ class PeriodicSettling {
   double liquid_body_force_ = 0;  // g (rho_m - rho), per unit liquid volume (PHYSICS.md Sec. 5)
   double correction_[3] = {0, 0, 0};       // remedy: uniform force density on the liquid next step
   double correction_since_row_ = 0;        // momentum added by the remedy since the last row (x)
+  double prev_momentum_[3] = {0, 0, 0}, drift_[3] = {0, 0, 0}, last_liquid_volume_ = 0;
+  bool have_drift_ = false;
+  double last_body_[3] = {0, 0, 0};  // liquid body force of the last step
   double max_overlap_since_row_ = 0;
   std::int64_t clipped_since_row_ = 0;
   double liquid_mass0_ = 0, total_mass_ = 0;
