@@ -151,12 +151,14 @@ int main(int argc, char** argv) {
   resume->add_option("campaign", camp, "Campaign name or spec")->required();
   resume->add_option("-j,--jobs", jobs, "Runs in parallel")->check(CLI::Range(1, 1024));
   resume->add_option("--until-error", until, "As for submit");
+  resume->add_option("--progress-every", progress_every, "Seconds between progress lines (0: none)");
 
   auto* retry = app.add_subcommand("retry", "Run failed (and, if asked, diverged) runs again");
   retry->add_option("campaign", camp, "Campaign name or spec")->required();
   retry->add_flag("--failed", failed, "Retry failed runs");
   retry->add_flag("--diverged", diverged, "Also retry diverged runs (after changing what made them diverge)");
   retry->add_option("-j,--jobs", jobs, "Runs in parallel")->check(CLI::Range(1, 1024));
+  retry->add_option("--progress-every", progress_every, "Seconds between progress lines (0: none)");
 
   auto* cancel = app.add_subcommand("cancel", "Cancel pending/interrupted runs and stop running ones (restart kept)");
   cancel->add_option("campaign", camp, "Campaign name or spec")->required();
@@ -218,6 +220,7 @@ int main(int argc, char** argv) {
       o.jobs = jobs;
       o.retry_failed = failed;
       o.retry_diverged = diverged;
+      o.progress_every = progress_every;
       if (!until.empty()) o.until_error = parse_fraction(until);
       return do_submit(c, o, false);
     }

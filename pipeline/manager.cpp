@@ -202,6 +202,7 @@ std::vector<PlannedRun> Manager::plan() {
   for (auto& p : planned_) {
     auto row = db_->run(p.id);
     const std::string st = row ? row->state : "pending";
+    p.state = st;
     bool has_restart = !restart_files(p.dir).empty();
     if (opts_.dry_run) p.predicted_core_s = predict(p);
     if (st == "done" || st == "not_steady") {
@@ -264,7 +265,9 @@ std::optional<double> Manager::extended_duration(const std::string& id, const St
 }
 
 bool Manager::start(const PlannedRun& p, int n_extend) {
-  std::vector<std::string> from{"pending", "interrupted", "cancelled"};
+  // A run cancelled after this manager planned it stays cancelled.
+  std::vector<std::string> from{"pending", "interrupted"};
+  if (p.state == "cancelled") from.push_back("cancelled");
   if (opts_.retry_failed) from.push_back("failed");
   if (opts_.retry_diverged) from.push_back("diverged");
   if (p.action == "extend") from.insert(from.end(), {"done", "not_steady"});

@@ -44,6 +44,7 @@ std::vector<StatRow> analyse_run(const std::string& run_id, const std::string& d
 struct PlannedRun {
   RunPlan plan;
   std::string id, dir, action, note;
+  std::string state;  // database state when planned
   double predicted_core_s = -1;
 };
 

@@ -4,11 +4,50 @@
 It writes spec.yaml, series.csv (relaxation transient + AR(1) noise), progress.json and
 restart/restart_<step>.h5 (text, not HDF5), exits 0/2/3/4/5 as documented, writes a restart file
 on SIGTERM/SIGINT and exits 5. Every invocation is appended to DIR/invocations.log.
-Knobs (environment): FAKE_SLURRY_SLEEP seconds per sample row (default 0.002);
+Needs only the Python standard library (reads the block YAML that `campaign` writes; writes
+spec.yaml as JSON, which is YAML). Knobs (environment): FAKE_SLURRY_SLEEP seconds per sample row (default 0.002);
 suspension.re_inf >= 40 diverges at t = 1.
 """
 import json, math, os, random, signal, sys, time
-import yaml
+
+
+def scalar(v):
+    v = v.strip()
+    if len(v) >= 2 and v[0] == v[-1] and v[0] in "'\"":
+        return v[1:-1]
+    if v in ("true", "false"):
+        return v == "true"
+    try:
+        return int(v)
+    except ValueError:
+        pass
+    try:
+        return float(v)
+    except ValueError:
+        return v
+
+
+def load_yaml(path):
+    """Block-style nested maps of scalars (what yaml-cpp emits for a run spec), or JSON."""
+    text = open(path).read()
+    if text.lstrip().startswith("{"):
+        return json.loads(text)
+    root, stack = {}, [(-1, None)]
+    stack[0] = (-1, root)
+    for line in text.splitlines():
+        if not line.strip() or line.lstrip().startswith("#") or line.strip() == "---":
+            continue
+        ind = len(line) - len(line.lstrip())
+        key, _, val = line.strip().partition(":")
+        while stack[-1][0] >= ind:
+            stack.pop()
+        parent = stack[-1][1]
+        if val.strip() == "":
+            parent[key] = {}
+            stack.append((ind, parent[key]))
+        else:
+            parent[key] = scalar(val)
+    return root
 
 VERSION = "fake-slurry 1.0"
 STEPS_PER_SAMPLE = 10
@@ -46,7 +85,7 @@ def parse_sets(args):
     while i < len(args):
         if args[i] == "--set":
             k, v = args[i + 1].split("=", 1)
-            sets[k] = yaml.safe_load(v)
+            sets[k] = scalar(v)
             i += 2
         else:
             rest.append(args[i])
@@ -88,7 +127,7 @@ def main(argv):
     cmd, args = argv[0], argv[1:]
     sets, rest = parse_sets(args)
     if cmd == "info":
-        spec = flatten(yaml.safe_load(open(rest[0])))
+        spec = flatten(load_yaml(rest[0]))
         spec.update(sets)
         print(json.dumps(info(spec)))
         return 0
@@ -97,7 +136,7 @@ def main(argv):
             return 1
         out = rest[rest.index("--out") + 1]
         try:
-            spec = flatten(yaml.safe_load(open(rest[0])))
+            spec = flatten(load_yaml(rest[0]))
         except OSError as e:
             print(f"slurry: cannot read spec: {e}", file=sys.stderr)
             return 2
@@ -110,7 +149,7 @@ def main(argv):
     elif cmd == "resume":
         out = rest[0]
         try:
-            spec = flatten(yaml.safe_load(open(os.path.join(out, "spec.yaml"))))
+            spec = flatten(load_yaml(os.path.join(out, "spec.yaml")))
         except OSError:
             print(f"slurry: {out}/spec.yaml missing", file=sys.stderr)
             return 4
@@ -129,7 +168,7 @@ def main(argv):
     d = nest(spec)
     d["derived"] = info(spec)
     d["solver_version"] = VERSION
-    atomic_write(os.path.join(out, "spec.yaml"), yaml.safe_dump(d))
+    atomic_write(os.path.join(out, "spec.yaml"), json.dumps(d, indent=1))
     dt = getf(spec, "run.sample_every", 0.1)
     total = int(round(getf(spec, "run.duration", 50) / dt)) * STEPS_PER_SAMPLE
     restart_every = max(1, int(round(getf(spec, "run.restart_every", 10) / dt))) * STEPS_PER_SAMPLE

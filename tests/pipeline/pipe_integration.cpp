@@ -230,9 +230,35 @@ TEST(Pipeline, SigkillOfASolverIsResumedFromItsNewestRestart) {
     EXPECT_NE(r.reason.find("signal 9"), std::string::npos) << r.reason;
   }
   EXPECT_EQ(c.run("status ksolver > /dev/null"), kRunsFailed);
-  ASSERT_EQ(c.run("resume ksolver --progress-every 0 2>/dev/null || " + pipetest::campaign_cmd(c.solver) + " resume ksolver"), 0);
+  ASSERT_EQ(c.run("resume ksolver --progress-every 0"), 0);
   expect_complete_without_restart_from_scratch(c, 1);
   EXPECT_EQ(c.run("status ksolver > /dev/null"), 0);
+}
+
+TEST(Pipeline, CancelStopsRunsAndALaterSubmitTakesThemUp) {
+  Campaign c("cancel", spec_text("cancel", "  run.seed: [1, 2]\n", 6, 1), FAKE_SLURRY, "FAKE_SLURRY_SLEEP=0.005");
+  pid_t m = c.spawn("submit spec.yaml -j 1 --progress-every 0");
+  ASSERT_TRUE(wait_for(
+      [&] {
+        try {
+          Db db(c.db());
+          for (auto& r : db.runs("cancel"))
+            if (r.state == "running" && restart_files(r.dir).size() >= 1) return true;
+        } catch (...) {
+        }
+        return false;
+      },
+      30));
+  EXPECT_EQ(c.run("cancel cancel"), 0);
+  int st = 0;
+  waitpid(m, &st, 0);
+  EXPECT_EQ(WEXITSTATUS(st), kRunsFailed);
+  {
+    Db db(c.db());
+    for (auto& r : db.runs("cancel")) EXPECT_EQ(r.state, "cancelled") << r.id;
+  }
+  ASSERT_EQ(c.run("submit spec.yaml --progress-every 0"), 0);
+  expect_complete_without_restart_from_scratch(c, 2);
 }
 
 TEST(Pipeline, DivergedRunShowsItsCauseAndIsNotRetriedBlindly) {
@@ -251,9 +277,9 @@ TEST(Pipeline, DivergedRunShowsItsCauseAndIsNotRetriedBlindly) {
   EXPECT_EQ(c.run("logs " + div_id + " > logs.txt"), 0);
   EXPECT_NE(read_file(c.dir.path + "/logs.txt").find("speed_guard"), std::string::npos);
   EXPECT_EQ(c.run("submit spec.yaml --progress-every 0"), kRunsFailed);
-  EXPECT_EQ(c.run("retry div --failed"), kRunsFailed);
+  EXPECT_EQ(c.run("retry div --failed --progress-every 0"), kRunsFailed);
   EXPECT_EQ(db.attempts(div_id).size(), 1u);  // never retried blindly
-  EXPECT_EQ(c.run("retry div --diverged"), kRunsFailed);
+  EXPECT_EQ(c.run("retry div --diverged --progress-every 0"), kRunsFailed);
   EXPECT_EQ(db.attempts(div_id).size(), 2u);
 }
 
@@ -288,6 +314,7 @@ TEST(Pipeline, RealSlurryKillAndResume) {
         try {
           Db db(c.db());
           auto runs = db.runs("real");
+          if (!runs.empty() && runs[0].state == "failed") return true;  // reported below
           if (runs.empty() || runs[0].state != "running" || restart_files(runs[0].dir).empty()) return false;
           dir = runs[0].dir;
           return true;
@@ -296,6 +323,11 @@ TEST(Pipeline, RealSlurryKillAndResume) {
         }
       },
       120));
+  {
+    Db db(c.db());
+    auto r = db.runs("real")[0];
+    ASSERT_NE(r.state, "failed") << r.reason;
+  }
   ::kill(m, SIGKILL);
   waitpid(m, nullptr, 0);
   ASSERT_EQ(c.run("submit spec.yaml --progress-every 0"), 0) << read_file(c.dir.path + "/campaign.log");
