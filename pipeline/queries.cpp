@@ -150,8 +150,12 @@ Table filter_rows(const Table& t, const std::string& where) {
       const std::string& cell = r[ci];
       double a, b;
       int cmp;
+      const bool ordering = op != "=" && op != "==" && op != "!=";
       if (numeric(cell, a) && numeric(val, b)) cmp = a < b ? -1 : (a > b ? 1 : 0);
-      else cmp = cell.compare(val) < 0 ? -1 : (cell == val ? 0 : 1);
+      else if (ordering && cell.empty()) {  // a missing value is neither smaller nor larger
+        keep = false;
+        continue;
+      } else cmp = cell.compare(val) < 0 ? -1 : (cell == val ? 0 : 1);
       bool ok = (op == "=" || op == "==") ? cmp == 0 : op == "!=" ? cmp != 0 : op == "<" ? cmp < 0
               : op == "<=" ? cmp <= 0 : op == ">" ? cmp > 0 : cmp >= 0;
       if (!ok) keep = false;
