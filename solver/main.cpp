@@ -42,12 +42,18 @@ int main(int argc, char** argv) {
   series->add_option("dir", dir, "Run directory")->required();
   series->add_flag("--csv", csv, "CSV output (the default and only format for now)");
 
+  auto* keys = app.add_subcommand("keys", "List every run-spec key: type, default, allowed range, unit, meaning");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : slurry::kUsage;
   }
 
+  if (*keys) {
+    fmt::print("{}", slurry::schema_markdown());
+    return 0;
+  }
   if (*run) return slurry::run_new(spec_path, out_dir, sets);
   if (*resume) return slurry::run_resume(dir, sets);
   if (*info) {

@@ -172,6 +172,24 @@ std::vector<std::string> schema_keys() {
   return ks;
 }
 
+std::string schema_markdown() {
+  std::string out = "| key | type | default | allowed | unit | meaning |\n|---|---|---|---|---|---|\n";
+  for (const auto& [k, ks] : schema_table()) {
+    const YAML::Node& s = ks.node;
+    std::string allowed;
+    if (ks.type == "enum") {
+      for (const auto& v : s["values"]) allowed += (allowed.empty() ? "" : ", ") + v.as<std::string>();
+    } else if (ks.type == "boolean") {
+      allowed = "true, false";
+    } else {
+      allowed = range_text(s) + (ks.type == "number_or_inf" ? " or inf" : "");
+    }
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k, ks.type, s["default"].as<std::string>(), allowed,
+                       ks.unit, s["doc"] ? s["doc"].as<std::string>() : "");
+  }
+  return out;
+}
+
 RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::string>& overrides,
                        const std::string& src) {
   YAML::Node user;

@@ -44,5 +44,7 @@ RunSpec load_run_spec(const std::string& path, const std::vector<std::string>& o
 
 // All schema key paths (for "did you mean").
 std::vector<std::string> schema_keys();
+// The schema as a Markdown table (slurry keys).
+std::string schema_markdown();
 
 }  // namespace slurry

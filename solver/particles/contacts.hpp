@@ -27,7 +27,12 @@ struct SoftSphereContact {
 };
 
 // Radial lubrication F = -3/8 pi nu rho d^2 du_r (1/s - 10/d) for s < d/10, saturated at s = d/100.
-// Integrated exactly pair by pair: the relative radial velocity decays by exp(-2 c dt / m).
+// Integrated exactly pair by pair. The other forces of the step (contacts, drag) changed the
+// relative radial velocity from v0 (start of step) to v1; over the step they act as a constant
+// acceleration a = v1 - v0, so dv/dt = -gamma v + a with gamma = 2 c / m and
+//   v = v0 exp(-gamma dt) + a (1 - exp(-gamma dt)) / gamma.
+// Applying the decay to v1 instead (plain splitting) would let a stiff lubrication cancel the
+// contact repulsion every step, and loaded contacts would sink into each other.
 struct Lubrication {
   double nu, rho = 1.0;
   double coefficient(double s, double d) const {  // c(s) with F = -c du_r
@@ -35,13 +40,24 @@ struct Lubrication {
     s = std::fmax(s, 0.01 * d);
     return 3.0 / 8.0 * M_PI * nu * rho * d * d * (1.0 / s - 10.0 / d);
   }
+  // No other forces during the step: the relative radial velocity decays by exp(-2 c dt / m).
   void operator()(Particles& p, const std::vector<Pair>& pairs, double dt) const {
+    (*this)(p, pairs, dt, p.ux, p.uy, p.uz);
+  }
+  // u0*: particle velocities at the start of the step (before drag and contacts).
+  void operator()(Particles& p, const std::vector<Pair>& pairs, double dt, const std::vector<double>& u0x,
+                  const std::vector<double>& u0y, const std::vector<double>& u0z) const {
+    const bool same = &u0x == &p.ux;
     for (const Pair& c : pairs) {
       const double k = coefficient(c.dist - p.diameter, p.diameter);
       if (k == 0.0) continue;
-      const double vr = (p.ux[c.j] - p.ux[c.i]) * c.nx + (p.uy[c.j] - p.uy[c.i]) * c.ny +
+      const double v1 = (p.ux[c.j] - p.ux[c.i]) * c.nx + (p.uy[c.j] - p.uy[c.i]) * c.ny +
                         (p.uz[c.j] - p.uz[c.i]) * c.nz;
-      const double dv = vr * (std::exp(-2.0 * k * dt / p.mass) - 1.0);  // change of vr
+      const double v0 = same ? v1 : (u0x[c.j] - u0x[c.i]) * c.nx + (u0y[c.j] - u0y[c.i]) * c.ny +
+                                        (u0z[c.j] - u0z[c.i]) * c.nz;
+      const double g = 2.0 * k * dt / p.mass, e = std::exp(-g);
+      const double v = v0 * e + (v1 - v0) * (1.0 - e) / g;
+      const double dv = v - v1;
       p.ux[c.j] += 0.5 * dv * c.nx, p.uy[c.j] += 0.5 * dv * c.ny, p.uz[c.j] += 0.5 * dv * c.nz;
       p.ux[c.i] -= 0.5 * dv * c.nx, p.uy[c.i] -= 0.5 * dv * c.ny, p.uz[c.i] -= 0.5 * dv * c.nz;
     }

@@ -109,10 +109,11 @@ void PeriodicSettling::step() {
   std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
   std::fill(p_.fz.begin(), p_.fz.end(), 0.0);
   const std::vector<Pair>* pairs = neighbours_ ? &neighbours_->find_pairs(p_) : nullptr;
+  if (lubrication_) u0x_ = p_.ux, u0y_ = p_.uy, u0z_ = p_.uz;  // start-of-step velocities
   if (contacts_) max_overlap_since_row_ = std::max(max_overlap_since_row_, (*contacts_)(p_, *pairs));
   const double body[3] = {liquid_body_force_ + correction_[0], correction_[1], correction_[2]};
   coupling_.apply_drag(p_, drag_, 1.0, body);           // eq. 5 with F_h = F_D (eq. 8), implicit
-  if (lubrication_) (*lubrication_)(p_, *pairs, 1.0);   // radial lubrication, implicit per pair
+  if (lubrication_) (*lubrication_)(p_, *pairs, 1.0, u0x_, u0y_, u0z_);  // radial lubrication, exact per pair
   coupling_.spread_drag();                              // -F_D to the lattice (eq. 4)
 
   LatticeSources src;

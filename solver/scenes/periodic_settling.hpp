@@ -60,6 +60,7 @@ class PeriodicSettling {
   std::optional<Lubrication> lubrication_;
   std::vector<double> vort_x_, vort_y_, vort_z_;  // rotation only
   std::vector<double> u_pred_x_, u_pred_y_, u_pred_z_;  // liquid velocity the coupling sees
+  std::vector<double> u0x_, u0y_, u0z_;  // lubrication only: particle velocities at the start of the step
   double net_gravity_ = 0;        // -(rho_s - rho_m) g V_p on each particle
   double liquid_body_force_ = 0;  // g (rho_m - rho), per unit liquid volume (PHYSICS.md Sec. 5)
   double correction_[3] = {0, 0, 0};       // remedy: uniform force density on the liquid next step
