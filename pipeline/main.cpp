@@ -241,6 +241,7 @@ int main(int argc, char** argv) {
         std::string out;
         for (auto& [d, n] : targets) {
           Db db(d);
+          for (auto& o : db.recover_orphans()) spdlog::warn("run {}: its manager is gone; now interrupted (resumable)", o);
           auto v = load_views(db, n);
           std::map<std::string, int> counts;
           for (auto& r : v) {
@@ -267,6 +268,7 @@ int main(int argc, char** argv) {
     if (*cancel) {
       Located l = locate(g, camp);
       Db db(l.db);
+      db.recover_orphans();
       int n = 0;
       for (auto& r : db.runs(l.name)) {
         if (!cancel_runs.empty() &&

@@ -190,6 +190,11 @@ TEST(Pipeline, SigkillOfTheManagerLosesNothingAndRunsResume) {
     Db db(c.db());
     for (auto& id : in_flight) EXPECT_EQ(db.run(id)->state, "running");  // stale lease left behind
   }
+  EXPECT_EQ(c.run("status kill > status.txt"), kRunsFailed);  // any command finds the orphans
+  {
+    Db db(c.db());
+    for (auto& id : in_flight) EXPECT_EQ(db.run(id)->state, "interrupted");
+  }
   ASSERT_EQ(c.run("submit spec.yaml -j 2 --progress-every 0"), 0);
   expect_complete_without_restart_from_scratch(c, 4);
   Db db(c.db());
