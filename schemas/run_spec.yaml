@@ -82,6 +82,13 @@ keys:
     max: 0.5
     unit: "d"
     doc: "Largest accepted contact overlap under one particle's net weight, (1 - phi)(rho_s - rho)/rho_s g t_c^2 / (pi^2 d) (PHYSICS.md Sec. 6). It grows as u_inf_lattice^2 / Re_inf; runs above it are refused (soft contacts let particles interpenetrate and the run diverges)."
+  numerics.max_lubrication_damping:
+    type: number
+    default: 3.0
+    min: 0.01
+    max: 100.0
+    unit: "-"
+    doc: "Largest accepted saturated lubrication damping per time step, 2 c_sat Delta_t / m = 405 nu Delta_t rho / (rho_s d^2). Measured (tests/validation_stability.cpp): 2.5 runs clean at Re_inf = 0.1; 5 lets loaded contacts sink to 0.1-0.8 d and the run diverges. It grows as u_inf_lattice / Re_inf; runs above it are refused."
   numerics.speed_guard:
     type: number
     default: 0.25

@@ -56,3 +56,28 @@ INSTANTIATE_TEST_SUITE_P(Extremes, StabilityCorner, ::testing::ValuesIn(corners(
   return fmt::format("phi{}_re{}_d{}_lambda{}", int(c.phi * 100), int(c.re_inf * 10), int(c.d_over_dx * 100),
                      int(c.lambda_over_d));
 });
+
+// A refused corner is not a dead end: the window the refusal quotes runs. phi = 0.3, Re_inf = 0.1,
+// d = 0.75 Delta, lambda = d (least smooth phi_c) at 95% of the largest accepted u_inf_lattice.
+TEST(StabilityWindow, RefusedCornerRunsInsideTheQuotedWindow) {
+  auto probe = test::spec_with({"suspension.solids_fraction=0.3", "suspension.re_inf=0.1", "numerics.d_over_dx=0.75",
+                                "numerics.lambda_over_d=1"});
+  EXPECT_THROW(derive_lattice_units(probe), SpecError);
+  const VelocityWindow w = stable_u_inf_window(probe);
+  ASSERT_LT(w.lo, w.hi);
+  auto spec = test::spec_with({"suspension.solids_fraction=0.3", "suspension.re_inf=0.1", "numerics.d_over_dx=0.75",
+                               "numerics.lambda_over_d=1", fmt::format("numerics.u_inf_lattice={}", 0.95 * w.hi)});
+  const LatticeUnits lu = derive_lattice_units(spec);
+  PeriodicSettling scene(spec, lu);
+  scene.initialise();
+  double max_overlap = 0;
+  const auto steps = std::llround(5 * lu.steps_per_time_unit);
+  for (long i = 1; i <= steps && scene.failure().empty(); ++i) {
+    scene.step();
+    if (i % lu.sample_interval == 0) max_overlap = std::max(max_overlap, scene.sample().max_overlap_d);
+  }
+  EXPECT_TRUE(scene.failure().empty()) << scene.failure();
+  // the paper's figure is 1e-2 d; the window is set from single-particle estimates, so allow 2x
+  EXPECT_LT(max_overlap, 0.02);
+  std::cout << fmt::format("u_inf_lattice = {:.4g}: ran 5 d/u_inf, max overlap {:.3g} d\n", 0.95 * w.hi, max_overlap);
+}

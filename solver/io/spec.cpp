@@ -234,6 +234,7 @@ RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::stri
   r.min_tau_margin = num("numerics.min_tau_margin");
   r.speed_guard = num("numerics.speed_guard");
   r.max_weight_overlap = num("numerics.max_weight_overlap");
+  r.max_lubrication_damping = num("numerics.max_lubrication_damping");
   r.drag_beta = num("physics.drag.beta");
   r.drag_superficial_re = val["physics.drag.reynolds"].as<std::string>() == "superficial";
   r.contacts = val["physics.contacts"].as<bool>();

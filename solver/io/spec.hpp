@@ -21,7 +21,7 @@ struct RunSpec {
   // numerics
   double d_over_dx = 1.0, lambda_over_d = 1.5;  // lambda_over_d = +inf: uniform mapping
   double u_inf_lattice = 0.02, trt_magic = 0.1875, min_tau_margin = 0.002, speed_guard = 0.25;
-  double max_weight_overlap = 0.05;
+  double max_weight_overlap = 0.05, max_lubrication_damping = 3.0;
   // physics
   double drag_beta = 2.65;
   bool drag_superficial_re = false;  // physics.drag.reynolds == superficial

@@ -32,11 +32,6 @@ LatticeUnits derive_lattice_units(const RunSpec& s) {
   lu.u_inf = s.u_inf_lattice;
   lu.nu = lu.u_inf * lu.d / s.re_inf;
   lu.tau = 3.0 * lu.nu + 0.5;
-  if (lu.tau - 0.5 < s.min_tau_margin)
-    throw SpecError(fmt::format(
-        "derived tau - 1/2 = {:.3g} (nu = u_inf d / Re_inf = {:.3g}) is below the stability floor "
-        "numerics.min_tau_margin = {}: raise numerics.u_inf_lattice (now {}) or numerics.d_over_dx (now {})",
-        lu.tau - 0.5, lu.nu, s.min_tau_margin, s.u_inf_lattice, s.d_over_dx));
   if (lu.tau > 5.0)
     throw SpecError(fmt::format("derived tau = {:.3g} exceeds 5 (inaccurate, slow): lower numerics.u_inf_lattice "
                                 "(now {}) or raise suspension.re_inf", lu.tau, s.u_inf_lattice));
@@ -54,19 +49,50 @@ LatticeUnits derive_lattice_units(const RunSpec& s) {
   lu.contact_stiffness = M_PI * M_PI * lu.particle_mass / (tc * tc);
   // PHYSICS.md Sec. 6: net weight (1 - phi)(rho_s - rho) g V_p over k, in units of d
   lu.weight_overlap = (1.0 - lu.solids_fraction) * (lu.rho_s - 1.0) * lu.g * vp / lu.contact_stiffness / lu.d;
-  if (s.contacts && lu.weight_overlap > s.max_weight_overlap) {
-    const double u_ok = s.u_inf_lattice * std::sqrt(s.max_weight_overlap / lu.weight_overlap);
+  lu.lubrication_damping = 2.0 * 33.75 * M_PI * lu.nu * lu.d / lu.particle_mass;  // c_sat = 33.75 pi rho nu d
+  const VelocityWindow win = stable_u_inf_window(s);
+  auto advice = [&] {
+    if (win.lo > win.hi)
+      return fmt::format("no numerics.u_inf_lattice passes all limits here (needs >= {:.3g} for tau and <= {:.3g} "
+                         "for the contacts); raise numerics.d_over_dx or relax the limit", win.lo, win.hi);
+    return fmt::format("choose numerics.u_inf_lattice in [{:.3g}, {:.3g}] (now {})", win.lo, win.hi, s.u_inf_lattice);
+  };
+  if (lu.tau - 0.5 < s.min_tau_margin)
+    throw SpecError(fmt::format(
+        "derived tau - 1/2 = {:.3g} (nu = u_inf d / Re_inf = {:.3g}) is below the stability floor "
+        "numerics.min_tau_margin = {}: {}", lu.tau - 0.5, lu.nu, s.min_tau_margin, advice()));
+  if (s.contacts && lu.weight_overlap > s.max_weight_overlap)
     throw SpecError(fmt::format(
         "numerics.u_inf_lattice = {}: one particle's net weight compresses a contact by {:.3g} d, above "
-        "numerics.max_weight_overlap = {} d (the overlap grows as u_inf_lattice^2 / Re_inf); lower "
-        "numerics.u_inf_lattice to {:.3g} or less",
-        s.u_inf_lattice, lu.weight_overlap, s.max_weight_overlap, 0.99 * u_ok));
-  }
+        "numerics.max_weight_overlap = {} d (it grows as u_inf_lattice^2 / Re_inf): {}",
+        s.u_inf_lattice, lu.weight_overlap, s.max_weight_overlap, advice()));
+  if (s.lubrication && lu.lubrication_damping > s.max_lubrication_damping)
+    throw SpecError(fmt::format(
+        "numerics.u_inf_lattice = {}: saturated lubrication damps a pair by {:.3g} per time step, above "
+        "numerics.max_lubrication_damping = {} (loaded contacts sink in and the run diverges; it grows as "
+        "u_inf_lattice / Re_inf): {}",
+        s.u_inf_lattice, lu.lubrication_damping, s.max_lubrication_damping, advice()));
   // populations (2 x 19) + rho, u (4) + phi_c and previous (2) + force (3) doubles per cell
   double per_cell = (38 + 4 + 2 + 3) * 8.0 + (s.rotation ? 24.0 : 0.0);
   double per_particle = 13 * 8.0 + (s.rotation ? 48.0 : 0.0);
   lu.memory_bytes = per_cell * double(lu.n_cells) + per_particle * double(lu.n_particles);
   return lu;
+}
+
+VelocityWindow stable_u_inf_window(const RunSpec& s) {
+  // tau - 1/2 = 3 u d / Re >= margin
+  const double d = s.d_over_dx, phi = s.solids_fraction, rs = s.density_ratio;
+  VelocityWindow w{s.min_tau_margin * s.re_inf / (3.0 * d), INFINITY};
+  // weight overlap = (1 - phi)(rs - 1)/rs g t_c^2 / (pi^2 d), g = 18 nu u SN / ((rs - 1) d^2), nu = u d / Re
+  if (s.contacts) {
+    const double per_u2 = (1.0 - phi) / rs * 18.0 * schiller_naumann(s.re_inf) * d / s.re_inf / (d * d) *
+                          s.contact_time_steps * s.contact_time_steps / (M_PI * M_PI * d);
+    w.hi = std::min(w.hi, std::sqrt(s.max_weight_overlap / per_u2));
+  }
+  // lubrication damping = 405 nu / (rs d^2) = 405 u / (rs d Re)
+  if (s.lubrication) w.hi = std::min(w.hi, s.max_lubrication_damping * rs * d * s.re_inf / 405.0);
+  w.hi = std::min(w.hi, 0.1);  // the schema's upper limit
+  return w;
 }
 
 std::string lattice_units_json(const RunSpec& s, const LatticeUnits& lu) {
@@ -79,10 +105,10 @@ std::string lattice_units_json(const RunSpec& s, const LatticeUnits& lu) {
       "{{\"scene\": \"{}\", \"cells\": [{}, {}, {}], \"n_cells\": {}, \"particles\": {}, "
       "\"solids_fraction_actual\": {:.6f}, \"d_lattice\": {}, \"lambda_lattice\": {}, \"tau\": {:.6f}, "
       "\"nu_lattice\": {:.6g}, \"g_lattice\": {:.6g}, \"u_inf_lattice\": {}, \"steps_per_d_over_u_inf\": {:.6g}, "
-      "\"total_steps\": {}, \"contact_stiffness_lattice\": {:.6g}, \"weight_overlap_d\": {:.4g}, \"memory_bytes\": {:.0f}, \"modules\": [{}]}}",
+      "\"total_steps\": {}, \"contact_stiffness_lattice\": {:.6g}, \"weight_overlap_d\": {:.4g}, \"lubrication_damping\": {:.4g}, \"memory_bytes\": {:.0f}, \"modules\": [{}]}}",
       s.scene, lu.nx, lu.ny, lu.nz, lu.n_cells, lu.n_particles, lu.solids_fraction, lu.d,
       std::isinf(lu.lambda) ? std::string("\"inf\"") : fmt::format("{}", lu.lambda), lu.tau, lu.nu, lu.g, lu.u_inf,
-      lu.steps_per_time_unit, lu.total_steps, lu.contact_stiffness, lu.weight_overlap, lu.memory_bytes, modules);
+      lu.steps_per_time_unit, lu.total_steps, lu.contact_stiffness, lu.weight_overlap, lu.lubrication_damping, lu.memory_bytes, modules);
 }
 
 }  // namespace slurry

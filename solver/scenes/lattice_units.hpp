@@ -25,11 +25,17 @@ struct LatticeUnits {
   std::int64_t sample_interval = 1, restart_interval = 1, snapshot_interval = 0;
   double contact_stiffness = 0; // k = pi^2 m / t_c^2
   double weight_overlap = 0;    // contact overlap / d under one particle's net weight
+  double lubrication_damping = 0;  // 2 c_sat dt / m, saturated lubrication per time step
   double memory_bytes = 0;      // estimate of the run's allocation
 };
 
 // Throws SpecError when the domain is not a whole even number of cells or tau leaves the stable region.
 LatticeUnits derive_lattice_units(const RunSpec& spec);
+
+// The window of numerics.u_inf_lattice that passes every stability limit of the spec (tau margin
+// from below; contact overlap under weight and lubrication damping from above). lo > hi: none.
+struct VelocityWindow { double lo, hi; };
+VelocityWindow stable_u_inf_window(const RunSpec& spec);
 
 // Schiller-Naumann correction 1 + 0.15 Re^0.687.
 inline double schiller_naumann(double re);
