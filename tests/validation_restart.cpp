@@ -51,7 +51,7 @@ fs::path write_spec(const fs::path& dir) {
   // a small, fast case with every module on: d = Delta, 12 x 6 x 6 cells, lambda = 1.5 d
   std::ofstream(dir / "spec.in.yaml") << "scene: periodic_settling\nsuspension:\n  d_over_nx: 0.083333333333333333\n"
                                          "physics:\n  rotation: true\nrun:\n  duration: 8\n  sample_every: 0.1\n"
-                                         "  restart_every: 2\n  progress_every: 0\n  threads: 1\n";
+                                         "  restart_every: 2\n  progress_every: 1000\n  threads: 1\n";
   return dir / "spec.in.yaml";
 }
 }  // namespace

@@ -172,6 +172,7 @@ struct Driver {
       }
     }
     progress("finished", "", true);
+    spdlog::info("time per module: {}", scene->timing_report());
     return kFinished;
   }
 

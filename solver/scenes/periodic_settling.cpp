@@ -101,20 +101,29 @@ void PeriodicSettling::rotate() {
 
 void PeriodicSettling::step() {
   const std::size_t N = p_.size();
+  ModuleClock clock(timings_);
   clipped_since_row_ += coupling_.map_solids_fraction(p_);                  // phi, phi_c (eq. 10)
+  clock.lap(Module::map_volume);
   LatticeSources bare;  // no forces: the bare velocity j/rho at the start of the step
   lattice_.predict_velocity(bare, u_pred_x_, u_pred_y_, u_pred_z_);
+  clock.lap(Module::lattice_moments);
   coupling_.interpolate(p_, u_pred_x_, u_pred_y_, u_pred_z_);              // u, phi at particles
+  clock.lap(Module::interpolate);
   std::fill(p_.fx.begin(), p_.fx.end(), net_gravity_);
   std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
   std::fill(p_.fz.begin(), p_.fz.end(), 0.0);
   const std::vector<Pair>* pairs = neighbours_ ? &neighbours_->find_pairs(p_) : nullptr;
   if (lubrication_) u0x_ = p_.ux, u0y_ = p_.uy, u0z_ = p_.uz;  // start-of-step velocities
+  clock.lap(Module::neighbour_search);
   if (contacts_) max_overlap_since_row_ = std::max(max_overlap_since_row_, (*contacts_)(p_, *pairs));
+  clock.lap(Module::contacts);
   const double body[3] = {liquid_body_force_ + correction_[0], correction_[1], correction_[2]};
   coupling_.apply_drag(p_, drag_, 1.0, body);           // eq. 5 with F_h = F_D (eq. 8), implicit
+  clock.lap(Module::drag);
   if (lubrication_) (*lubrication_)(p_, *pairs, 1.0, u0x_, u0y_, u0z_);  // radial lubrication, exact per pair
+  clock.lap(Module::lubrication);
   coupling_.spread_drag();                              // -F_D to the lattice (eq. 4)
+  clock.lap(Module::spread_force);
 
   LatticeSources src;
   for (int a = 0; a < 3; ++a) src.body_force[a] = body[a];
@@ -125,7 +134,9 @@ void PeriodicSettling::step() {
   }
   lattice_.step(src);
   for (int a = 0; a < 3; ++a) last_body_[a] = body[a];
+  clock.lap(Module::lattice);
   if (spec_.rotation) rotate();
+  clock.lap(Module::rotation);
   for (std::size_t k = 0; k < N; ++k) {  // eq. 7
     p_.x[k] = wrap(p_.x[k] + p_.ux[k], p_.box[0]);
     p_.y[k] = wrap(p_.y[k] + p_.uy[k], p_.box[1]);
@@ -133,6 +144,7 @@ void PeriodicSettling::step() {
   }
   coupling_.end_step();
   ++step_;
+  clock.lap(Module::integrate);
 
   double mom[3], lm;
   measure_momentum(mom, lm);
@@ -167,6 +179,18 @@ void PeriodicSettling::step() {
   else if (std::sqrt(umax2) > spec_.speed_guard)
     failure_ = fmt::format("speed guard: max |u| = {:.4g} Delta/Delta_t exceeds numerics.speed_guard = {} at step {}",
                            std::sqrt(umax2), spec_.speed_guard, step_);
+  clock.lap(Module::diagnostics);
+}
+
+std::string PeriodicSettling::timing_report() const {
+  double total = 0;
+  for (double t : timings_.seconds) total += t;
+  std::string out;
+  for (int m = 0; m < kModules; ++m) {
+    if (timings_.seconds[m] == 0.0) continue;
+    out += fmt::format("{}{} {:.1f}%", out.empty() ? "" : ", ", kModuleNames[m], 100.0 * timings_.seconds[m] / total);
+  }
+  return out;
 }
 
 Sample PeriodicSettling::sample() {

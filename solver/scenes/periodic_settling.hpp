@@ -1,6 +1,7 @@
 // Scene: fully periodic settling box (Sec. 2.1). Composes the lattice core with the modules the
 // spec enables; a module that is off is never constructed and allocates nothing.
 #pragma once
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -25,6 +26,27 @@ struct Sample {
   std::int64_t clipped_cells;
 };
 
+// Wall time per module of the step (the scene's cost breakdown, printed at the end of a run).
+enum class Module { map_volume, lattice_moments, interpolate, neighbour_search, contacts, drag, lubrication,
+                    spread_force, lattice, rotation, integrate, diagnostics };
+inline constexpr int kModules = 12;
+inline constexpr const char* kModuleNames[kModules] = {
+    "map_volume", "lattice_moments", "interpolate", "neighbour_search", "contacts", "drag", "lubrication",
+    "spread_force", "lattice", "rotation", "integrate", "diagnostics"};
+struct ModuleTimings { double seconds[kModules] = {}; };
+class ModuleClock {
+ public:
+  explicit ModuleClock(ModuleTimings& t) : t_(t), last_(std::chrono::steady_clock::now()) {}
+  void lap(Module m) {
+    const auto now = std::chrono::steady_clock::now();
+    t_.seconds[static_cast<int>(m)] += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+ private:
+  ModuleTimings& t_;
+  std::chrono::steady_clock::time_point last_;
+};
+
 class PeriodicSettling {
  public:
   PeriodicSettling(const RunSpec& spec, const LatticeUnits& lu);
@@ -45,6 +67,8 @@ class PeriodicSettling {
   const Coupling& coupling() const { return coupling_; }
   const LatticeUnits& units() const { return lu_; }
   double total_momentum_x() const;  // lattice units, liquid + particles
+  const ModuleTimings& timings() const { return timings_; }
+  std::string timing_report() const;  // share of the step's wall time per module
 
  private:
   void measure_momentum(double out[3], double& liquid_mass) const;
@@ -73,6 +97,7 @@ class PeriodicSettling {
   double liquid_mass0_ = 0, total_mass_ = 0;
   std::int64_t step_ = 0;
   std::string failure_;
+  ModuleTimings timings_;
 };
 
 }  // namespace slurry
