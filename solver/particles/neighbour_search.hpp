@@ -15,13 +15,15 @@ struct Pair {
 class NeighbourSearch {
  public:
   explicit NeighbourSearch(double cutoff) : cutoff_(cutoff) {}
-  // Rebuilds the pair list; pairs are ordered by (cell of i, i, j) and each appears once.
+  // Rebuilds the pair list; pairs are ordered by (cell of i, i, neighbour cell, j), each appears once.
   const std::vector<Pair>& find_pairs(const Particles& p);
   const std::vector<Pair>& pairs() const { return pairs_; }
 
  private:
   double cutoff_;
-  std::vector<int> head_, next_;
+  int ncell_ = -1, nc_[3] = {0, 0, 0};
+  std::vector<int> neighbour_start_, neighbour_cells_;  // per cell: its unique neighbour cells
+  std::vector<int> cell_of_, cell_start_, sorted_, fill_;
   std::vector<Pair> pairs_;
 };
 
