@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("[slurry] %^%l%$: %v");
 
   CLI::App app{"slurry " SLURRY_VERSION ": dense solid-liquid suspensions, lattice Boltzmann + point particles"};
+  app.set_version_flag("--version", std::string("slurry ") + SLURRY_VERSION);
   app.require_subcommand(1);
   std::string spec_path, out_dir, dir;
   std::vector<std::string> sets;
