@@ -332,6 +332,7 @@ bool Manager::start(const PlannedRun& p, int n_extend) {
         std::fclose(f);
       }
     }
+    fs::remove(fs::path(p.dir) / "progress.json");  // the last attempt's: not this one's progress
     long long pid = exec_->start(j);
     db_->set_solver_pid(p.id, pid);
     AttemptRow a;
@@ -373,6 +374,7 @@ bool Manager::finish(const JobResult& r, Active a) {
   bool again = false;
   if (state == "done") {
     auto stats = analyse_run(a.run_id, a.dir);
+    if (stats.empty()) state = "failed", reason = "solver exited 0 but series.csv holds no rows";
     db_->store_statistics(stats);
     for (auto& s : stats)
       if (s.observable == "us") {
