@@ -191,8 +191,10 @@ Table compare_table(const std::vector<RunView>& v, const std::vector<BenchmarkSe
         if (s) {
           double dev = 100 * (s->mean - ref.value) / ref.value;
           double sig = std::sqrt(s->err * s->err + ref.error * ref.error);
-          row.insert(row.end(), {n4(s->mean), n4(s->err), n4(ref.value), n4(ref.error), fmt::format("{:+.1f}", dev),
-                                 sig > 0 ? fmt::format("{:+.2f}", (s->mean - ref.value) / sig) : ""});
+          // No z-score when both errors vanish (a deterministic run against an exact reference).
+          bool has_sig = sig > 1e-9 * std::abs(ref.value);
+          row.insert(row.end(), {n4(s->mean), n4(s->err), n4(ref.value), n4(ref.error), fmt::format("{:+.3g}", dev),
+                                 has_sig ? fmt::format("{:+.2f}", (s->mean - ref.value) / sig) : ""});
         } else {
           row.insert(row.end(), {"", "", n4(ref.value), n4(ref.error), "", ""});
         }
