@@ -11,9 +11,13 @@ class UniformMapping : public ::testing::TestWithParam<A3Case> {};
 TEST_P(UniformMapping, SlipEqualsA3Root) {
   const auto c = GetParam();
   const bool superficial = std::string(c.reynolds) == "superficial";
-  auto spec = test::spec_with({"numerics.lambda_over_d=inf", fmt::format("suspension.solids_fraction={}", c.phi),
-                               fmt::format("suspension.re_inf={}", c.re_inf),
-                               std::string("physics.drag.reynolds=") + c.reynolds});
+  std::vector<std::string> keys = {"numerics.lambda_over_d=inf", fmt::format("suspension.solids_fraction={}", c.phi),
+                                    fmt::format("suspension.re_inf={}", c.re_inf),
+                                    std::string("physics.drag.reynolds=") + c.reynolds};
+  // at Re_inf = 0.1 the default lattice velocity is refused (contacts, lubrication): use the window
+  const double u = std::min(0.02, 0.95 * stable_u_inf_window(test::spec_with(keys)).hi);
+  keys.push_back(fmt::format("numerics.u_inf_lattice={}", u));
+  auto spec = test::spec_with(keys);
   auto lu = derive_lattice_units(spec);
   PeriodicSettling scene(spec, lu);
   scene.initialise();
