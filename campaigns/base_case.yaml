@@ -7,7 +7,9 @@ base:
   suspension: {solids_fraction: 0.35, density_ratio: 4.0, re_inf: 1.85}
   physics:
     drag: {beta: 2.65, reynolds: interstitial}
-  run: {duration: 100.0, sample_every: 0.1, restart_every: 10.0, snapshot_every: 100.0, seed: 1}
+  # 200 d/u_inf: the quasi-steady window starts 25-70 d/u_inf in and tau_int is 5-8 d/u_inf, so
+  # 100 d/u_inf left most runs not steady (n_eff < 20); ~15 min on 2 cores.
+  run: {duration: 200.0, sample_every: 0.1, restart_every: 10.0, snapshot_every: 200.0, seed: 1}
 sweep:
   numerics.d_over_dx: [2.0, 1.0, 0.75]
   numerics.lambda_over_d: [1.0, 1.5, 2.0, 3.0, inf]
