@@ -31,6 +31,7 @@ configure_file(${CMAKE_SOURCE_DIR}/schemas/run_spec_schema.hpp.in
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/schemas/run_spec.yaml)
 
 add_subdirectory(solver)
+add_subdirectory(bench)
 if(EXISTS ${CMAKE_SOURCE_DIR}/pipeline/CMakeLists.txt)
   add_subdirectory(pipeline)
 endif()

@@ -10,4 +10,4 @@ target_link_libraries(slurry_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen yaml-c
 target_include_directories(slurry_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
 
 add_executable(slurry main.cpp)
-target_link_libraries(slurry PRIVATE slurry_core CLI11::CLI11)
+target_link_libraries(slurry PRIVATE slurry_core slurry_bench CLI11::CLI11)

@@ -10,6 +10,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "bench.hpp"
 #include "io/run_driver.hpp"
 #include "io/spec.hpp"
 #include "scenes/lattice_units.hpp"
@@ -43,6 +44,14 @@ int main(int argc, char** argv) {
   series->add_option("dir", dir, "Run directory")->required();
   series->add_flag("--csv", csv, "CSV output (the default and only format for now)");
 
+  slurry::bench::Options bopt;
+  bool bench_json = false;
+  auto* bench = app.add_subcommand("bench", "Measure lattice (vs a same-run memory roofline), particle and base-case speed");
+  bench->add_flag("--json", bench_json, "Print the results as JSON (the only format)");
+  bench->add_option("--threads", bopt.threads, "Thread counts to measure (default 1 2)");
+  bench->add_option("--sizes", bopt.sizes, "Lattice sizes, cells per side (default 64 128 192)");
+  bench->add_option("--repetitions", bopt.repetitions, "Samples per measurement (min/median/max reported)");
+  bench->add_flag("--quick", bopt.quick, "Tiny sizes and few steps (a smoke test, not a measurement)");
   auto* keys = app.add_subcommand("keys", "List every run-spec key: type, default, allowed range, unit, meaning");
 
   try {
@@ -53,6 +62,10 @@ int main(int argc, char** argv) {
 
   if (*keys) {
     fmt::print("{}", slurry::schema_markdown());
+    return 0;
+  }
+  if (*bench) {
+    fmt::print("{}", slurry::bench::run(bopt));
     return 0;
   }
   if (*run) return slurry::run_new(spec_path, out_dir, sets);

@@ -1,0 +1,200 @@
+#include "bench.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "coupling/coupling.hpp"
+#include "io/spec.hpp"
+#include "lattice/lattice.hpp"
+#include "particles/contacts.hpp"
+#include "particles/neighbour_search.hpp"
+#include "particles/packing.hpp"
+#include "scenes/lattice_units.hpp"
+#include "scenes/periodic_settling.hpp"
+
+namespace slurry::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Stats { double min, median, max; };
+Stats stats(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return {v.front(), v[v.size() / 2], v.back()};
+}
+std::string json(const Stats& s) { return fmt::format("{{\"min\": {:.4g}, \"median\": {:.4g}, \"max\": {:.4g}}}", s.min, s.median, s.max); }
+
+// Seconds per call of f, best-of style samples: each sample times `calls` calls.
+std::vector<double> time_calls(const std::function<void()>& f, int calls, int reps) {
+  f();  // warm up (page faults, caches)
+  std::vector<double> t;
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = Clock::now();
+    for (int c = 0; c < calls; ++c) f();
+    t.push_back(std::chrono::duration<double>(Clock::now() - t0).count() / calls);
+  }
+  return t;
+}
+
+// Roofline probe: streams 19 arrays in place, read and write, the way an in-place lattice step
+// moves its populations: 19 * 8 * 2 = 304 B per cell update.
+Stats roofline_mlups(std::int64_t n, int reps) {
+  std::vector<std::vector<double>> a(19, std::vector<double>(n));
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i)
+    for (int q = 0; q < 19; ++q) a[q][i] = 1.0 + 1e-3 * q;
+  double* p[19];
+  for (int q = 0; q < 19; ++q) p[q] = a[q].data();
+  auto sweep = [&] {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      double s = 0;
+      for (int q = 0; q < 19; ++q) s += p[q][i];
+      s *= 1.0 / 19.0;
+      for (int q = 0; q < 19; ++q) p[q][i] = 0.999 * p[q][i] + 0.001 * s;
+    }
+  };
+  auto t = time_calls(sweep, 3, reps);
+  for (double& x : t) x = double(n) / x * 1e-6;
+  return stats(t);
+}
+
+struct LatticeResult { int size; Stats mlups, coupled_mlups; };
+
+LatticeResult lattice_bench(int size, int reps, int steps) {
+  LatticeGrid g{size, size, size};
+  Lattice lat(g, 0.55, 0.1875);
+  LatticeSources none;
+  auto t = time_calls([&] { lat.step(none); }, steps, reps);
+  for (double& x : t) x = double(g.n()) / x * 1e-6;
+  // with the coupling fields the step really reads: phi_c, previous phi_c, a force field
+  const auto n = g.n();
+  std::vector<double> phic(n), prev(n), fx(n, 1e-6), fy(n, 0.0), fz(n, 0.0);
+  for (std::int64_t i = 0; i < n; ++i) phic[i] = 0.65 + 0.05 * std::sin(0.1 * double(i)), prev[i] = phic[i];
+  LatticeSources s;
+  s.liquid_fraction = phic.data(), s.liquid_fraction_prev = prev.data();
+  s.force_x = fx.data(), s.force_y = fy.data(), s.force_z = fz.data();
+  auto tc = time_calls([&] { lat.step(s); }, steps, reps);
+  for (double& x : tc) x = double(n) / x * 1e-6;
+  return {size, stats(t), stats(tc)};
+}
+
+RunSpec spec_for(double d_over_dx, double lambda_over_d) {
+  return parse_run_spec("scene: periodic_settling\n",
+                        {fmt::format("numerics.d_over_dx={}", d_over_dx), fmt::format("numerics.lambda_over_d={}", lambda_over_d)},
+                        "bench");
+}
+
+struct ParticleResult { double d, lambda; Stats coupling_ups, contacts_ups; double stencil_cells; };
+
+// Particle updates per second at the base case (2310 particles): coupling = map volume,
+// interpolate u and phi, drag, spread force; contacts = neighbour search, soft sphere, lubrication.
+ParticleResult particle_bench(double d, double lambda, int reps, int steps) {
+  const RunSpec spec = spec_for(d, lambda);
+  const LatticeUnits lu = derive_lattice_units(spec);
+  LatticeGrid g{lu.nx, lu.ny, lu.nz};
+  Particles p;
+  p.diameter = lu.d, p.mass = lu.particle_mass;
+  p.box[0] = lu.nx, p.box[1] = lu.ny, p.box[2] = lu.nz;
+  build_random_packing(p, lu.n_particles, 1);
+  for (std::size_t k = 0; k < p.size(); ++k) p.ux[k] = 1e-3 * std::sin(double(k)), p.fx[k] = -1e-4;
+  Coupling c(g, lu.lambda, 0.9);
+  std::vector<double> ux(g.n(), 1e-3), uy(g.n(), 0.0), uz(g.n(), 0.0);
+  DragLaw law{lu.nu, lu.d, 2.65, false};
+  const double accel[3] = {1e-5, 0, 0};
+  auto coupling = [&] {
+    c.map_solids_fraction(p);
+    c.interpolate(p, ux, uy, uz);
+    c.apply_drag(p, law, 1.0, accel);
+    c.spread_drag();
+  };
+  NeighbourSearch ns(1.1 * lu.d);
+  SoftSphereContact contact{lu.contact_stiffness};
+  Lubrication lub{lu.nu};
+  auto contacts = [&] {
+    const auto& pairs = ns.find_pairs(p);
+    contact(p, pairs);
+    lub(p, pairs, 1.0);
+  };
+  auto tc = time_calls(coupling, steps, reps), tn = time_calls(contacts, steps, reps);
+  for (double& x : tc) x = double(p.size()) / x;
+  for (double& x : tn) x = double(p.size()) / x;
+  const int W = static_cast<int>(std::floor(2 * lu.lambda)) + 2;
+  return {d, lambda, stats(tc), stats(tn), double(W) * W * W};
+}
+
+}  // namespace
+
+std::string run(const Options& o) {
+  std::string out = "[\n";
+  const std::int64_t roof_cells = o.quick ? 32 * 32 * 32 : 128 * 128 * 128;
+  const int steps = o.quick ? 2 : 5;
+  for (std::size_t ti = 0; ti < o.threads.size(); ++ti) {
+    const int th = o.threads[ti];
+    omp_set_num_threads(th);
+    spdlog::info("bench: {} thread(s): roofline probe ({} cells)", th, roof_cells);
+    const Stats roof = roofline_mlups(roof_cells, o.repetitions);
+    std::vector<LatticeResult> lat;
+    for (int n : o.sizes) {
+      spdlog::info("bench: {} thread(s): lattice {}^3", th, n);
+      lat.push_back(lattice_bench(n, o.repetitions, n >= 192 ? std::max(1, steps / 2) : steps));
+    }
+    std::vector<ParticleResult> part;
+    for (double d : {0.75, 1.0, 2.0})
+      for (double l : {1.0, 1.5, 3.0}) {
+        spdlog::info("bench: {} thread(s): particles d/Delta {} lambda/d {}", th, d, l);
+        part.push_back(particle_bench(d, l, o.repetitions, o.quick ? 2 : 20));
+      }
+    // the full base-case step, by module
+    spdlog::info("bench: {} thread(s): base-case step", th);
+    const RunSpec spec = spec_for(1.0, 1.5);
+    const LatticeUnits lu = derive_lattice_units(spec);
+    PeriodicSettling scene(spec, lu);
+    scene.initialise();
+    const int base_steps = o.quick ? 20 : 500;
+    const auto t0 = Clock::now();
+    for (int s = 0; s < base_steps; ++s) scene.step();
+    const double per_step = std::chrono::duration<double>(Clock::now() - t0).count() / base_steps;
+    const double bytes = 19 * 8 * 2 + 4 * 8;            // two-array pull: 19 read + 19 written + rho, u
+    const double bytes_coupled = bytes + 5 * 8;         // + phi_c, previous phi_c, 3 force components
+    const auto& mid = lat[std::min<std::size_t>(1, lat.size() - 1)];
+    std::string lat_json, part_json;
+    for (const auto& l : lat)
+      lat_json += fmt::format("{}    {{\"cells_per_side\": {}, \"mlups\": {}, \"coupled_mlups\": {}, "
+                              "\"fraction_of_roofline\": {:.3f}, \"coupled_fraction_of_roofline\": {:.3f}}}",
+                              lat_json.empty() ? "" : ",\n", l.size, json(l.mlups), json(l.coupled_mlups),
+                              l.mlups.median * bytes / (roof.median * 304.0),
+                              l.coupled_mlups.median * bytes_coupled / (roof.median * 304.0));
+    for (const auto& r : part)
+      part_json += fmt::format("{}    {{\"d_over_dx\": {}, \"lambda_over_d\": {}, \"stencil_cells\": {:.0f}, "
+                               "\"coupling_updates_per_s\": {}, \"contacts_updates_per_s\": {}}}",
+                               part_json.empty() ? "" : ",\n", r.d, r.lambda, r.stencil_cells, json(r.coupling_ups),
+                               json(r.contacts_ups));
+    const auto& base = part[4];  // d = Delta, lambda = 1.5 d
+    const double combined = 1.0 / (1.0 / base.coupling_ups.median + 1.0 / base.contacts_ups.median);
+    std::string modules;
+    double total = 0;
+    for (double t : scene.timings().seconds) total += t;
+    for (int m = 0; m < kModules; ++m)
+      modules += fmt::format("{}\"{}\": {:.4g}", m ? ", " : "", kModuleNames[m], scene.timings().seconds[m] / base_steps);
+    out += fmt::format(
+        "  {{\"threads\": {}, \"roofline_mlups\": {}, \"roofline_bytes_per_update\": 304,\n"
+        "   \"lattice_mlups\": {:.4g}, \"lattice_coupled_mlups\": {:.4g}, \"bytes_per_update\": {:.0f}, "
+        "\"bytes_per_update_coupled\": {:.0f},\n   \"lattice\": [\n{}\n   ],\n"
+        "   \"particle_updates_per_second\": {:.4g},\n   \"particles\": [\n{}\n   ],\n"
+        "   \"base_case\": {{\"seconds_per_step\": {:.4g}, \"seconds_per_d_over_u_inf\": {:.4g}, "
+        "\"seconds_per_step_by_module\": {{{}}}}}}}{}\n",
+        th, json(roof), mid.mlups.median, mid.coupled_mlups.median, bytes, bytes_coupled, lat_json, combined,
+        part_json, per_step, per_step * lu.steps_per_time_unit, modules, ti + 1 < o.threads.size() ? "," : "");
+  }
+  return out + "]\n";
+}
+
+}  // namespace slurry::bench

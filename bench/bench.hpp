@@ -1,0 +1,19 @@
+// `slurry bench`: measured speed of the lattice against a same-run memory roofline, of the particle
+// coupling and contacts, and of the full base-case step (issue: performance). Not a test.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace slurry::bench {
+
+struct Options {
+  std::vector<int> threads = {1, 2};
+  std::vector<int> sizes = {64, 128, 192};
+  int repetitions = 5;
+  bool quick = false;  // small sizes and few steps, for a smoke test
+};
+
+// Runs every benchmark and returns the JSON document (a list, one object per thread count).
+std::string run(const Options& o);
+
+}  // namespace slurry::bench
