@@ -14,6 +14,9 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
   if (ncell != ncell_ || nc[0] != nc_[0] || nc[1] != nc_[1]) {
     ncell_ = ncell;
     for (int a = 0; a < 3; ++a) nc_[a] = nc[a];
+    // boxes of at least 3 cells per side: the 13 forward neighbours (half shell); smaller boxes: every
+    // unique neighbour cell, pairs kept once by index order
+    half_shell_ = nc[0] >= 3 && nc[1] >= 3 && nc[2] >= 3;
     std::vector<int> off[3];
     for (int a = 0; a < 3; ++a)
       off[a] = nc[a] == 1 ? std::vector<int>{0} : nc[a] == 2 ? std::vector<int>{0, 1} : std::vector<int>{-1, 0, 1};
@@ -24,9 +27,14 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
         for (int cx = 0; cx < nc[0]; ++cx) {
           for (int oz : off[2])
             for (int oy : off[1])
-              for (int ox : off[0])
+              for (int ox : off[0]) {
+                if (half_shell_) {  // forward: (oz, oy, ox) lexicographically after (0, 0, 0)
+                  const bool forward = oz > 0 || (oz == 0 && (oy > 0 || (oy == 0 && ox > 0)));
+                  if (!forward) continue;
+                }
                 neighbour_cells_.push_back((cx + ox + nc[0]) % nc[0] +
                                            nc[0] * ((cy + oy + nc[1]) % nc[1] + nc[1] * ((cz + oz + nc[2]) % nc[2])));
+              }
           neighbour_start_[cx + nc[0] * (cy + nc[1] * cz) + 1] = static_cast<int>(neighbour_cells_.size());
         }
   }
@@ -49,24 +57,38 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
   pairs_.clear();
   const double c2 = cutoff_ * cutoff_;
   const double Lx = p.box[0], Ly = p.box[1], Lz = p.box[2];
-  for (int c = 0; c < ncell; ++c)
-    for (int a = cell_start_[c]; a < cell_start_[c + 1]; ++a) {
-      const int i = sorted_[a];
-      const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
-      for (int nb = neighbour_start_[c]; nb < neighbour_start_[c + 1]; ++nb) {
-        const int d = neighbour_cells_[nb];
-        for (int b = cell_start_[d]; b < cell_start_[d + 1]; ++b) {
-          const int j = sorted_[b];
-          if (j <= i) continue;
-          const double dx = min_image(p.x[j] - xi, Lx), dy = min_image(p.y[j] - yi, Ly);
-          const double dz = min_image(p.z[j] - zi, Lz);
-          const double r2 = dx * dx + dy * dy + dz * dz;
-          if (r2 >= c2 || r2 == 0.0) continue;
-          const double r = std::sqrt(r2);
-          pairs_.push_back({i, j, dx / r, dy / r, dz / r, r});
+  // positions in cell order: the inner loop reads contiguous memory
+  xs_.resize(N), ys_.resize(N), zs_.resize(N);
+  for (int a = 0; a < N; ++a) xs_[a] = p.x[sorted_[a]], ys_[a] = p.y[sorted_[a]], zs_[a] = p.z[sorted_[a]];
+  auto check = [&](int a, int b) {
+    const double dx = min_image(xs_[b] - xs_[a], Lx), dy = min_image(ys_[b] - ys_[a], Ly);
+    const double dz = min_image(zs_[b] - zs_[a], Lz);
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    if (r2 >= c2 || r2 == 0.0) return;
+    const double r = std::sqrt(r2);
+    const int i = sorted_[a], j = sorted_[b];
+    if (i < j) pairs_.push_back({i, j, dx / r, dy / r, dz / r, r});
+    else pairs_.push_back({j, i, -dx / r, -dy / r, -dz / r, r});
+  };
+  if (half_shell_) {
+    // each pair once: same cell with b > a, and the 13 forward neighbour cells
+    for (int c = 0; c < ncell; ++c)
+      for (int a = cell_start_[c]; a < cell_start_[c + 1]; ++a) {
+        for (int b = a + 1; b < cell_start_[c + 1]; ++b) check(a, b);
+        for (int nb = neighbour_start_[c]; nb < neighbour_start_[c + 1]; ++nb) {
+          const int d = neighbour_cells_[nb];
+          for (int b = cell_start_[d]; b < cell_start_[d + 1]; ++b) check(a, b);
         }
       }
-    }
+  } else {
+    for (int c = 0; c < ncell; ++c)
+      for (int a = cell_start_[c]; a < cell_start_[c + 1]; ++a)
+        for (int nb = neighbour_start_[c]; nb < neighbour_start_[c + 1]; ++nb) {
+          const int d = neighbour_cells_[nb];
+          for (int b = cell_start_[d]; b < cell_start_[d + 1]; ++b)
+            if (sorted_[b] > sorted_[a]) check(a, b);
+        }
+  }
   return pairs_;
 }
 

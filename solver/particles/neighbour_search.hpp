@@ -15,7 +15,7 @@ struct Pair {
 class NeighbourSearch {
  public:
   explicit NeighbourSearch(double cutoff) : cutoff_(cutoff) {}
-  // Rebuilds the pair list; pairs are ordered by (cell of i, i, neighbour cell, j), each appears once.
+  // Rebuilds the pair list (i < j, n from i to j); each pair appears once, in cell order.
   const std::vector<Pair>& find_pairs(const Particles& p);
   const std::vector<Pair>& pairs() const { return pairs_; }
 
@@ -24,6 +24,8 @@ class NeighbourSearch {
   int ncell_ = -1, nc_[3] = {0, 0, 0};
   std::vector<int> neighbour_start_, neighbour_cells_;  // per cell: its unique neighbour cells
   std::vector<int> cell_of_, cell_start_, sorted_, fill_;
+  std::vector<double> xs_, ys_, zs_;  // positions in cell order
+  bool half_shell_ = false;
   std::vector<Pair> pairs_;
 };
 
