@@ -24,3 +24,6 @@ endif()
 # `slurry bench --quick` produces well-formed JSON with the documented keys (no timing is asserted).
 add_test(NAME BenchSmoke COMMAND sh -c "$<TARGET_FILE:slurry> bench --json --quick --sizes 16 --repetitions 1 2>/dev/null | python3 -c \"import json,sys; d=json.load(sys.stdin); assert [r['threads'] for r in d]==[1,2]; [r[k] for r in d for k in ('roofline_mlups','lattice_mlups','lattice_coupled_mlups','bytes_per_update','particle_updates_per_second')]\"")
 set_tests_properties(BenchSmoke PROPERTIES LABELS unit)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reliability/CMakeLists.txt)
+  add_subdirectory(reliability)
+endif()

@@ -1,0 +1,4 @@
+# expect: exit=2 contains="--set: suspension.re_inf = 'abc': expected a number"
+# args: --set suspension.re_inf=abc
+run:
+  duration: 0.1
