@@ -96,3 +96,16 @@ TEST(Restart, SigtermThenResumeEqualsStraight) {
   expect_same_state(newest_restart(base / "straight"), newest_restart(dir));
   fs::remove_all(base);
 }
+
+// Spreading is coloured by z slabs with a fixed summation order, and every other sum that feeds
+// back is serial: 1 and 2 threads give the same bytes (base-case box: 2 slabs, parallel phases).
+TEST(Restart, ThreadCountDoesNotChangeResults) {
+  const fs::path base = fresh_dir("threads");
+  fs::create_directories(base);
+  std::ofstream(base / "spec.yaml") << "scene: periodic_settling\nrun:\n  duration: 3\n  progress_every: 1000\n";
+  ASSERT_EQ(kFinished, run_new((base / "spec.yaml").string(), (base / "t1").string(), {"run.threads=1"}));
+  ASSERT_EQ(kFinished, run_new((base / "spec.yaml").string(), (base / "t2").string(), {"run.threads=2"}));
+  EXPECT_EQ(slurp(base / "t1" / "series.csv"), slurp(base / "t2" / "series.csv"));
+  expect_same_state(newest_restart(base / "t1"), newest_restart(base / "t2"));
+  fs::remove_all(base);
+}

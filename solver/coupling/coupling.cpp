@@ -18,6 +18,7 @@ Coupling::Coupling(LatticeGrid grid, double lambda, double max_phi)
 
 void Coupling::compute_stencils(const Particles& p) {
   const std::size_t N = p.size();
+  build_colours(p);
   sx_.resize(N), sy_.resize(N), sz_.resize(N);
   wx_.resize(N * W_), wy_.resize(N * W_), wz_.resize(N * W_);
   ix_.resize(N * W_), iy_.resize(N * W_), iz_.resize(N * W_);
@@ -35,6 +36,46 @@ void Coupling::compute_stencils(const Particles& p) {
 }
 
 
+// Race-free spreading without atomics: particles are grouped into z slabs of the stencil width W by
+// their wrapped stencil start; slabs two apart never touch the same cell, so the even slabs run in
+// parallel, then the odd ones (then the last slab alone if the count is odd: it wraps onto slab 0).
+// Within a slab particles keep their index order, so every cell sums its contributions in the same
+// order whatever the thread count: results are bit-identical for 1 and 2 threads.
+void Coupling::build_colours(const Particles& p) {
+  const int W = std::max(1, W_);
+  groups_ = std::max(1, grid_.nz / W);
+  group_start_.assign(groups_ + 1, 0);
+  const std::size_t N = p.size();
+  group_of_.resize(N);
+  for (std::size_t k = 0; k < N; ++k) {
+    const int s = static_cast<int>(std::floor(p.z[k] - kernel_.lambda()));
+    const int z0 = ((s % grid_.nz) + grid_.nz) % grid_.nz;
+    group_of_[k] = std::min(groups_ - 1, z0 / W);
+    ++group_start_[group_of_[k] + 1];
+  }
+  for (int g = 0; g < groups_; ++g) group_start_[g + 1] += group_start_[g];
+  group_members_.resize(N);
+  std::vector<int> fill(group_start_.begin(), group_start_.end() - 1);
+  for (std::size_t k = 0; k < N; ++k) group_members_[fill[group_of_[k]]++] = static_cast<int>(k);
+}
+
+template <class F>
+void Coupling::for_each_coloured(F&& f) const {
+  if (groups_ < 2) {  // box too thin for two slabs: serial in slab order
+    for (int m : group_members_) f(static_cast<std::size_t>(m));
+    return;
+  }
+  const bool odd = groups_ % 2 == 1;
+  for (int phase = 0; phase < (odd ? 3 : 2); ++phase) {
+    const int first = phase == 2 ? groups_ - 1 : phase;
+    const int last = phase == 2 ? groups_ : (odd ? groups_ - 1 : groups_);  // exclusive
+    const int step = phase == 2 ? 1 : 2;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int g = first; g < last; g += step)
+      for (int a = group_start_[g]; a < group_start_[g + 1]; ++a) f(static_cast<std::size_t>(group_members_[a]));
+  }
+}
+
 std::int64_t Coupling::map_solids_fraction(const Particles& p) {
   const auto n = grid_.n();
   const double vp = M_PI * p.diameter * p.diameter * p.diameter / 6.0;  // particle volume / Delta^3
@@ -46,8 +87,7 @@ std::int64_t Coupling::map_solids_fraction(const Particles& p) {
   } else {
     compute_stencils(p);
     std::fill(phi_.begin(), phi_.end(), 0.0);
-    // serial spread: deterministic and race-free (a later issue parallelises it by owned slabs)
-    for (std::size_t k = 0; k < p.size(); ++k) {
+    for_each_coloured([&](std::size_t k) {
       for (int c = 0; c < W_; ++c) {
         const double wz = wz_[k * W_ + c] * vp;
         if (wz == 0.0) continue;
@@ -58,7 +98,7 @@ std::int64_t Coupling::map_solids_fraction(const Particles& p) {
           for (int a = 0; a < W_; ++a) row[ix_[k * W_ + a]] += wx_[k * W_ + a] * wyz;
         }
       }
-    }
+    });
     for (std::int64_t i = 0; i < n; ++i) {
       if (phi_[i] > max_phi_) phi_[i] = max_phi_, ++clipped;
       phic_[i] = 1.0 - phi_[i];
@@ -169,7 +209,7 @@ void Coupling::spread_drag() {
   std::fill(fsx_.begin(), fsx_.end(), 0.0);
   std::fill(fsy_.begin(), fsy_.end(), 0.0);
   std::fill(fsz_.begin(), fsz_.end(), 0.0);
-  for (std::size_t k = 0; k < drag_x.size(); ++k) {
+  for_each_coloured([&](std::size_t k) {
     for (int c = 0; c < W_; ++c) {
       const double wz = wz_[k * W_ + c];
       if (wz == 0.0) continue;
@@ -184,7 +224,7 @@ void Coupling::spread_drag() {
         }
       }
     }
-  }
+  });
   for (std::int64_t i = 0; i < n; ++i) {  // eq. 4 carries fs / phi_c
     const double inv = 1.0 / phic_[i];
     fsx_[i] *= inv, fsy_[i] *= inv, fsz_[i] *= inv;

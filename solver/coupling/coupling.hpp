@@ -54,6 +54,8 @@ class Coupling {
 
  private:
   void compute_stencils(const Particles& p);
+  void build_colours(const Particles& p);
+  template <class F> void for_each_coloured(F&& f) const;
   LatticeGrid grid_;
   bool uniform_;
   MappingKernel kernel_;
@@ -61,7 +63,9 @@ class Coupling {
   double max_phi_;
   std::vector<int> sx_, sy_, sz_;     // stencil start cells (unwrapped)
   std::vector<double> wx_, wy_, wz_;  // weights, W per particle
-  std::vector<std::int64_t> ix_, iy_, iz_;  // wrapped x index, y and z row offsets, W per particle
+  std::vector<std::int64_t> ix_, iy_, iz_;
+  int groups_ = 1;                              // z slabs for race-free parallel spreading
+  std::vector<int> group_of_, group_start_, group_members_;  // wrapped x index, y and z row offsets, W per particle
   std::vector<double> phi_, phic_, phic_prev_, fsx_, fsy_, fsz_;
   bool have_prev_ = false;
   double global_phi_ = 0;
