@@ -274,7 +274,7 @@ int run_resume(const std::string& dir_s, const std::vector<std::string>& overrid
         auto pos = r.get_i64("series_position");
         auto cost = r.get_f64("cost");
         d.cpu_before = cost.at(0), d.wall_before = cost.at(1);
-        d.series = std::make_unique<io::SeriesWriter>((d.dir / "series.csv").string(), pos.at(1));
+        d.series = std::make_unique<io::SeriesWriter>((d.dir / "series.csv").string(), pos.at(1), pos.at(0));
         spdlog::info("resuming from {} at step {}", it->filename().string(), d.scene->steps_done());
         loaded = true;
       } catch (const std::runtime_error& e) {  // CorruptFile, or IoError for a file that vanished
@@ -288,7 +288,8 @@ int run_resume(const std::string& dir_s, const std::vector<std::string>& overrid
       d.series = std::make_unique<io::SeriesWriter>((d.dir / "series.csv").string(), -1);
       d.series->append(d.scene->sample());
     }
-    write_atomic(d.dir / "spec.yaml", resolved_spec_text(d.spec, d.lu));
+    // spec.yaml is written once; a resume rewrites it only to record an extension or retuning
+    if (!overrides.empty()) write_atomic(d.dir / "spec.yaml", resolved_spec_text(d.spec, d.lu));
     d.step0 = d.scene->steps_done();
     return d.loop();
   });

@@ -11,7 +11,8 @@
 
 namespace slurry::io {
 
-SeriesWriter::SeriesWriter(const std::string& path, std::int64_t truncate_to) : path_(path) {
+SeriesWriter::SeriesWriter(const std::string& path, std::int64_t truncate_to, std::int64_t rows)
+    : path_(path), rows_(rows) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (truncate_to >= 0 && fs::exists(path, ec)) {

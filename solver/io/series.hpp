@@ -15,7 +15,7 @@ inline constexpr const char* kSeriesHeader =
 class SeriesWriter {
  public:
   // Opens path for appending; if bytes >= 0 the file is first truncated to that length (resume).
-  SeriesWriter(const std::string& path, std::int64_t truncate_to);
+  SeriesWriter(const std::string& path, std::int64_t truncate_to, std::int64_t rows = 0);
   ~SeriesWriter();
   void append(const Sample& s);   // throws IoError if the row cannot be written in full
   std::int64_t bytes() const { return bytes_; }

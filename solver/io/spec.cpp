@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -59,8 +60,20 @@ std::string closest_key(const std::string& key) {
     if (dot != std::string::npos)
       d = std::min(d, edit_distance(key.substr(kd == std::string::npos ? 0 : kd + 1), k.substr(dot + 1)) + 1);
     if (d < best_d) best_d = d, best = k;
+    // sections (suspension, numerics, physics.drag, ...) are candidates too
+    for (auto pos = k.find('.'); pos != std::string::npos; pos = k.find('.', pos + 1)) {
+      const std::string sec = k.substr(0, pos);
+      const std::size_t ds = edit_distance(key, sec);
+      if (ds < best_d) best_d = ds, best = sec;
+    }
   }
   return best;
+}
+
+bool is_section(const std::string& path) {
+  for (const auto& [k, _] : schema_table())
+    if (k.rfind(path + ".", 0) == 0) return true;
+  return false;
 }
 
 std::string where(const YAML::Node& n, const std::string& src) {
@@ -128,29 +141,34 @@ YAML::Node check_value(const KeySchema& k, const YAML::Node& v, const std::strin
     throw SpecError(fmt::format("{}{} = {}: outside the allowed range {}{}", loc, k.path, text, range_text(s),
                                 k.unit == "-" ? "" : " " + k.unit));
   if (k.type == "integer") return YAML::Node(static_cast<long long>(x));
-  return YAML::Node(x);
+  return YAML::Node(fmt::format("{}", x));  // shortest round-trip text: 0.35 stays 0.35 in spec.yaml
 }
 
 void flatten(const YAML::Node& n, const std::string& prefix, std::map<std::string, YAML::Node>& out,
-             const std::string& src) {
+             std::map<std::string, std::string>& seen, const std::string& src) {
   for (const auto& kv : n) {
     const std::string key = kv.first.as<std::string>();
     const std::string path = prefix.empty() ? key : prefix + "." + key;
     if (path == "derived" || path == "solver_version") continue;  // written by the solver itself
+    const std::string here = where(kv.first, src);
+    // a key given twice (in one map, in two copies of a section, or dotted and nested) is refused
+    if (auto it = seen.find(path); it != seen.end())
+      throw SpecError(fmt::format("{}duplicate key '{}' (already given{})", here, path,
+                                  it->second == "section" ? "" : " at " + it->second));
     if (schema_table().count(path)) {
       out[path] = kv.second;
+      seen[path] = here.empty() ? "an earlier line" : here.substr(0, here.size() - 2);
       continue;
     }
-    if (kv.second.IsMap()) {
-      bool is_prefix = false;
-      for (const auto& [k, _] : schema_table()) is_prefix |= k.rfind(path + ".", 0) == 0;
-      if (is_prefix) {
-        flatten(kv.second, path, out, src);
-        continue;
-      }
+    if (is_section(path)) {
+      if (!kv.second.IsMap())
+        throw SpecError(fmt::format("{}'{}' is a section: it must be a map of keys, not a {}", here, path,
+                                    kv.second.IsSequence() ? "list" : "single value"));
+      seen.emplace(path, "section");
+      flatten(kv.second, path, out, seen, src);
+      continue;
     }
-    throw SpecError(fmt::format("{}unknown key '{}'; did you mean '{}'?", where(kv.first, src), path,
-                                closest_key(path)));
+    throw SpecError(fmt::format("{}unknown key '{}'; did you mean '{}'?", here, path, closest_key(path)));
   }
 }
 
@@ -165,6 +183,15 @@ void set_path(YAML::Node root, const std::string& path, const YAML::Node& v) {
 }
 
 }  // namespace
+
+bool schema_range(const std::string& path, double& lo, double& hi) {
+  auto it = schema_table().find(path);
+  if (it == schema_table().end()) return false;
+  const YAML::Node& s = it->second.node;
+  lo = s["min"] ? s["min"].as<double>() : s["min_exclusive"] ? s["min_exclusive"].as<double>() : -INFINITY;
+  hi = s["max"] ? s["max"].as<double>() : s["max_exclusive"] ? s["max_exclusive"].as<double>() : INFINITY;
+  return true;
+}
 
 std::vector<std::string> schema_keys() {
   std::vector<std::string> ks;
@@ -194,12 +221,16 @@ RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::stri
                        const std::string& src) {
   YAML::Node user;
   try {
-    user = YAML::Load(yaml_text);
+    auto docs = YAML::LoadAll(yaml_text);
+    if (docs.size() > 1)
+      throw SpecError(fmt::format("{}: holds {} YAML documents; a run spec must be a single document", src, docs.size()));
+    if (!docs.empty()) user = docs[0];
   } catch (const YAML::Exception& e) {
     throw SpecError(fmt::format("{}:{}:{}: YAML syntax error: {}", src, e.mark.line + 1, e.mark.column + 1, e.msg));
   }
   std::map<std::string, YAML::Node> given;
-  if (user.IsMap()) flatten(user, "", given, src);
+  std::map<std::string, std::string> seen;
+  if (user.IsMap()) flatten(user, "", given, seen, src);
   else if (!user.IsNull()) throw SpecError(fmt::format("{}: a run spec must be a YAML map of keys", src));
   std::map<std::string, std::string> locs;
   for (auto& [k, v] : given) locs[k] = where(v, src);
@@ -255,6 +286,9 @@ RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::stri
 }
 
 RunSpec load_run_spec(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw SpecError(fmt::format("{}: cannot read the spec file: not a regular file", path));
   std::ifstream in(path);
   if (!in) throw SpecError(fmt::format("{}: cannot open the spec file", path));
   std::stringstream ss;

@@ -42,6 +42,8 @@ RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::stri
                        const std::string& source_name);
 RunSpec load_run_spec(const std::string& path, const std::vector<std::string>& overrides);
 
+// Allowed range of a numeric key from the schema (false if the key is unknown).
+bool schema_range(const std::string& path, double& lo, double& hi);
 // All schema key paths (for "did you mean").
 std::vector<std::string> schema_keys();
 // The schema as a Markdown table (slurry keys).

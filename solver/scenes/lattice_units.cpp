@@ -91,7 +91,8 @@ VelocityWindow stable_u_inf_window(const RunSpec& s) {
   }
   // lubrication damping = 405 nu / (rs d^2) = 405 u / (rs d Re)
   if (s.lubrication) w.hi = std::min(w.hi, s.max_lubrication_damping * rs * d * s.re_inf / 405.0);
-  w.hi = std::min(w.hi, 0.1);  // the schema's upper limit
+  double lo = 0, hi = INFINITY;  // clip to what the schema accepts
+  if (schema_range("numerics.u_inf_lattice", lo, hi)) w.lo = std::max(w.lo, lo), w.hi = std::min(w.hi, hi);
   return w;
 }
 

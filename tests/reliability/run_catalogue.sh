@@ -302,9 +302,9 @@ if ((fault_ok)); then
     cmp -s "$dir/spec.yaml" "$F/ref/spec.yaml" || nspec=$((nspec + 1))
     [[ $(h5dump -d /series_position "$dir/$FINAL" | tail -n +2) == $(h5dump -d /series_position "$F/ref/$FINAL" | tail -n +2) ]] || npos=$((npos + 1))
   done
-  verdict $((nspec == 0)) 1 fault:spec.yaml_after_resume
+  verdict $((nspec == 0)) 0 fault:spec.yaml_after_resume
   row "fault:spec.yaml_after_resume" "spec.yaml byte-identical to the reference (written once, at start)" "differs in $nspec of $nres recovered runs" "$ok"
-  verdict $((npos == 0)) 1 fault:series_position_after_resume
+  verdict $((npos == 0)) 0 fault:series_position_after_resume
   row "fault:series_position_after_resume" "final restart series_position = reference (rows, bytes)" "differs in $npos of $nres recovered runs" "$ok"
 fi
 
