@@ -136,6 +136,10 @@ std::string run(const Options& o) {
   std::string out = "[\n";
   const std::int64_t roof_cells = o.quick ? 32 * 32 * 32 : 128 * 128 * 128;
   const int steps = o.quick ? 2 : 5;
+  // The first large sweep of a process runs several times slower than later ones here (page faults,
+  // huge-page promotion): one discarded probe at the largest thread count first.
+  omp_set_num_threads(*std::max_element(o.threads.begin(), o.threads.end()));
+  roofline_mlups(roof_cells, 2);
   for (std::size_t ti = 0; ti < o.threads.size(); ++ti) {
     const int th = o.threads[ti];
     omp_set_num_threads(th);
