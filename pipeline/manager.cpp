@@ -165,9 +165,16 @@ double Manager::predict(const PlannedRun& p) {
     YAML::Node n = parse_json(out);
     double steps = n["total_steps"].as<double>(), cells = n["n_cells"].as<double>(),
            parts = n["particles"].as<double>(0.0);
-    // Default model: 20 M cell updates per core-second, a particle costs ~50 cell updates
-    // (kernel stencil, drag, contacts). Calibrated below against finished runs of the campaign.
-    return steps * (cells + 50.0 * parts) / 20e6;
+    // Default model from `slurry bench` on a 2-core machine (1 thread): 0.125 us per cell update
+    // (lattice plus the coupling's moment pass), and per particle 0.3 us (drag, contacts,
+    // lubrication) plus 2.9 ns per stencil cell (map, interpolate, spread over (floor(2 lambda)+2)^3
+    // cells). Calibrated below against finished runs of the campaign.
+    double stencil = 0;
+    if (n["lambda_lattice"] && n["lambda_lattice"].as<std::string>() != "inf") {
+      const double w = std::floor(2.0 * n["lambda_lattice"].as<double>()) + 2.0;
+      stencil = w * w * w;
+    }
+    return steps * (cells * 0.125e-6 + parts * (0.3e-6 + 2.9e-9 * stencil));
   } catch (...) {
     return -1;
   }
