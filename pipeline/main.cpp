@@ -85,6 +85,7 @@ SubmitOptions make_opts(const Globals& g, const char* argv0, bool need_solver) {
 }
 
 int do_submit(const CampaignSpec& c, SubmitOptions o, bool dry) {
+  check_runs_with_solver(o.solver, expand(c), c.swept_keys());  // nothing is recorded for a refused campaign
   Manager m(c, o);
   auto plan = m.plan();
   if (dry) {

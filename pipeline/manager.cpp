@@ -96,6 +96,34 @@ std::string find_solver(const std::string& option, const std::string& argv0) {
   return "";
 }
 
+void check_runs_with_solver(const std::string& solver, const std::vector<RunPlan>& runs,
+                            const std::vector<std::string>& swept_keys) {
+  if (solver.empty()) return;
+  std::string refused;
+  for (const auto& r : runs) {
+    const std::string tmp = fmt::format("/tmp/campaign-check-{}-{}.yaml", ::getpid(), r.idx);
+    write_file_atomic(tmp, to_yaml(r.spec));
+    std::string cmd = shell_quote(solver) + " info " + shell_quote(tmp) + " 2>&1 >/dev/null";
+    std::string msg;
+    FILE* p = ::popen(cmd.c_str(), "r");
+    int rc = -1;
+    if (p) {
+      char buf[4096];
+      std::size_t n;
+      while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) msg.append(buf, n);
+      const int st = ::pclose(p);
+      rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    }
+    fs::remove(tmp);
+    if (rc != 2) continue;
+    std::string keys;
+    for (const auto& k : swept_keys) keys += fmt::format("{}{}={}", keys.empty() ? "" : ", ", k, r.spec.at(k));
+    const auto pos = msg.find("bad spec: ");
+    refused += fmt::format("\n  run {} ({}): {}", r.idx, keys, trim(pos == std::string::npos ? msg : msg.substr(pos + 10)));
+  }
+  if (!refused.empty()) throw SpecError("the solver refuses these runs; fix the base or the sweep:" + refused);
+}
+
 std::string solver_version(const std::string& solver) {
   std::string out;
   if (!solver.empty() && capture({solver, "--version"}, out) == 0 && !trim(out).empty())

@@ -30,6 +30,11 @@ struct SubmitOptions {
 std::string find_solver(const std::string& option, const std::string& argv0);
 // First line of `solver --version`, or "slurry-<project version>" if the solver has no such flag.
 std::string solver_version(const std::string& solver);
+// Asks `slurry info` whether the solver accepts every run of the campaign (derived-parameter limits
+// the schema cannot express: tau, contact overlap, lubrication damping, box size). Throws SpecError
+// naming each refused run and the solver's message, before anything is recorded.
+void check_runs_with_solver(const std::string& solver, const std::vector<RunPlan>& runs,
+                            const std::vector<std::string>& swept_keys);
 
 struct CampaignPaths {
   std::string root, db;
