@@ -35,6 +35,9 @@ void install_signal_handlers() {
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  // past a file-size limit (ulimit -f) writes fail with EFBIG and the run stops with a clear I/O
+  // error (exit 4) instead of being killed by SIGXFSZ
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
 void write_atomic(const fs::path& path, const std::string& text) {
