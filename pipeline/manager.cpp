@@ -32,11 +32,12 @@ std::string shell_quote(const std::string& s) {
   return o + "'";
 }
 
-// Runs a command and captures its stdout (stderr discarded). Returns the exit code.
-int capture(const std::vector<std::string>& argv, std::string& out) {
+// Runs a command and captures its stdout (stderr discarded), or with `stderr_instead` its stderr
+// (stdout discarded). Returns the exit code.
+int capture(const std::vector<std::string>& argv, std::string& out, bool stderr_instead = false) {
   std::string cmd;
   for (auto& a : argv) cmd += shell_quote(a) + " ";
-  cmd += "2>/dev/null";
+  cmd += stderr_instead ? "2>&1 >/dev/null" : "2>/dev/null";
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return -1;
   char buf[4096];
@@ -96,25 +97,31 @@ std::string find_solver(const std::string& option, const std::string& argv0) {
   return "";
 }
 
+// `slurry info` for one run spec: exit code, its JSON (stdout) and its message (stderr). Memoised per
+// process: the refusal check and the cost prediction of a submit ask about the same specs.
+struct SolverInfo { int rc; std::string json, message; };
+const SolverInfo& solver_info(const std::string& solver, const FlatSpec& spec) {
+  static std::map<std::string, SolverInfo> cache;
+  const std::string yaml = to_yaml(spec);
+  const std::string key = solver + '\n' + yaml;
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  const std::string tmp = fmt::format("/tmp/campaign-info-{}-{}.yaml", ::getpid(), cache.size());
+  write_file_atomic(tmp, yaml);
+  SolverInfo r;
+  r.rc = capture({solver, "info", tmp}, r.json);
+  if (r.rc != 0) capture({solver, "info", tmp}, r.message, true);  // only a refusal needs its message
+  fs::remove(tmp);
+  return cache.emplace(key, std::move(r)).first->second;
+}
+
 void check_runs_with_solver(const std::string& solver, const std::vector<RunPlan>& runs,
                             const std::vector<std::string>& swept_keys) {
   if (solver.empty()) return;
   std::string refused;
   for (const auto& r : runs) {
-    const std::string tmp = fmt::format("/tmp/campaign-check-{}-{}.yaml", ::getpid(), r.idx);
-    write_file_atomic(tmp, to_yaml(r.spec));
-    std::string cmd = shell_quote(solver) + " info " + shell_quote(tmp) + " 2>&1 >/dev/null";
-    std::string msg;
-    FILE* p = ::popen(cmd.c_str(), "r");
-    int rc = -1;
-    if (p) {
-      char buf[4096];
-      std::size_t n;
-      while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) msg.append(buf, n);
-      const int st = ::pclose(p);
-      rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    }
-    fs::remove(tmp);
+    const SolverInfo& info = solver_info(solver, r.spec);
+    const int rc = info.rc;
+    const std::string& msg = info.message;
     if (rc != 2) continue;
     std::string keys;
     for (const auto& k : swept_keys) keys += fmt::format("{}{}={}", keys.empty() ? "" : ", ", k, r.spec.at(k));
@@ -183,14 +190,10 @@ Manager::Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<E
 
 double Manager::predict(const PlannedRun& p) {
   if (opts_.solver.empty()) return -1;
-  std::string tmp = fmt::format("/tmp/campaign-info-{}-{}.yaml", ::getpid(), p.id);
-  write_file_atomic(tmp, to_yaml(p.plan.spec));
-  std::string out;
-  int rc = capture({opts_.solver, "info", tmp}, out);
-  fs::remove(tmp);
-  if (rc != 0) return -1;
+  const SolverInfo& info = solver_info(opts_.solver, p.plan.spec);
+  if (info.rc != 0) return -1;
   try {
-    YAML::Node n = parse_json(out);
+    YAML::Node n = parse_json(info.json);
     double steps = n["total_steps"].as<double>(), cells = n["n_cells"].as<double>(),
            parts = n["particles"].as<double>(0.0);
     // Default model from `slurry bench` on a 2-core machine (1 thread): 0.125 us per cell update

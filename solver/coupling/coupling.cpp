@@ -19,18 +19,18 @@ Coupling::Coupling(LatticeGrid grid, double lambda, double max_phi)
 void Coupling::compute_stencils(const Particles& p) {
   const std::size_t N = p.size();
   build_colours(p);
-  sx_.resize(N), sy_.resize(N), sz_.resize(N);
   wx_.resize(N * W_), wy_.resize(N * W_), wz_.resize(N * W_);
   ix_.resize(N * W_), iy_.resize(N * W_), iz_.resize(N * W_);
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < N; ++k) {
-    kernel_.weights(p.x[k], sx_[k], &wx_[k * W_]);
-    kernel_.weights(p.y[k], sy_[k], &wy_[k * W_]);
-    kernel_.weights(p.z[k], sz_[k], &wz_[k * W_]);
+    int sx, sy, sz;  // stencil start cells (unwrapped)
+    kernel_.weights(p.x[k], sx, &wx_[k * W_]);
+    kernel_.weights(p.y[k], sy, &wy_[k * W_]);
+    kernel_.weights(p.z[k], sz, &wz_[k * W_]);
     for (int a = 0; a < W_; ++a) {  // wrapped cell indices, once per step (no modulo in the hot loops)
-      ix_[k * W_ + a] = ((sx_[k] + a) % grid_.nx + grid_.nx) % grid_.nx;
-      iy_[k * W_ + a] = std::int64_t(grid_.nx) * (((sy_[k] + a) % grid_.ny + grid_.ny) % grid_.ny);
-      iz_[k * W_ + a] = std::int64_t(grid_.nx) * grid_.ny * (((sz_[k] + a) % grid_.nz + grid_.nz) % grid_.nz);
+      ix_[k * W_ + a] = ((sx + a) % grid_.nx + grid_.nx) % grid_.nx;
+      iy_[k * W_ + a] = std::int64_t(grid_.nx) * (((sy + a) % grid_.ny + grid_.ny) % grid_.ny);
+      iz_[k * W_ + a] = std::int64_t(grid_.nx) * grid_.ny * (((sz + a) % grid_.nz + grid_.nz) % grid_.nz);
     }
   }
 }
@@ -87,18 +87,7 @@ std::int64_t Coupling::map_solids_fraction(const Particles& p) {
   } else {
     compute_stencils(p);
     std::fill(phi_.begin(), phi_.end(), 0.0);
-    for_each_coloured([&](std::size_t k) {
-      for (int c = 0; c < W_; ++c) {
-        const double wz = wz_[k * W_ + c] * vp;
-        if (wz == 0.0) continue;
-        for (int b = 0; b < W_; ++b) {
-          const double wyz = wy_[k * W_ + b] * wz;
-          if (wyz == 0.0) continue;
-          double* row = &phi_[iy_[k * W_ + b] + iz_[k * W_ + c]];
-          for (int a = 0; a < W_; ++a) row[ix_[k * W_ + a]] += wx_[k * W_ + a] * wyz;
-        }
-      }
-    });
+    for_each_coloured([&](std::size_t k) { for_each_weight(k, vp, [&](std::int64_t i, double w) { phi_[i] += w; }); });
     for (std::int64_t i = 0; i < n; ++i) {
       if (phi_[i] > max_phi_) phi_[i] = max_phi_, ++clipped;
       phic_[i] = 1.0 - phi_[i];
@@ -126,41 +115,21 @@ void Coupling::interpolate(const Particles& p, const std::vector<double>& ux, co
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < N; ++k) {
     double sx = 0, sy = 0, sz = 0, sp = 0;
-    for (int c = 0; c < W_; ++c) {
-      const double wz = wz_[k * W_ + c];
-      if (wz == 0.0) continue;
-      for (int b = 0; b < W_; ++b) {
-        const double wyz = wy_[k * W_ + b] * wz;
-        if (wyz == 0.0) continue;
-        const std::int64_t row = iy_[k * W_ + b] + iz_[k * W_ + c];
-        for (int a = 0; a < W_; ++a) {
-          const double w = wx_[k * W_ + a] * wyz;
-          const std::int64_t i = row + ix_[k * W_ + a];
-          sx += w * ux[i], sy += w * uy[i], sz += w * uz[i], sp += w * phi_[i];
-        }
-      }
-    }
+    for_each_weight(k, 1.0, [&](std::int64_t i, double w) {
+      sx += w * ux[i], sy += w * uy[i], sz += w * uz[i], sp += w * phi_[i];
+    });
     u_seen_x[k] = sx, u_seen_y[k] = sy, u_seen_z[k] = sz, phi_seen[k] = sp;
   }
 }
 
 void Coupling::interpolate_field(const std::vector<double>& f, std::vector<double>& out) const {
-  const std::size_t N = sx_.size();
-  out.assign(uniform_ ? out.size() : N, 0.0);
   if (uniform_) {
-    const double m = std::accumulate(f.begin(), f.end(), 0.0) / double(grid_.n());
-    std::fill(out.begin(), out.end(), m);
+    std::fill(out.begin(), out.end(), std::accumulate(f.begin(), f.end(), 0.0) / double(grid_.n()));
     return;
   }
-  for (std::size_t k = 0; k < N; ++k) {
+  for (std::size_t k = 0; k < out.size(); ++k) {
     double s = 0;
-    for (int c = 0; c < W_; ++c)
-      for (int b = 0; b < W_; ++b) {
-        const double wyz = wy_[k * W_ + b] * wz_[k * W_ + c];
-        if (wyz == 0.0) continue;
-        const std::int64_t row = iy_[k * W_ + b] + iz_[k * W_ + c];
-        for (int a = 0; a < W_; ++a) s += wx_[k * W_ + a] * wyz * f[row + ix_[k * W_ + a]];
-      }
+    for_each_weight(k, 1.0, [&](std::int64_t i, double w) { s += w * f[i]; });
     out[k] = s;
   }
 }
@@ -210,20 +179,9 @@ void Coupling::spread_drag() {
   std::fill(fsy_.begin(), fsy_.end(), 0.0);
   std::fill(fsz_.begin(), fsz_.end(), 0.0);
   for_each_coloured([&](std::size_t k) {
-    for (int c = 0; c < W_; ++c) {
-      const double wz = wz_[k * W_ + c];
-      if (wz == 0.0) continue;
-      for (int b = 0; b < W_; ++b) {
-        const double wyz = wy_[k * W_ + b] * wz;
-        if (wyz == 0.0) continue;
-        const std::int64_t row = iy_[k * W_ + b] + iz_[k * W_ + c];
-        for (int a = 0; a < W_; ++a) {
-          const double w = -wx_[k * W_ + a] * wyz;
-          const std::int64_t i = row + ix_[k * W_ + a];
-          fsx_[i] += w * drag_x[k], fsy_[i] += w * drag_y[k], fsz_[i] += w * drag_z[k];
-        }
-      }
-    }
+    for_each_weight(k, -1.0, [&](std::int64_t i, double w) {
+      fsx_[i] += w * drag_x[k], fsy_[i] += w * drag_y[k], fsz_[i] += w * drag_z[k];
+    });
   });
   for (std::int64_t i = 0; i < n; ++i) {  // eq. 4 carries fs / phi_c
     const double inv = 1.0 / phic_[i];

@@ -31,7 +31,8 @@ class Coupling {
   void apply_drag(Particles& p, const DragLaw& law, double dt, const double liquid_accel[3]);
   // Spread -F_D / Delta^3 with the kernel weights; the lattice force field is fs / phi_c (eq. 4).
   void spread_drag();
-  // Interpolate an arbitrary cell field to the particles (vorticity for rotation).
+  // Interpolate an arbitrary cell field to the particles (vorticity for rotation); out holds one
+  // value per particle and must be sized by the caller.
   void interpolate_field(const std::vector<double>& f, std::vector<double>& out) const;
 
   const std::vector<double>& liquid_fraction() const { return phic_; }
@@ -47,7 +48,6 @@ class Coupling {
   // Per particle, last interpolation: liquid velocity seen and local solids fraction.
   std::vector<double> u_seen_x, u_seen_y, u_seen_z, phi_seen;
   std::vector<double> drag_x, drag_y, drag_z;
-  bool has_previous() const { return have_prev_; }
   void set_has_previous(bool b) { have_prev_ = b; }
   // Call after the lattice step: phi_c becomes the previous one.
   void end_step() { phic_prev_ = phic_; have_prev_ = true; }
@@ -55,13 +55,28 @@ class Coupling {
  private:
   void compute_stencils(const Particles& p);
   void build_colours(const Particles& p);
+  // Visits the cells of particle k's stencil with weight scale * eta_ijk (eq. 10), skipping zero rows.
+  template <class F>
+  void for_each_weight(std::size_t k, double scale, F&& f) const {
+    const double *wx = &wx_[k * W_], *wy = &wy_[k * W_], *wz = &wz_[k * W_];
+    const std::int64_t *ix = &ix_[k * W_], *iy = &iy_[k * W_], *iz = &iz_[k * W_];
+    for (int c = 0; c < W_; ++c) {
+      const double wzs = wz[c] * scale;
+      if (wzs == 0.0) continue;
+      for (int b = 0; b < W_; ++b) {
+        const double wyz = wy[b] * wzs;
+        if (wyz == 0.0) continue;
+        const std::int64_t row = iy[b] + iz[c];
+        for (int a = 0; a < W_; ++a) f(row + ix[a], wx[a] * wyz);
+      }
+    }
+  }
   template <class F> void for_each_coloured(F&& f) const;
   LatticeGrid grid_;
   bool uniform_;
   MappingKernel kernel_;
   int W_ = 0;
   double max_phi_;
-  std::vector<int> sx_, sy_, sz_;     // stencil start cells (unwrapped)
   std::vector<double> wx_, wy_, wz_;  // weights, W per particle
   std::vector<std::int64_t> ix_, iy_, iz_;
   int groups_ = 1;                              // z slabs for race-free parallel spreading

@@ -179,23 +179,23 @@ struct Driver {
     return kFinished;
   }
 
+  // Field snapshot: positions in units of d (dx = Delta/d), velocities / u_inf.
   void snapshot() {
     const auto& p = scene->particles();
     const auto& L = scene->lattice();
-    const double U = lu.u_inf;
-    std::vector<double> ux(L.ux()), uy(L.uy()), uz(L.uz());
-    for (auto* v : {&ux, &uy, &uz}) for (double& x : *v) x /= U;
-    std::vector<double> pux(p.ux), puy(p.uy), puz(p.uz);
-    for (auto* v : {&pux, &puy, &puz}) for (double& x : *v) x /= U;
-    fs::create_directories(dir / "snapshots");
+    auto scaled = [](const std::vector<double>& v, double by) {
+      std::vector<double> out(v);
+      for (double& x : out) x /= by;
+      return out;
+    };
+    const auto ux = scaled(L.ux(), lu.u_inf), uy = scaled(L.uy(), lu.u_inf), uz = scaled(L.uz(), lu.u_inf);
+    const auto pux = scaled(p.ux, lu.u_inf), puy = scaled(p.uy, lu.u_inf), puz = scaled(p.uz, lu.u_inf);
+    const auto px = scaled(p.x, lu.d), py = scaled(p.y, lu.d), pz = scaled(p.z, lu.d);
     io::SnapshotFields f{lu.nx, lu.ny, lu.nz, 1.0 / lu.d, ux.data(), uy.data(), uz.data(),
-                         scene->coupling().solids_fraction().data(), p.size(), p.x.data(), p.y.data(), p.z.data(),
+                         scene->coupling().solids_fraction().data(), p.size(), px.data(), py.data(), pz.data(),
                          pux.data(), puy.data(), puz.data(), 1.0};
-    // positions in units of d (dx = Delta/d), velocities / u_inf
-    std::vector<double> px(p.x), py(p.y), pz(p.z);
-    for (auto* v : {&px, &py, &pz}) for (double& x : *v) x /= lu.d;
-    f.px = px.data(), f.py = py.data(), f.pz = pz.data();
-    io::write_snapshot((dir / "snapshots").string(), scene->steps_done(), double(scene->steps_done()) / lu.steps_per_time_unit, f);
+    io::write_snapshot((dir / "snapshots").string(), scene->steps_done(),
+                       double(scene->steps_done()) / lu.steps_per_time_unit, f);  // creates the directory
   }
 };
 

@@ -40,34 +40,47 @@ void Lattice::initialise_fields(const std::vector<double>& rho, const std::vecto
   }
 }
 
-void Lattice::predict_velocity(const LatticeSources& s, std::vector<double>& vx, std::vector<double>& vy,
-                               std::vector<double>& vz) const {
+// Offsets of the source rows of (y, z) for every direction (pull streaming, periodic).
+static inline void source_rows(int y, int z, int nx, int ny, int nz, std::int64_t row_src[Q]) {
+  for (int q = 0; q < Q; ++q)
+    row_src[q] = std::int64_t(nx) * ((y - cy[q] + ny) % ny + std::int64_t(ny) * ((z - cz[q] + nz) % nz));
+}
+
+// Pulls the 19 populations streaming into cell x of a row; returns their density and momentum.
+static inline void pull(const double* __restrict src, std::int64_t n, const std::int64_t row_src[Q], int x, int nx,
+                        double f[Q], double& r0, double& jx, double& jy, double& jz) {
+  r0 = jx = jy = jz = 0;
+  for (int q = 0; q < Q; ++q) {
+    int xs = x - cx[q];
+    xs = xs < 0 ? xs + nx : (xs >= nx ? xs - nx : xs);
+    f[q] = src[q * n + row_src[q] + xs];
+    r0 += f[q];
+    jx += cx[q] * f[q];
+    jy += cy[q] * f[q];
+    jz += cz[q] * f[q];
+  }
+}
+
+void Lattice::bare_velocity(std::vector<double>& vx, std::vector<double>& vy, std::vector<double>& vz) const {
   const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
   const std::int64_t n = grid_.n();
   vx.resize(n), vy.resize(n), vz.resize(n);
   const double* __restrict src = f_[cur_].data();
 #pragma omp parallel for schedule(static)
-  for (int z = 0; z < nz; ++z)
+  for (int z = 0; z < nz; ++z) {
+    double f[Q];
     for (int y = 0; y < ny; ++y) {
       std::int64_t row_src[Q];
-      for (int q = 0; q < Q; ++q)
-        row_src[q] = std::int64_t(nx) * ((y - cy[q] + ny) % ny + std::int64_t(ny) * ((z - cz[q] + nz) % nz));
+      source_rows(y, z, nx, ny, nz, row_src);
       const std::int64_t row = std::int64_t(nx) * (y + std::int64_t(ny) * z);
       for (int x = 0; x < nx; ++x) {
-        double r0 = 0, jx = 0, jy = 0, jz = 0;
-        for (int q = 0; q < Q; ++q) {
-          int xs = x - cx[q];
-          xs = xs < 0 ? xs + nx : (xs >= nx ? xs - nx : xs);
-          const double f = src[q * n + row_src[q] + xs];
-          r0 += f, jx += cx[q] * f, jy += cy[q] * f, jz += cz[q] * f;
-        }
-        const std::int64_t i = row + x;
-        double Fx = s.body_force[0], Fy = s.body_force[1], Fz = s.body_force[2];
-        if (s.force_x) Fx += s.force_x[i], Fy += s.force_y[i], Fz += s.force_z[i];
+        double r0, jx, jy, jz;
+        pull(src, n, row_src, x, nx, f, r0, jx, jy, jz);
         const double inv = 1.0 / r0;
-        vx[i] = (jx + 0.5 * Fx) * inv, vy[i] = (jy + 0.5 * Fy) * inv, vz[i] = (jz + 0.5 * Fz) * inv;
+        vx[row + x] = jx * inv, vy[row + x] = jy * inv, vz[row + x] = jz * inv;
       }
     }
+  }
 }
 
 void Lattice::step(const LatticeSources& s) {
@@ -86,23 +99,12 @@ void Lattice::step(const LatticeSources& s) {
     double f[Q], feq[Q];
     for (int y = 0; y < ny; ++y) {
       std::int64_t row_src[Q];
-      for (int q = 0; q < Q; ++q) {
-        const int ys = (y - cy[q] + ny) % ny, zs = (z - cz[q] + nz) % nz;
-        row_src[q] = std::int64_t(nx) * (ys + std::int64_t(ny) * zs);
-      }
+      source_rows(y, z, nx, ny, nz, row_src);
       const std::int64_t row = std::int64_t(nx) * (y + std::int64_t(ny) * z);
       for (int x = 0; x < nx; ++x) {
         const std::int64_t i = row + x;
-        double r0 = 0, jx = 0, jy = 0, jz = 0;
-        for (int q = 0; q < Q; ++q) {
-          int xs = x - cx[q];
-          xs = xs < 0 ? xs + nx : (xs >= nx ? xs - nx : xs);
-          f[q] = src[q * n + row_src[q] + xs];
-          r0 += f[q];
-          jx += cx[q] * f[q];
-          jy += cy[q] * f[q];
-          jz += cz[q] * f[q];
-        }
+        double r0, jx, jy, jz;
+        pull(src, n, row_src, x, nx, f, r0, jx, jy, jz);
         double Fx = s.body_force[0], Fy = s.body_force[1], Fz = s.body_force[2];
         if (field_force) Fx += s.force_x[i], Fy += s.force_y[i], Fz += s.force_z[i];
         const double inv = 1.0 / r0;

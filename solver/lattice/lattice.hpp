@@ -31,11 +31,10 @@ class Lattice {
   // One fused collide + stream (pull) step. Updates rho/u to the values used in this collision.
   void step(const LatticeSources& src);
 
-  // Velocity at the start of the coming step, (j + F/2) / rho from the streamed populations, with F
-  // the given forces (none: the bare j/rho). The coupling interpolates this, not the previous step's
-  // velocity: a lagged liquid velocity makes the two-way drag exchange unstable in dense regions.
-  void predict_velocity(const LatticeSources& forces, std::vector<double>& ux, std::vector<double>& uy,
-                        std::vector<double>& uz) const;
+  // Bare velocity j/rho of the streamed populations, at the start of the coming step, before any
+  // force of the step. The coupling interpolates this, not the previous step's velocity: a lagged
+  // liquid velocity makes the two-way drag exchange unstable in dense regions.
+  void bare_velocity(std::vector<double>& ux, std::vector<double>& uy, std::vector<double>& uz) const;
 
   // Macroscopic fields of the last collision: rho and the second-order velocity (incl. half force).
   const std::vector<double>& rho() const { return rho_; }

@@ -36,8 +36,7 @@ double relax_pass(Particles& p, NeighbourSearch& ns, double dd) {
 
 PackingResult build_random_packing(Particles& p, std::size_t n, std::uint64_t seed, double tol) {
   std::mt19937_64 rng(seed);
-  const bool rot = !p.wx.empty();
-  p.resize(n, rot);
+  p.resize(n, false);
   for (std::size_t i = 0; i < n; ++i) {
     p.x[i] = uniform01(rng) * p.box[0];
     p.y[i] = uniform01(rng) * p.box[1];

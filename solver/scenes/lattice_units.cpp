@@ -4,9 +4,13 @@
 
 #include <fmt/format.h>
 
+#include "particles/contacts.hpp"
+
 namespace slurry {
 
-LatticeUnits derive_lattice_units(const RunSpec& s) {
+namespace {
+// Every derived quantity; refuses only specs that cannot be built at all (box, particles, kernel).
+LatticeUnits derive_unchecked(const RunSpec& s) {
   LatticeUnits lu;
   lu.d = s.d_over_dx;
   const double nx_real = s.d_over_dx / s.d_over_nx;
@@ -49,8 +53,33 @@ LatticeUnits derive_lattice_units(const RunSpec& s) {
   lu.contact_stiffness = M_PI * M_PI * lu.particle_mass / (tc * tc);
   // PHYSICS.md Sec. 6: net weight (1 - phi)(rho_s - rho) g V_p over k, in units of d
   lu.weight_overlap = (1.0 - lu.solids_fraction) * (lu.rho_s - 1.0) * lu.g * vp / lu.contact_stiffness / lu.d;
-  lu.lubrication_damping = 2.0 * 33.75 * M_PI * lu.nu * lu.d / lu.particle_mass;  // c_sat = 33.75 pi rho nu d
-  const VelocityWindow win = stable_u_inf_window(s);
+  // saturated lubrication (s <= d/100) relaxes a pair at 2 c / m per step
+  lu.lubrication_damping = 2.0 * Lubrication{lu.nu}.coefficient(0.0, lu.d) / lu.particle_mass;
+  // populations (2 x 19) + rho, u (4) + phi_c and previous (2) + force (3) doubles per cell
+  double per_cell = (38 + 4 + 2 + 3) * 8.0 + (s.rotation ? 24.0 : 0.0);
+  double per_particle = 13 * 8.0 + (s.rotation ? 48.0 : 0.0);
+  lu.memory_bytes = per_cell * double(lu.n_cells) + per_particle * double(lu.n_particles);
+  return lu;
+}
+
+// The limits scale as known powers of u_inf: tau - 1/2 as u, the weight overlap as u^2 (g ~ u^2),
+// the lubrication damping as u (nu ~ u); so the window follows from the values at the spec's u.
+VelocityWindow window_from(const RunSpec& s, const LatticeUnits& lu) {
+  const double u = s.u_inf_lattice;
+  VelocityWindow w{u * s.min_tau_margin / (lu.tau - 0.5), INFINITY};
+  if (s.contacts) w.hi = std::min(w.hi, u * std::sqrt(s.max_weight_overlap / lu.weight_overlap));
+  if (s.lubrication) w.hi = std::min(w.hi, u * s.max_lubrication_damping / lu.lubrication_damping);
+  double lo = 0, hi = INFINITY;  // clip to what the schema accepts
+  if (schema_range("numerics.u_inf_lattice", lo, hi)) w.lo = std::max(w.lo, lo), w.hi = std::min(w.hi, hi);
+  return w;
+}
+}  // namespace
+
+VelocityWindow stable_u_inf_window(const RunSpec& s) { return window_from(s, derive_unchecked(s)); }
+
+LatticeUnits derive_lattice_units(const RunSpec& s) {
+  const LatticeUnits lu = derive_unchecked(s);
+  const VelocityWindow win = window_from(s, lu);
   auto advice = [&] {
     if (win.lo > win.hi)
       return fmt::format("no numerics.u_inf_lattice passes all limits here (needs >= {:.3g} for tau and <= {:.3g} "
@@ -72,28 +101,7 @@ LatticeUnits derive_lattice_units(const RunSpec& s) {
         "numerics.max_lubrication_damping = {} (loaded contacts sink in and the run diverges; it grows as "
         "u_inf_lattice / Re_inf): {}",
         s.u_inf_lattice, lu.lubrication_damping, s.max_lubrication_damping, advice()));
-  // populations (2 x 19) + rho, u (4) + phi_c and previous (2) + force (3) doubles per cell
-  double per_cell = (38 + 4 + 2 + 3) * 8.0 + (s.rotation ? 24.0 : 0.0);
-  double per_particle = 13 * 8.0 + (s.rotation ? 48.0 : 0.0);
-  lu.memory_bytes = per_cell * double(lu.n_cells) + per_particle * double(lu.n_particles);
   return lu;
-}
-
-VelocityWindow stable_u_inf_window(const RunSpec& s) {
-  // tau - 1/2 = 3 u d / Re >= margin
-  const double d = s.d_over_dx, phi = s.solids_fraction, rs = s.density_ratio;
-  VelocityWindow w{s.min_tau_margin * s.re_inf / (3.0 * d), INFINITY};
-  // weight overlap = (1 - phi)(rs - 1)/rs g t_c^2 / (pi^2 d), g = 18 nu u SN / ((rs - 1) d^2), nu = u d / Re
-  if (s.contacts) {
-    const double per_u2 = (1.0 - phi) / rs * 18.0 * schiller_naumann(s.re_inf) * d / s.re_inf / (d * d) *
-                          s.contact_time_steps * s.contact_time_steps / (M_PI * M_PI * d);
-    w.hi = std::min(w.hi, std::sqrt(s.max_weight_overlap / per_u2));
-  }
-  // lubrication damping = 405 nu / (rs d^2) = 405 u / (rs d Re)
-  if (s.lubrication) w.hi = std::min(w.hi, s.max_lubrication_damping * rs * d * s.re_inf / 405.0);
-  double lo = 0, hi = INFINITY;  // clip to what the schema accepts
-  if (schema_range("numerics.u_inf_lattice", lo, hi)) w.lo = std::max(w.lo, lo), w.hi = std::min(w.hi, hi);
-  return w;
 }
 
 std::string lattice_units_json(const RunSpec& s, const LatticeUnits& lu) {

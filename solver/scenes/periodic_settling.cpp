@@ -27,17 +27,17 @@ PeriodicSettling::PeriodicSettling(const RunSpec& spec, const LatticeUnits& lu)
 }
 
 void PeriodicSettling::initialise() {
-  p_.resize(0, spec_.rotation);
-  if (spec_.rotation) p_.wx.assign(1, 0.0);  // marks rotation for the packing's resize
   build_random_packing(p_, static_cast<std::size_t>(lu_.n_particles), spec_.seed);
   if (spec_.rotation) {
+    for (auto* w : {&p_.wx, &p_.wy, &p_.wz}) w->assign(p_.size(), 0.0);  // angular velocities at rest
     vort_x_.assign(lu_.n_cells, 0.0), vort_y_.assign(lu_.n_cells, 0.0), vort_z_.assign(lu_.n_cells, 0.0);
   }
   lattice_.initialise(1.0, 0, 0, 0);
   coupling_.set_has_previous(false);
   coupling_.map_solids_fraction(p_);
-  double mom[3];
-  measure_momentum(mom, liquid_mass0_);
+  measure_momentum(momentum_, liquid_mass0_);
+  liquid_mass_ = liquid_mass0_;
+  max_speed_ = max_speed();
   total_mass_ = liquid_mass0_ + p_.mass * double(p_.size());
   step_ = 0;
 }
@@ -104,10 +104,9 @@ void PeriodicSettling::step() {
   ModuleClock clock(timings_);
   clipped_since_row_ += coupling_.map_solids_fraction(p_);                  // phi, phi_c (eq. 10)
   clock.lap(Module::map_volume);
-  LatticeSources bare;  // no forces: the bare velocity j/rho at the start of the step
-  lattice_.predict_velocity(bare, u_pred_x_, u_pred_y_, u_pred_z_);
+  lattice_.bare_velocity(u_bare_x_, u_bare_y_, u_bare_z_);  // j/rho at the start of the step
   clock.lap(Module::lattice_moments);
-  coupling_.interpolate(p_, u_pred_x_, u_pred_y_, u_pred_z_);              // u, phi at particles
+  coupling_.interpolate(p_, u_bare_x_, u_bare_y_, u_bare_z_);              // u, phi at particles
   clock.lap(Module::interpolate);
   std::fill(p_.fx.begin(), p_.fx.end(), net_gravity_);
   std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
@@ -166,14 +165,11 @@ void PeriodicSettling::step() {
     last_liquid_volume_ = liquid_volume;
     correction_since_row_ += correction_[0] * liquid_volume;
   }
+  for (int a = 0; a < 3; ++a) momentum_[a] = mom[a];
+  liquid_mass_ = lm;
   // guards: NaN anywhere, or a speed beyond the incompressibility limit
-  double umax2 = 0;
-  const auto &ux = lattice_.ux(), &uy = lattice_.uy(), &uz = lattice_.uz();
-  const std::int64_t n = lu_.n_cells;
-#pragma omp parallel for reduction(max : umax2) schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) umax2 = std::max(umax2, ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i]);
-  for (std::size_t k = 0; k < N; ++k)
-    umax2 = std::max(umax2, p_.ux[k] * p_.ux[k] + p_.uy[k] * p_.uy[k] + p_.uz[k] * p_.uz[k]);
+  max_speed_ = max_speed();
+  const double umax2 = max_speed_ * max_speed_;
   if (!std::isfinite(umax2) || !std::isfinite(lm) || !std::isfinite(mom[0]))
     failure_ = fmt::format("NaN in the liquid or particle velocities at step {}", step_);
   else if (std::sqrt(umax2) > spec_.speed_guard)
@@ -191,6 +187,17 @@ std::string PeriodicSettling::timing_report() const {
     out += fmt::format("{}{} {:.1f}%", out.empty() ? "" : ", ", kModuleNames[m], 100.0 * timings_.seconds[m] / total);
   }
   return out;
+}
+
+double PeriodicSettling::max_speed() const {
+  double umax2 = 0;
+  const auto &ux = lattice_.ux(), &uy = lattice_.uy(), &uz = lattice_.uz();
+  const std::int64_t n = lu_.n_cells;
+#pragma omp parallel for reduction(max : umax2) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) umax2 = std::max(umax2, ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i]);
+  for (std::size_t k = 0; k < p_.size(); ++k)
+    umax2 = std::max(umax2, p_.ux[k] * p_.ux[k] + p_.uy[k] * p_.uy[k] + p_.uz[k] * p_.uz[k]);
+  return std::sqrt(umax2);  // a NaN velocity may slip past std::max: the caller checks the momentum sum
 }
 
 Sample PeriodicSettling::sample() {
@@ -220,16 +227,11 @@ Sample PeriodicSettling::sample() {
   s.us = (1.0 - phi) * std::abs(mux - mpx) / U;
   s.us_seen = (1.0 - phi) * std::abs(seen / N - mpx) / U;
   s.mean_ux = mux / U, s.mean_upx = mpx / U;
-  double mom[3], lm;
-  measure_momentum(mom, lm);
-  for (int a = 0; a < 3; ++a) s.momentum[a] = mom[a] / (total_mass_ * U);
+  // momentum, liquid mass and the largest speed were measured at the end of the step
+  for (int a = 0; a < 3; ++a) s.momentum[a] = momentum_[a] / (total_mass_ * U);
   s.momentum_correction_x = correction_since_row_ / (total_mass_ * U);
-  s.liquid_mass = lm / liquid_mass0_;
-  double umax2 = 0;
-  for (std::int64_t i = 0; i < lu_.n_cells; ++i) umax2 = std::max(umax2, ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i]);
-  for (std::size_t k = 0; k < p_.size(); ++k)
-    umax2 = std::max(umax2, p_.ux[k] * p_.ux[k] + p_.uy[k] * p_.uy[k] + p_.uz[k] * p_.uz[k]);
-  s.max_u_lattice = std::sqrt(umax2);
+  s.liquid_mass = liquid_mass_ / liquid_mass0_;
+  s.max_u_lattice = max_speed_;
   s.max_overlap_d = max_overlap_since_row_;
   s.clipped_cells = clipped_since_row_;
   correction_since_row_ = 0, max_overlap_since_row_ = 0, clipped_since_row_ = 0;
@@ -290,9 +292,8 @@ void PeriodicSettling::load(const io::H5Reader& r) {
   last_liquid_volume_ = rem[6], have_drift_ = rem[7] != 0.0;
   // recompute the interpolation state the next step reads (u_seen used by sample())
   coupling_.map_solids_fraction(p_);
-  LatticeSources bare;  // no forces: the bare velocity j/rho at the start of the step
-  lattice_.predict_velocity(bare, u_pred_x_, u_pred_y_, u_pred_z_);
-  coupling_.interpolate(p_, u_pred_x_, u_pred_y_, u_pred_z_);
+  lattice_.bare_velocity(u_bare_x_, u_bare_y_, u_bare_z_);  // j/rho at the start of the step
+  coupling_.interpolate(p_, u_bare_x_, u_bare_y_, u_bare_z_);
 }
 
 }  // namespace slurry

@@ -72,6 +72,7 @@ class PeriodicSettling {
 
  private:
   void measure_momentum(double out[3], double& liquid_mass) const;
+  double max_speed() const;  // largest liquid or particle speed, lattice units
   void rotate();
   RunSpec spec_;
   LatticeUnits lu_;
@@ -83,7 +84,7 @@ class PeriodicSettling {
   std::optional<SoftSphereContact> contacts_;
   std::optional<Lubrication> lubrication_;
   std::vector<double> vort_x_, vort_y_, vort_z_;  // rotation only
-  std::vector<double> u_pred_x_, u_pred_y_, u_pred_z_;  // liquid velocity the coupling sees
+  std::vector<double> u_bare_x_, u_bare_y_, u_bare_z_;  // liquid velocity the coupling sees
   std::vector<double> u0x_, u0y_, u0z_;  // lubrication only: particle velocities at the start of the step
   double net_gravity_ = 0;        // -(rho_s - rho_m) g V_p on each particle
   double liquid_body_force_ = 0;  // g (rho_m - rho), per unit liquid volume (PHYSICS.md Sec. 5)
@@ -92,6 +93,7 @@ class PeriodicSettling {
   double prev_momentum_[3] = {0, 0, 0}, drift_[3] = {0, 0, 0}, last_liquid_volume_ = 0;
   bool have_drift_ = false;
   double last_body_[3] = {0, 0, 0};  // liquid body force of the last step
+  double momentum_[3] = {0, 0, 0}, liquid_mass_ = 0, max_speed_ = 0;  // measured at the end of the step
   double max_overlap_since_row_ = 0;
   std::int64_t clipped_since_row_ = 0;
   double liquid_mass0_ = 0, total_mass_ = 0;
