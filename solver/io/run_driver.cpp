@@ -252,14 +252,18 @@ int run_new(const std::string& spec_path, const std::string& out_dir, const std:
 
 int run_resume(const std::string& dir_s, const std::vector<std::string>& overrides) {
   return guarded([&] {
-    static const std::vector<std::string> allowed = {"run.duration", "run.threads", "run.restart_every",
-                                                     "run.progress_every", "run.snapshot_every"};
+    // a resume may extend the run and change what the schema marks physics: false (threads, output
+    // intervals); anything else is a new run
+    std::vector<std::string> allowed = {"run.duration"};
+    for (const auto& k : schema_keys())
+      if (!schema_changes_physics(k)) allowed.push_back(k);
     for (const auto& o : overrides) {
       const auto key = o.substr(0, o.find('='));
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        throw SpecError(fmt::format("--set {}: resume may change only run.duration, run.threads, run.restart_every, "
-                                    "run.progress_every, run.snapshot_every; a changed physics key is a new run",
-                                    key));
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        std::string list;
+        for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
+        throw SpecError(fmt::format("--set {}: resume may change only {}; a changed physics key is a new run", key, list));
+      }
     }
     Driver d;
     d.dir = dir_s;

@@ -193,6 +193,11 @@ bool schema_range(const std::string& path, double& lo, double& hi) {
   return true;
 }
 
+bool schema_changes_physics(const std::string& path) {
+  auto it = schema_table().find(path);
+  return it == schema_table().end() || !it->second.node["physics"] || it->second.node["physics"].as<bool>();
+}
+
 std::vector<std::string> schema_keys() {
   std::vector<std::string> ks;
   for (const auto& [k, _] : schema_table()) ks.push_back(k);

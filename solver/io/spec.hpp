@@ -44,6 +44,8 @@ RunSpec load_run_spec(const std::string& path, const std::vector<std::string>& o
 
 // Allowed range of a numeric key from the schema (false if the key is unknown).
 bool schema_range(const std::string& path, double& lo, double& hi);
+// Whether a key enters a run's identity (schema `physics`, default true).
+bool schema_changes_physics(const std::string& path);
 // All schema key paths (for "did you mean").
 std::vector<std::string> schema_keys();
 // The schema as a Markdown table (slurry keys).

@@ -40,21 +40,20 @@ struct Lubrication {
     s = std::fmax(s, 0.01 * d);
     return 3.0 / 8.0 * M_PI * nu * rho * d * d * (1.0 / s - 10.0 / d);
   }
-  // No other forces during the step: the relative radial velocity decays by exp(-2 c dt / m).
+  // No other forces during the step (start-of-step velocities are the current ones, a = 0): the
+  // relative radial velocity decays by exp(-2 c dt / m).
   void operator()(Particles& p, const std::vector<Pair>& pairs, double dt) const {
     (*this)(p, pairs, dt, p.ux, p.uy, p.uz);
   }
   // u0*: particle velocities at the start of the step (before drag and contacts).
   void operator()(Particles& p, const std::vector<Pair>& pairs, double dt, const std::vector<double>& u0x,
                   const std::vector<double>& u0y, const std::vector<double>& u0z) const {
-    const bool same = &u0x == &p.ux;
     for (const Pair& c : pairs) {
       const double k = coefficient(c.dist - p.diameter, p.diameter);
       if (k == 0.0) continue;
       const double v1 = (p.ux[c.j] - p.ux[c.i]) * c.nx + (p.uy[c.j] - p.uy[c.i]) * c.ny +
                         (p.uz[c.j] - p.uz[c.i]) * c.nz;
-      const double v0 = same ? v1 : (u0x[c.j] - u0x[c.i]) * c.nx + (u0y[c.j] - u0y[c.i]) * c.ny +
-                                        (u0z[c.j] - u0z[c.i]) * c.nz;
+      const double v0 = (u0x[c.j] - u0x[c.i]) * c.nx + (u0y[c.j] - u0y[c.i]) * c.ny + (u0z[c.j] - u0z[c.i]) * c.nz;
       const double g = 2.0 * k * dt / p.mass, e = std::exp(-g);
       const double v = v0 * e + (v1 - v0) * (1.0 - e) / g;
       const double dv = v - v1;
