@@ -27,6 +27,7 @@ set_tests_properties(BenchSmoke PROPERTIES LABELS unit)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reliability/CMakeLists.txt)
   add_subdirectory(reliability)
 endif()
+add_subdirectory(fuzz)  # seed-corpus replay in every build; libFuzzer targets with SLURRY_FUZZ
 
 # Every shipped campaign is accepted by the campaign manager and by the solver (slurry info per run).
 add_test(NAME ShippedCampaignsAreValid COMMAND sh -c "d=$(mktemp -d) && cd $d && for f in ${CMAKE_SOURCE_DIR}/campaigns/*.yaml; do SLURRY_BIN=$<TARGET_FILE:slurry> $<TARGET_FILE:campaign> -q submit $f --dry-run > /dev/null || { echo \"refused: $f\"; exit 1; }; done; rm -rf $d")

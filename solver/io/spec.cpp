@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include "run_spec_schema.hpp"
 
@@ -172,6 +173,43 @@ void flatten(const YAML::Node& n, const std::string& prefix, std::map<std::strin
   }
 }
 
+// Counts the YAML documents in text, stopping at kMaxDocuments (see parse_run_spec).
+constexpr std::size_t kMaxDocuments = 64;
+struct DocumentCounter : YAML::EventHandler {
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+std::size_t count_documents(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentCounter counter;
+  std::size_t n = 0;
+  while (n < kMaxDocuments && parser.HandleNextDocument(counter)) ++n;
+  return n;
+}
+// The message for yaml-cpp's endless empty documents: point at the first line starting with ','.
+std::string endless_documents_message(const std::string& text, const std::string& src) {
+  std::size_t line = 1;
+  for (std::size_t pos = 0; pos < text.size(); ++line) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::size_t first = text.find_first_not_of(" \t", pos);
+    if (first < end && text[first] == ',')
+      return fmt::format("{}:{}:{}: YAML syntax error: ',' outside a flow collection ([...] or {{...}})", src, line,
+                         first - pos + 1);
+    pos = end + 1;
+  }
+  return fmt::format("{}: YAML syntax error: the parser finds no end of the text (more than {} documents)", src,
+                     kMaxDocuments);
+}
+
 void set_path(YAML::Node root, const std::string& path, const YAML::Node& v) {
   auto dot = path.find('.');
   if (dot == std::string::npos) {
@@ -226,10 +264,14 @@ RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::stri
                        const std::string& src) {
   YAML::Node user;
   try {
-    auto docs = YAML::LoadAll(yaml_text);
-    if (docs.size() > 1)
-      throw SpecError(fmt::format("{}: holds {} YAML documents; a run spec must be a single document", src, docs.size()));
-    if (!docs.empty()) user = docs[0];
+    // Count the documents first, with a cap: yaml-cpp 0.7's YAML::LoadAll never returns on a ','
+    // outside a flow collection (a spec holding just "," hung `slurry run` while memory grew),
+    // because every HandleNextDocument() call yields one more empty document (found by fuzzing).
+    const std::size_t docs = count_documents(yaml_text);
+    if (docs >= kMaxDocuments) throw SpecError(endless_documents_message(yaml_text, src));
+    if (docs > 1)
+      throw SpecError(fmt::format("{}: holds {} YAML documents; a run spec must be a single document", src, docs));
+    if (docs == 1) user = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw SpecError(fmt::format("{}:{}:{}: YAML syntax error: {}", src, e.mark.line + 1, e.mark.column + 1, e.msg));
   }

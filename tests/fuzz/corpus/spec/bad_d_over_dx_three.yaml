@@ -1,0 +1,3 @@
+# expect: exit=2 contains="numerics.d_over_dx = 3: outside the allowed range [0.75, 2.0]"
+numerics:
+  d_over_dx: 3

@@ -1,0 +1,2 @@
+# expect: exit=2 contains="scene = 'box': allowed values are periodic_settling"
+scene: box

@@ -1,0 +1,2 @@
+# expect: exit=2 contains="must be a map of keys"
+suspension: 5

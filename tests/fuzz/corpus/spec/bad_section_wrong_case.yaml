@@ -1,0 +1,3 @@
+# expect: exit=2 contains="did you mean 'suspension"
+Suspension:
+  re_inf: 1
