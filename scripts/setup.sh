@@ -3,7 +3,8 @@
 set -euo pipefail
 PKGS=(build-essential g++ cmake ninja-build pkg-config git
       libeigen3-dev libhdf5-dev hdf5-tools libsqlite3-dev sqlite3 libcli11-dev libspdlog-dev libfmt-dev
-      libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox procps python3)
+      libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox procps python3
+      clang-14 libclang-rt-14-dev)  # clang-14 + compiler-rt: libFuzzer targets (scripts/fuzz.sh)
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 missing=()
