@@ -115,6 +115,9 @@ int do_submit(const CampaignSpec& c, SubmitOptions o, bool dry) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) must surface as a clear error from SQLite or the file write, not
+  // as death by SIGXFSZ without a message (found by tests/reliability/campaign_faults.sh).
+  signal(SIGXFSZ, SIG_IGN);
   auto logger = spdlog::stderr_color_mt("campaign");
   spdlog::set_default_logger(logger);
   spdlog::set_pattern("[campaign] %^%l%$: %v");
