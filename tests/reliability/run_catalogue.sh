@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Reliability suite (issue 5): the catalogue of bad inputs plus fault injection.
 #
-#   run_catalogue.sh SLURRY CAMPAIGN SRCDIR
+#   run_catalogue.sh SLURRY CAMPAIGN SRCDIR [SUMMARY_FILE]
 #
 # 1. Every bad_inputs/*.yaml (a file, or a directory standing for "a directory given as the spec")
 #    is run with `slurry run FILE --out TMP/x` and `slurry info FILE`. Its header (or the sidecar
@@ -22,11 +22,13 @@
 #
 # Prints a table `input | expected | got | ok` and finally exactly one line
 #   reliability: N bad inputs tried, M faults injected, L runs lost, C results changed
+# With SUMMARY_FILE, also writes "catalogue N M L C F" there (F: checks failed) for summary.sh.
 # Exits non-zero on any mismatch that is not marked known_bug, on a lost run or a changed result.
 set -u
 SLURRY=${1:?usage: run_catalogue.sh SLURRY CAMPAIGN SRCDIR}
 CAMPAIGN=${2:?usage: run_catalogue.sh SLURRY CAMPAIGN SRCDIR}
 SRC=${3:?usage: run_catalogue.sh SLURRY CAMPAIGN SRCDIR}
+SUMMARY=${4:-}
 SLURRY=$(readlink -f "$SLURRY"); CAMPAIGN=$(readlink -f "$CAMPAIGN"); SRC=$(readlink -f "$SRC")
 export SLURRY_BIN=$SLURRY
 for tool in h5dump h5ls cmp; do
@@ -329,4 +331,5 @@ echo
 ((failures)) && echo "FAILURES: $failures"
 echo "wall time: $((SECONDS - T0)) s"
 echo "reliability: $tried bad inputs tried, $faults faults injected, $lost runs lost, $changed results changed"
+[[ -n $SUMMARY ]] && echo "catalogue $tried $faults $lost $changed $failures" >"$SUMMARY"
 ((failures == 0 && lost == 0 && changed == 0))
