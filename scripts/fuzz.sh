@@ -15,16 +15,23 @@ cmake --build build-fuzz -j "$(nproc)" --target fuzz_spec fuzz_restart
 OUT=build-fuzz/fuzz-out
 mkdir -p "$OUT"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# the restart target writes each input to a temporary file: keep that in memory where possible
+[[ -d /dev/shm && -w /dev/shm ]] && export TMPDIR=/dev/shm
 fail=0
 for t in spec restart; do
   # New inputs go to a scratch corpus (the seed corpus in tests/ stays as committed); the seeds
   # are read from tests/fuzz/corpus/$t. Reproducers land in $OUT/$t/.
   work=$OUT/$t; rm -rf "$work"; mkdir -p "$work/corpus" "$work/artifacts"
-  dict=(); [[ -f tests/fuzz/$t.dict ]] && dict=(-dict="tests/fuzz/$t.dict")
+  extra=()
+  # fuzz_restart: HDF5 keeps free lists, so nearly every input ends with unfreed blocks and libFuzzer
+  # would run a full leak scan after each (30 instead of ~190 inputs/s). Leaks in our reader are
+  # checked by LSan in the sanitizer build (unit_h5archive, FuzzReplay.restart) instead.
+  [[ $t == restart ]] && extra=(-detect_leaks=0)
   echo "fuzz: $t for $SECS s (seeds: $(ls tests/fuzz/corpus/$t | wc -l) files, $(du -sb tests/fuzz/corpus/$t | cut -f1) bytes)"
   set +e
-  "build-fuzz/tests/fuzz/fuzz_$t" "$work/corpus" "tests/fuzz/corpus/$t" "${dict[@]}" \
+  "build-fuzz/tests/fuzz/fuzz_$t" "$work/corpus" "tests/fuzz/corpus/$t" "${extra[@]}" \
       -max_total_time="$SECS" -rss_limit_mb=2048 -timeout=10 -max_len=65536 -print_final_stats=1 \
       -artifact_prefix="$work/artifacts/" >"$work/log" 2>&1
   rc=$?
