@@ -2,6 +2,7 @@
 #include "io/h5archive.hpp"
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <signal.h>
 #include <sys/resource.h>
@@ -299,6 +300,22 @@ TEST(H5Archive, GarbageFilesRefused) {
   EXPECT_THROW(H5Reader(q, kFmt, kVer), CorruptFile);
   std::ofstream(q) << "# not an archive\nstep: 12\n";
   EXPECT_THROW(H5Reader(q, kFmt, kVer), CorruptFile);
+}
+
+// A plain HDF5 file (library default: superblock version 0, v1 object headers, no metadata
+// checksums) is refused before HDF5 parses its metadata (tests/fuzz/corpus/restart has one).
+TEST(H5Archive, UnchecksummedSuperblockVersionRefused) {
+  TempDir d;
+  const std::string q = d.file("plain.h5");
+  hid_t f = H5Fcreate(q.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  H5Fclose(f);
+  try {
+    H5Reader r(q, kFmt, kVer);
+    FAIL() << "version 0 superblock accepted";
+  } catch (const CorruptFile& e) {
+    EXPECT_NE(std::string(e.what()).find("superblock version 0"), std::string::npos) << e.what();
+  }
 }
 
 TEST(H5Archive, WrongFormatVersionOrNameRefused) {

@@ -495,8 +495,18 @@ struct H5Reader::Impl {
       if (fd < 0) throw IoError(path + ": cannot open for reading: " + errno_text(errno));
       struct stat st {};
       bool regular = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+      unsigned char head[9] = {};
+      const ssize_t got = regular ? ::pread(fd, head, sizeof head, 0) : 0;
       ::close(fd);
       if (!regular) corrupt("not a regular file");
+      // The writer always puts a version 2/3 superblock at offset 0: HDF5 then checksums all its
+      // metadata. Refuse anything else before HDF5 parses it: with version 0/1 superblocks and v1
+      // object headers nothing is checksummed and HDF5 1.10 trusts damaged metadata.
+      static const unsigned char sig[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+      if (got < 9 || std::memcmp(head, sig, 8) != 0) corrupt("not an HDF5 file (no HDF5 signature)");
+      if (head[8] != 2 && head[8] != 3)
+        corrupt("HDF5 superblock version " + std::to_string(head[8]) +
+                ": not a slurry archive (those have superblock version 2 or 3, with checksummed metadata)");
     }
     htri_t is = H5Fis_hdf5(path.c_str());
     if (is <= 0) {
