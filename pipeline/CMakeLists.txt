@@ -7,7 +7,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${CMAKE_SOURCE_DIR}/schemas/db_schema.sql ${CMAKE_SOURCE_DIR}/schemas/campaign_spec.yaml)
 
 add_library(slurry_pipeline STATIC
-  run_schema.cpp campaign_spec.cpp identity.cpp database.cpp executor.cpp statistics.cpp
+  run_schema.cpp campaign_spec.cpp identity.cpp database.cpp executor.cpp executor_slurm.cpp statistics.cpp
   series.cpp benchmarks.cpp table.cpp manager.cpp queries.cpp report.cpp util.cpp)
 target_include_directories(slurry_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_BINARY_DIR}/generated ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -112,7 +112,7 @@ DbValue V(std::optional<double> d) { return d ? DbValue(*d) : DbValue(nullptr); 
 const char* kRunCols =
     "id, campaign, idx, spec, canonical, params, solver_version, dir, state, coalesce(reason,''), "
     "coalesce(lease_pid,0), coalesce(lease_host,''), coalesce(lease_time,0), coalesce(solver_pid,0), "
-    "duration_override";
+    "duration_override, coalesce(executor,''), coalesce(job_id,''), coalesce(job_state,'')";
 
 RunRow to_run(const std::vector<DbValue>& r) {
   RunRow x;
@@ -131,6 +131,9 @@ RunRow to_run(const std::vector<DbValue>& r) {
   x.lease_time = D(r[12]);
   x.solver_pid = I(r[13]);
   x.duration_override = OD(r[14]);
+  x.executor = S(r[15]);
+  x.job_id = S(r[16]);
+  x.job_state = S(r[17]);
   return x;
 }
 
@@ -232,6 +235,16 @@ std::optional<std::vector<std::string>> Db::campaign_info(const std::string& nam
   return std::vector<std::string>{S(r[0][0]), S(r[0][1]), S(r[0][2])};
 }
 
+void Db::set_campaign_executor(const std::string& name, const std::string& executor, const std::string& options) {
+  exec("UPDATE campaigns SET executor=?, executor_options=? WHERE name=?", {executor, options, name});
+}
+
+std::pair<std::string, std::string> Db::campaign_executor(const std::string& name) {
+  auto r = query("SELECT coalesce(executor,''), coalesce(executor_options,'') FROM campaigns WHERE name=?", {name});
+  if (r.empty()) return {"", ""};
+  return {S(r[0][0]), S(r[0][1])};
+}
+
 std::vector<std::string> Db::campaigns() {
   std::vector<std::string> out;
   for (auto& r : query("SELECT name FROM campaigns ORDER BY name")) out.push_back(S(r[0]));
@@ -277,7 +290,7 @@ bool Db::claim(const std::string& id, const std::vector<std::string>& from, long
   bool ok = false;
   transaction([&] {
     exec(fmt::format("UPDATE runs SET state='running', lease_pid=?, lease_host=?, lease_time=?, solver_pid=NULL, "
-                     "updated_at=? WHERE id=? AND state IN ({})",
+                     "executor=NULL, job_id=NULL, job_state=NULL, updated_at=? WHERE id=? AND state IN ({})",
                      in),
          args);
     ok = changes() == 1;
@@ -291,6 +304,49 @@ void Db::heartbeat(long long pid, const std::string& host) {
 
 void Db::set_solver_pid(const std::string& id, long long pid) {
   exec("UPDATE runs SET solver_pid=? WHERE id=?", {pid, id});
+}
+
+void Db::hand_over(const std::string& id, const std::string& executor, const std::string& job_id) {
+  exec("UPDATE runs SET executor=?, job_id=?, job_state='PENDING', lease_pid=NULL, lease_host=NULL, lease_time=NULL, "
+       "updated_at=? WHERE id=?",
+       {executor, job_id, now_iso(), id});
+}
+
+void Db::set_job(const std::string& id, const std::string& executor, const std::string& job_id) {
+  exec("UPDATE runs SET executor=?, job_id=? WHERE id=?",
+       {executor, job_id.empty() ? DbValue(nullptr) : DbValue(job_id), id});
+}
+
+void Db::set_job_state(const std::string& id, const std::string& job_state) {
+  exec("UPDATE runs SET job_state=? WHERE id=?", {job_state, id});
+}
+
+std::vector<std::tuple<std::string, std::string, std::string>> Db::open_jobs(const std::string& campaign,
+                                                                             const std::string& executor) {
+  std::vector<std::tuple<std::string, std::string, std::string>> out;
+  for (auto& r : query("SELECT r.id, r.job_id, r.dir FROM runs r JOIN attempts a ON a.run_id = r.id AND a.job_id = r.job_id "
+                       "WHERE r.campaign=? AND r.executor=? AND a.end_time IS NULL AND r.state IN ('running','cancelled') "
+                       "ORDER BY r.idx",
+                       {campaign, executor}))
+    out.push_back({S(r[0]), S(r[1]), S(r[2])});
+  return out;
+}
+
+bool Db::take_job_result(const std::string& id, const std::string& job_id, long long pid, const std::string& host) {
+  bool ok = false;
+  transaction([&] {
+    auto r = query("SELECT coalesce(job_state,'') FROM runs WHERE id=? AND job_id=? AND state IN ('running','cancelled') "
+                   "AND EXISTS (SELECT 1 FROM attempts a WHERE a.run_id=runs.id AND a.job_id=runs.job_id AND a.end_time IS NULL)",
+                   {id, job_id});
+    if (r.empty()) return;
+    // "collecting <host> <pid>": another manager is recording this job's end, unless it died
+    auto f = split(S(r[0][0]), ' ');
+    if (f.size() == 3 && f[0] == "collecting" && !(f[1] == host && (std::stoll(f[2]) == pid || !pid_alive(std::stoll(f[2])))))
+      return;
+    exec("UPDATE runs SET job_state=? WHERE id=?", {fmt::format("collecting {} {}", host, pid), id});
+    ok = true;
+  });
+  return ok;
 }
 
 void Db::release(const std::string& id, const std::string& state, const std::string& reason) {
@@ -316,7 +372,8 @@ bool solver_alive(long long pid, const std::string& needle) {
 std::vector<std::string> Db::recover_orphans(double stale_s) {
   const std::string host = hostname();
   std::vector<std::string> out;
-  auto rows = query(fmt::format("SELECT {} FROM runs WHERE state='running'", kRunCols));
+  // Runs held by a batch system (a job id) belong to no manager: their jobs are collected instead.
+  auto rows = query(fmt::format("SELECT {} FROM runs WHERE state='running' AND coalesce(job_id,'')=''", kRunCols));
   for (auto& row : rows) {
     RunRow r = to_run(row);
     bool orphan = false;
@@ -357,8 +414,10 @@ long long Db::start_attempt(const AttemptRow& a) {
   transaction([&] {
     auto r = query("SELECT coalesce(max(n),0)+1 FROM attempts WHERE run_id=?", {a.run_id});
     long long n = I(r[0][0]);
-    exec("INSERT INTO attempts(run_id, n, command, argv, start_time, host, manager_pid, pid) VALUES (?,?,?,?,?,?,?,?)",
-         {a.run_id, n, a.command, a.argv, a.start_time, a.host, a.manager_pid, a.pid});
+    exec("INSERT INTO attempts(run_id, n, command, argv, start_time, host, manager_pid, pid, executor, job_id) "
+         "VALUES (?,?,?,?,?,?,?,?,?,?)",
+         {a.run_id, n, a.command, a.argv, a.start_time, a.host, a.manager_pid, a.pid,
+          a.executor.empty() ? DbValue(nullptr) : DbValue(a.executor), a.job_id.empty() ? DbValue(nullptr) : DbValue(a.job_id)});
     id = last_insert_id();
   });
   return id;
@@ -375,7 +434,8 @@ std::vector<AttemptRow> Db::attempts(const std::string& run_id) {
   std::vector<AttemptRow> out;
   for (auto& r : query("SELECT id, run_id, n, command, argv, start_time, end_time, host, manager_pid, "
                        "coalesce(pid,0), exit_code, coalesce(outcome,''), coalesce(reason,''), "
-                       "coalesce(stderr_tail,''), core_seconds, wall_s, cell_updates, peak_rss_bytes "
+                       "coalesce(stderr_tail,''), core_seconds, wall_s, cell_updates, peak_rss_bytes, "
+                       "coalesce(executor,''), coalesce(job_id,'') "
                        "FROM attempts WHERE run_id=? ORDER BY n",
                        {run_id})) {
     AttemptRow a;
@@ -397,6 +457,8 @@ std::vector<AttemptRow> Db::attempts(const std::string& run_id) {
     a.wall_s = OD(r[15]);
     a.cell_updates = OD(r[16]);
     a.peak_rss_bytes = OD(r[17]);
+    a.executor = S(r[18]);
+    a.job_id = S(r[19]);
     out.push_back(a);
   }
   return out;

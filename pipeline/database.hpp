@@ -3,6 +3,7 @@
 // the same run, and orphan detection.
 #pragma once
 #include <functional>
+#include <tuple>
 #include <optional>
 #include <string>
 #include <variant>
@@ -22,11 +23,12 @@ struct RunRow {
   std::string lease_host;
   double lease_time = 0;
   std::optional<double> duration_override;
+  std::string executor, job_id, job_state;  // engine, its job id and state (empty for none)
 };
 
 struct AttemptRow {
   long long id = 0, n = 0, manager_pid = 0, pid = 0;
-  std::string run_id, command, argv, host, outcome, reason, stderr_tail;
+  std::string run_id, command, argv, host, outcome, reason, stderr_tail, executor, job_id;
   double start_time = 0;
   std::optional<double> end_time, core_seconds, wall_s, cell_updates, peak_rss_bytes;
   std::optional<long long> exit_code;
@@ -68,6 +70,9 @@ class Db {
                        const std::string& root);
   std::optional<std::vector<std::string>> campaign_info(const std::string& name);  // spec_path, text, root
   std::vector<std::string> campaigns();
+  // Engine of the campaign's last submit and its flags (ExecutorOptions::serialize); "" if none.
+  void set_campaign_executor(const std::string& name, const std::string& executor, const std::string& options);
+  std::pair<std::string, std::string> campaign_executor(const std::string& name);
   // Inserts a pending run unless the id exists; returns true if inserted.
   bool insert_run(const RunRow& r);
   std::optional<RunRow> run(const std::string& id_or_prefix);
@@ -79,6 +84,17 @@ class Db {
   bool claim(const std::string& id, const std::vector<std::string>& from, long long pid, const std::string& host);
   void heartbeat(long long pid, const std::string& host);
   void set_solver_pid(const std::string& id, long long pid);
+  // A detached engine (batch system) now holds the run: the manager's lease is released, the run
+  // stays `running` with the engine's job id until a manager collects the job's result.
+  void hand_over(const std::string& id, const std::string& executor, const std::string& job_id);
+  void set_job(const std::string& id, const std::string& executor, const std::string& job_id);
+  void set_job_state(const std::string& id, const std::string& job_state);
+  // Runs whose current attempt is an open job of `executor`: (run id, job id, dir).
+  std::vector<std::tuple<std::string, std::string, std::string>> open_jobs(const std::string& campaign,
+                                                                           const std::string& executor);
+  // Takes the right to record the end of job `job_id` of run `id` (one manager only). False if
+  // another process has it or the job is no longer the run's current one.
+  bool take_job_result(const std::string& id, const std::string& job_id, long long pid, const std::string& host);
   // Releases a lease held by (pid, host) and sets the state.
   void release(const std::string& id, const std::string& state, const std::string& reason);
   // Runs in state running whose manager is gone (pid dead on this host, or lease older than

@@ -7,13 +7,74 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
 
+#include <fmt/format.h>
+
+#include "executor_slurm.hpp"
 #include "util.hpp"
 
 namespace slurry::pipe {
+
+std::string ExecutorOptions::serialize() const {
+  std::string o;
+  for (auto& [k, v] : values) o += k + "=" + v + "\n";
+  if (jobs_given) o += fmt::format("jobs={}\n", jobs);
+  return o;
+}
+
+ExecutorOptions ExecutorOptions::parse(const std::string& text) {
+  ExecutorOptions o;
+  for (auto& line : split(text, '\n')) {
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string k = line.substr(0, eq), v = line.substr(eq + 1);
+    if (k == "jobs") o.jobs = std::stoi(v), o.jobs_given = true;
+    else o.values[k] = v;
+  }
+  return o;
+}
+
+const std::vector<std::string>& executor_names() {
+  static const std::vector<std::string> n{"local", "slurm"};
+  return n;
+}
+
+std::unique_ptr<Executor> make_executor(const std::string& name, const ExecutorOptions& opts,
+                                        const std::string& work_dir) {
+  if (name == "local") {
+    if (!opts.values.empty())
+      throw UsageError(fmt::format("--{} {}: only for --executor slurm (this campaign uses --executor local)",
+                                   opts.values.begin()->first, opts.values.begin()->second));
+    return std::make_unique<LocalExecutor>(opts.jobs);
+  }
+  if (name == "slurm") return std::make_unique<SlurmExecutor>(opts, work_dir);
+  std::string allowed;
+  for (auto& n : executor_names()) allowed += (allowed.empty() ? "" : ", ") + n;
+  throw UsageError(fmt::format("--executor {}: unknown engine (allowed: {})", name, allowed));
+}
+
+std::size_t LocalExecutor::capacity() const {
+  return running_.size() >= static_cast<std::size_t>(jobs_) ? 0 : static_cast<std::size_t>(jobs_) - running_.size();
+}
+
+unsigned LocalExecutor::threads_per_run() const {
+  unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  return std::max(1u, hw / static_cast<unsigned>(std::max(1, jobs_)));
+}
+
+std::vector<JobHandle> LocalExecutor::submit(const std::vector<Job>& jobs) {
+  std::vector<JobHandle> out;
+  for (auto& j : jobs) {
+    const long long pid = start(j);
+    out.push_back({j.run_id, pid, ""});
+  }
+  return out;
+}
 
 long long LocalExecutor::start(const Job& job) {
   if (job.argv.empty()) throw std::runtime_error("empty command");
@@ -77,6 +138,8 @@ std::vector<JobResult> LocalExecutor::poll() {
   return out;
 }
 
-void LocalExecutor::terminate(long long pid) { ::kill(static_cast<pid_t>(pid), SIGTERM); }
+void LocalExecutor::terminate(const JobHandle& job) {
+  if (job.pid > 0) ::kill(static_cast<pid_t>(job.pid), SIGTERM);
+}
 
 }  // namespace slurry::pipe

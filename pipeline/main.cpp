@@ -16,6 +16,7 @@
 #include "benchmarks.hpp"
 #include "campaign_spec.hpp"
 #include "database.hpp"
+#include "executor.hpp"
 #include "manager.hpp"
 #include "queries.hpp"
 #include "report.hpp"
@@ -75,18 +76,70 @@ CampaignSpec stored_spec(Db& db, const std::string& name) {
   return c;
 }
 
+// Executor flags of submit/resume/retry: --executor and the engine's own (--partition, --time, ...).
+struct ExecFlags {
+  std::string executor;
+  std::map<std::string, std::string> values;
+  std::map<std::string, CLI::Option*> given;
+  CLI::Option* executor_opt = nullptr;
+  bool wait = false;
+};
+
+void add_executor_flags(CLI::App* app, ExecFlags& f) {
+  f.executor_opt = app->add_option("--executor", f.executor,
+                                   "local or slurm (default: the engine of the campaign's last submit, else local)");
+  const std::vector<std::pair<std::string, std::string>> flags{
+      {"partition", "slurm: partition (sbatch --partition)"},
+      {"time", "slurm: time limit per job (MM, HH:MM:SS, D-HH:MM); the solver gets SIGTERM --signal-lead s before it"},
+      {"cpus-per-run", "slurm: CPUs per run (sbatch --cpus-per-task; run.threads: 0 becomes this), default 1"},
+      {"account", "slurm: account (sbatch --account)"},
+      {"qos", "slurm: QOS (sbatch --qos)"},
+      {"signal-lead", "slurm: seconds before the time limit at which the solver gets SIGTERM (default 120, at most half of --time)"},
+      {"max-array-size", "slurm: tasks per job array (default: the cluster's MaxArraySize)"},
+      {"pack", "slurm: runs predicted shorter than this many seconds share array tasks of at most that length (default 60, 0: off)"},
+      {"poll-every", "slurm: seconds between squeue queries while following jobs (default 5)"},
+      {"sbatch-args", "slurm: further sbatch arguments, space separated (e.g. '--mem=4G --constraint=avx2')"}};
+  for (auto& [k, d] : flags) f.given[k] = app->add_option("--" + k, f.values[k], d);
+  app->add_flag("--wait", f.wait, "slurm: stay until every run is finished, resubmitting interrupted runs (default: return after submitting)");
+}
+
+// The engine and its options: the flags given, on top of what the campaign's last submit used.
+std::pair<std::string, ExecutorOptions> resolve_executor(const ExecFlags& f, const std::string& db_path,
+                                                         const std::string& campaign, int jobs, bool jobs_given) {
+  std::pair<std::string, std::string> stored;
+  if (!db_path.empty() && fs::exists(db_path)) {
+    Db db(db_path);
+    stored = db.campaign_executor(campaign);
+  }
+  const bool named = f.executor_opt && f.executor_opt->count() > 0;
+  std::string name = named ? f.executor : (stored.first.empty() ? "local" : stored.first);
+  ExecutorOptions o = stored.first == name ? ExecutorOptions::parse(stored.second) : ExecutorOptions{};
+  for (auto& [k, opt] : f.given)
+    if (opt->count() > 0) o.values[k] = f.values.at(k);
+  if (jobs_given) o.jobs = jobs, o.jobs_given = true;
+  o.campaign = campaign;
+  if (!named && !stored.first.empty() && stored.first != "local")
+    spdlog::info("executor {} (as at the last submit; --executor local to run here)", name);
+  return {name, o};
+}
+
 SubmitOptions make_opts(const Globals& g, const char* argv0, bool need_solver) {
   SubmitOptions o;
   o.solver = find_solver(g.solver, argv0);
   if (o.solver.empty() && need_solver) throw UsageError("no solver found: pass --solver PATH or set SLURRY_BIN");
   if (o.solver.empty()) spdlog::warn("no solver found: run ids use the version '{}', predicted costs are unknown", solver_version(""));
   o.solver_version = g.solver_version.empty() ? solver_version(o.solver) : g.solver_version;
+  o.db_path = g.db;
   return o;
 }
 
-int do_submit(const CampaignSpec& c, SubmitOptions o, bool dry) {
+int do_submit(const CampaignSpec& c, SubmitOptions o, bool dry, const std::string& engine, ExecutorOptions eo,
+              bool wait) {
+  auto exec = make_executor(engine, eo, paths_for(c).root);  // bad flags are refused before anything is recorded
   check_runs_with_solver(o.solver, expand(c), c.swept_keys());  // nothing is recorded for a refused campaign
-  Manager m(c, o);
+  o.jobs = eo.jobs;
+  o.wait = wait || !exec->detached();
+  Manager m(c, o, std::move(exec));
   auto plan = m.plan();
   if (dry) {
     Table t;
@@ -108,8 +161,28 @@ int do_submit(const CampaignSpec& c, SubmitOptions o, bool dry) {
                  fmt_num(total, 3), fmt_num(total / o.jobs, 3) + " s wall", o.jobs, m.paths().db);
     return kOk;
   }
+  m.db().set_campaign_executor(c.name, engine, eo.serialize());
   install_stop_handlers();
   return m.run();
+}
+
+// Brings a campaign's job states up to date from its batch system (no-op for local campaigns).
+void refresh_jobs(const Globals& g, const char* argv0, Db& db, const std::string& name) {
+  auto [engine, text] = db.campaign_executor(name);
+  if (engine.empty() || engine == "local") return;
+  CampaignSpec c = stored_spec(db, name);
+  ExecutorOptions eo = ExecutorOptions::parse(text);
+  eo.campaign = name;
+  auto level = spdlog::get_level();
+  spdlog::set_level(std::max(level, spdlog::level::warn));  // no solver-version chatter in status
+  SubmitOptions o;
+  try {
+    o = make_opts(g, argv0, false);
+  } catch (...) {
+  }
+  spdlog::set_level(level);
+  Manager m(c, o, make_executor(engine, eo, c.root));
+  m.refresh();
 }
 
 }  // namespace
@@ -139,9 +212,12 @@ int main(int argc, char** argv) {
   std::vector<std::string> cancel_runs;
   double progress_every = 2.0;
 
+  ExecFlags ef_submit, ef_resume, ef_retry;  // one per subcommand: CLI11 options are per subcommand
+  CLI::Option* jobs_opt = nullptr;
   auto* submit = app.add_subcommand("submit", "Expand a campaign spec, record its runs and run what is not done");
   submit->add_option("spec", spec, "Campaign spec (YAML)")->required();
-  submit->add_option("-j,--jobs", jobs, "Runs in parallel")->check(CLI::Range(1, 1024));
+  jobs_opt = submit->add_option("-j,--jobs", jobs, "Runs in parallel (slurm: the array throttle %K)")->check(CLI::Range(1, 1024));
+  add_executor_flags(submit, ef_submit);
   submit->add_flag("--dry-run", dry, "Print runs, ids, actions and predicted cost; run nothing");
   submit->add_option("--until-error", until, "Extend runs until the relative error of us is below this (e.g. 2%)");
   submit->add_option("--progress-every", progress_every, "Seconds between progress lines (0: none)");
@@ -153,7 +229,8 @@ int main(int argc, char** argv) {
 
   auto* resume = app.add_subcommand("resume", "Run the campaign's unfinished runs again (interrupted ones resume)");
   resume->add_option("campaign", camp, "Campaign name or spec")->required();
-  resume->add_option("-j,--jobs", jobs, "Runs in parallel")->check(CLI::Range(1, 1024));
+  auto* resume_jobs = resume->add_option("-j,--jobs", jobs, "Runs in parallel (slurm: the array throttle %K)")->check(CLI::Range(1, 1024));
+  add_executor_flags(resume, ef_resume);
   resume->add_option("--until-error", until, "As for submit");
   resume->add_option("--progress-every", progress_every, "Seconds between progress lines (0: none)");
 
@@ -161,7 +238,8 @@ int main(int argc, char** argv) {
   retry->add_option("campaign", camp, "Campaign name or spec")->required();
   retry->add_flag("--failed", failed, "Retry failed runs");
   retry->add_flag("--diverged", diverged, "Also retry diverged runs (after changing what made them diverge)");
-  retry->add_option("-j,--jobs", jobs, "Runs in parallel")->check(CLI::Range(1, 1024));
+  auto* retry_jobs = retry->add_option("-j,--jobs", jobs, "Runs in parallel (slurm: the array throttle %K)")->check(CLI::Range(1, 1024));
+  add_executor_flags(retry, ef_retry);
   retry->add_option("--progress-every", progress_every, "Seconds between progress lines (0: none)");
 
   auto* cancel = app.add_subcommand("cancel", "Cancel pending/interrupted runs and stop running ones (restart kept)");
@@ -211,7 +289,8 @@ int main(int argc, char** argv) {
       o.progress_every = progress_every;
       o.dry_run = dry;
       if (!until.empty()) o.until_error = parse_fraction(until);
-      return do_submit(c, o, dry);
+      auto [engine, eo] = resolve_executor(ef_submit, g.db.empty() ? paths_for(c).db : g.db, c.name, jobs, jobs_opt->count() > 0);
+      return do_submit(c, o, dry, engine, eo, ef_submit.wait);
     }
     if (*resume || *retry) {
       if (*retry && !failed && !diverged) throw UsageError("retry: say what to retry: --failed and/or --diverged");
@@ -226,7 +305,10 @@ int main(int argc, char** argv) {
       o.retry_diverged = diverged;
       o.progress_every = progress_every;
       if (!until.empty()) o.until_error = parse_fraction(until);
-      return do_submit(c, o, false);
+      const bool jg = (*resume ? resume_jobs : retry_jobs)->count() > 0;
+      const ExecFlags& ef = *resume ? ef_resume : ef_retry;
+      auto [engine, eo] = resolve_executor(ef, l.db, c.name, jobs, jg);
+      return do_submit(c, o, false, engine, eo, ef.wait);
     }
     if (*status) {
       std::vector<std::pair<std::string, std::string>> targets;  // db, name
@@ -246,6 +328,11 @@ int main(int argc, char** argv) {
         for (auto& [d, n] : targets) {
           Db db(d);
           for (auto& o : db.recover_orphans()) spdlog::warn("run {}: its manager is gone; now interrupted (resumable)", o);
+          try {
+            refresh_jobs(g, argv[0], db, n);
+          } catch (const std::exception& e) {
+            spdlog::warn("campaign {}: job states not refreshed: {}", n, e.what());
+          }
           auto v = load_views(db, n);
           std::map<std::string, int> counts;
           for (auto& r : v) {
@@ -274,12 +361,26 @@ int main(int argc, char** argv) {
       Db db(l.db);
       db.recover_orphans();
       int n = 0;
+      std::unique_ptr<Executor> engine;  // the batch system holding the campaign's jobs, if any
+      if (auto [name, text] = db.campaign_executor(l.name); !name.empty() && name != "local") {
+        ExecutorOptions eo = ExecutorOptions::parse(text);
+        eo.campaign = l.name;
+        engine = make_executor(name, eo, stored_spec(db, l.name).root);
+      }
       for (auto& r : db.runs(l.name)) {
         if (!cancel_runs.empty() &&
             std::none_of(cancel_runs.begin(), cancel_runs.end(), [&](const std::string& p) { return r.id.starts_with(p); }))
           continue;
         if (r.state == "pending" || r.state == "interrupted") {
           db.set_state(r.id, "cancelled", "cancelled by user");
+          ++n;
+        } else if (r.state == "running" && !r.job_id.empty() && r.executor != "local") {
+          if (!engine || engine->name() != r.executor)
+            throw UsageError(fmt::format("run {} is in {} job {}, but the campaign's executor is not {}", r.id, r.executor, r.job_id, r.executor));
+          engine->cancel({r.id, 0, r.job_id});  // scancel: the solver gets SIGTERM and writes a restart file
+          db.set_state(r.id, "cancelled", "cancelled by user");
+          db.set_job_state(r.id, "CANCELLING");
+          spdlog::info("run {}: {} job {} cancelled", r.id, r.executor, r.job_id);
           ++n;
         } else if (r.state == "running") {
           db.set_state(r.id, "cancelled", "cancelled by user");
@@ -312,14 +413,16 @@ int main(int argc, char** argv) {
       auto& r = *found;
       std::cout << fmt::format("run:       {}\ncampaign:  {}\nstate:     {}\nreason:    {}\ndir:       {}\nparams:    {}\nsolver:    {}\n",
                                r.id, r.campaign, r.state, r.reason, r.dir, r.params, r.solver_version);
-      if (r.state == "running") std::cout << fmt::format("lease:     pid {} on {}, solver pid {}\n", r.lease_pid, r.lease_host, r.solver_pid);
+      if (r.state == "running" && r.job_id.empty()) std::cout << fmt::format("lease:     pid {} on {}, solver pid {}\n", r.lease_pid, r.lease_host, r.solver_pid);
+      if (!r.job_id.empty()) std::cout << fmt::format("job:       {} {} ({})\n", r.executor, r.job_id, r.job_state);
       if (r.duration_override) std::cout << fmt::format("run.duration extended to {}\n", *r.duration_override);
       std::cout << "\n## spec\n" << r.spec << "\n## attempts\n";
       Table at;
-      at.columns = {"n", "command", "start", "wall_s", "host", "pid", "exit_code", "outcome", "reason"};
+      at.columns = {"n", "command", "start", "wall_s", "host", "pid", "job", "exit_code", "outcome", "reason"};
       for (auto& a : db.attempts(r.id))
         at.add({std::to_string(a.n), a.command, fmt::format("{:.0f}", a.start_time), a.wall_s ? fmt_num(*a.wall_s) : "",
-                a.host, std::to_string(a.pid), a.exit_code ? std::to_string(*a.exit_code) : "", a.outcome, a.reason});
+                a.host, std::to_string(a.pid), a.job_id.empty() ? a.executor : a.executor + " " + a.job_id,
+                a.exit_code ? std::to_string(*a.exit_code) : "", a.outcome, a.reason});
       std::cout << at.render("table");
       auto atts = db.attempts(r.id);
       if (!atts.empty() && !atts.back().stderr_tail.empty() && r.state != "done")

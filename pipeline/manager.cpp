@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -181,9 +182,10 @@ std::vector<StatRow> analyse_run(const std::string& run_id, const std::string& d
 
 Manager::Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<Executor> exec)
     : spec_(spec), opts_(std::move(opts)), exec_(std::move(exec)), host_(hostname()), pid_(::getpid()) {
-  if (!exec_) exec_ = std::make_unique<LocalExecutor>();
+  if (!exec_) exec_ = std::make_unique<LocalExecutor>(opts_.jobs);
   if (!opts_.until_error) opts_.until_error = spec_.until_error;
   paths_ = paths_for(spec_);
+  if (!opts_.db_path.empty()) paths_.db = fs::absolute(opts_.db_path).string();
   fs::create_directories(paths_.root);
   db_ = std::make_unique<Db>(paths_.db);
 }
@@ -214,6 +216,7 @@ double Manager::predict(const PlannedRun& p) {
 std::vector<PlannedRun> Manager::plan() {
   auto orphans = db_->recover_orphans();
   for (auto& o : orphans) spdlog::warn("run {}: orphaned by a dead manager, now interrupted (resumable)", o);
+  refresh();  // jobs of a batch system that ended since the last look
   auto runs = expand(spec_);
   planned_.clear();
   db_->transaction([&] {
@@ -241,6 +244,12 @@ std::vector<PlannedRun> Manager::plan() {
     auto row = db_->run(p.id);
     const std::string st = row ? row->state : "pending";
     p.state = st;
+    if (auto it = std::find_if(active_.begin(), active_.end(), [&](const Active& a) { return a.run_id == p.id; });
+        it != active_.end()) {  // its job has not ended yet (a cancelled one may still be stopping)
+      p.action = "running";
+      p.note = fmt::format("{} job {} ({})", exec_->name(), it->job_id, row ? row->job_state : "");
+      continue;
+    }
     bool has_restart = !restart_files(p.dir).empty();
     if (opts_.dry_run) p.predicted_core_s = predict(p);
     if (st == "done" || st == "not_steady") {
@@ -265,7 +274,8 @@ std::vector<PlannedRun> Manager::plan() {
       p.note = "diverged: " + row->reason + (opts_.retry_diverged ? "" : " (not retried; use retry --diverged)");
     } else if (st == "running") {
       p.action = "running";
-      p.note = fmt::format("held by pid {} on {}", row->lease_pid, row->lease_host);
+      p.note = row->job_id.empty() ? fmt::format("held by pid {} on {}", row->lease_pid, row->lease_host)
+                                   : fmt::format("{} job {} ({})", row->executor, row->job_id, row->job_state);
     }
   }
   if (predicted > 0 && actual > 0)  // calibrate the cost model on this campaign's finished runs
@@ -284,6 +294,7 @@ std::optional<double> Manager::extended_duration(const std::string& id, const St
   for (auto& p : planned_)
     if (p.id == id) spec = p.plan.spec;
   auto row = db_->run(id);
+  if (spec.empty() && row) spec = parse_run_spec_node(YAML::Load(row->spec), "run " + id);
   double base_T = num(spec, "run.duration");
   double T = row && row->duration_override ? *row->duration_override : base_T;
   if (!std::isfinite(t_end)) t_end = T;
@@ -302,7 +313,7 @@ std::optional<double> Manager::extended_duration(const std::string& id, const St
   return newT;
 }
 
-bool Manager::start(const PlannedRun& p, int n_extend) {
+std::optional<Manager::Prepared> Manager::prepare(const PlannedRun& p, int n_extend, int n_resubmit) {
   // A run cancelled after this manager planned it stays cancelled.
   std::vector<std::string> from{"pending", "interrupted"};
   if (p.state == "cancelled") from.push_back("cancelled");
@@ -311,7 +322,7 @@ bool Manager::start(const PlannedRun& p, int n_extend) {
   if (p.action == "extend") from.insert(from.end(), {"done", "not_steady"});
   if (!db_->claim(p.id, from, pid_, host_)) {
     spdlog::info("run {}: taken by another manager or no longer runnable, skipped", p.id);
-    return false;
+    return std::nullopt;
   }
   try {
     fs::create_directories(p.dir);
@@ -331,7 +342,7 @@ bool Manager::start(const PlannedRun& p, int n_extend) {
           if (st.observable == "us" && st.flags.find("not_steady") != std::string::npos) back = "not_steady";
         db_->release(p.id, back, why);
         spdlog::info("run {}: not extended: {}", p.id, why.empty() ? "error already below target" : why);
-        return false;
+        return std::nullopt;
       }
       db_->set_duration_override(p.id, *T);
       spdlog::info("run {}: {}", p.id, why);
@@ -358,11 +369,20 @@ bool Manager::start(const PlannedRun& p, int n_extend) {
       argv.insert(argv.end(), {"run", input, "--out", p.dir});
     }
     if (row && row->duration_override) argv.insert(argv.end(), {"--set", fmt::format("run.duration={}", *row->duration_override)});
-    if (p.plan.spec.at("run.threads") == "0") {
-      unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-      argv.insert(argv.end(), {"--set", fmt::format("run.threads={}", std::max(1u, hw / static_cast<unsigned>(opts_.jobs)))});
+    unsigned threads = exec_->threads_per_run();
+    if (p.plan.spec.at("run.threads") == "0") argv.insert(argv.end(), {"--set", fmt::format("run.threads={}", threads)});
+    else threads = static_cast<unsigned>(std::max(1.0, num(p.plan.spec, "run.threads")));
+    Job j;
+    j.run_id = p.id;
+    j.dir = p.dir;
+    j.command = command;
+    j.argv = argv;
+    j.stderr_path = (fs::path(p.dir) / "stderr.log").string();
+    j.stdout_path = (fs::path(p.dir) / "stdout.log").string();
+    if (exec_->detached()) {  // for packing short runs together
+      const double core_s = predict(p);
+      j.predicted_wall_s = core_s > 0 ? core_s / threads : -1;
     }
-    Job j{p.id, argv, (fs::path(p.dir) / "stderr.log").string(), (fs::path(p.dir) / "stdout.log").string()};
     {
       std::FILE* f = std::fopen(j.stderr_path.c_str(), "a");
       if (f) {
@@ -371,25 +391,130 @@ bool Manager::start(const PlannedRun& p, int n_extend) {
       }
     }
     fs::remove(fs::path(p.dir) / "progress.json");  // the last attempt's: not this one's progress
-    long long pid = exec_->start(j);
-    db_->set_solver_pid(p.id, pid);
-    AttemptRow a;
-    a.run_id = p.id;
-    a.command = command;
-    a.argv = argv_text(argv);
-    a.start_time = now_unix();
-    a.host = host_;
-    a.manager_pid = pid_;
-    a.pid = pid;
-    long long aid = db_->start_attempt(a);
-    active_.push_back({p.id, p.dir, command, aid, pid, n_extend});
-    spdlog::info("run {}: {} (pid {})", p.id, command, pid);
-    return true;
+    Prepared x;
+    x.job = j;
+    x.active.run_id = p.id;
+    x.active.dir = p.dir;
+    x.active.command = command;
+    x.active.n_extend = n_extend;
+    x.active.n_resubmit = n_resubmit;
+    auto rf = restart_files(p.dir);
+    x.active.restart_at_start = rf.empty() ? "" : rf.back();
+    return x;
   } catch (const std::exception& e) {
     db_->release(p.id, "failed", std::string("could not start: ") + e.what());
     spdlog::error("run {}: could not start: {}", p.id, e.what());
-    return false;
+    return std::nullopt;
   }
+}
+
+void Manager::launch(std::vector<Prepared>& batch) {
+  if (batch.empty()) return;
+  std::vector<Job> jobs;
+  for (auto& b : batch) jobs.push_back(b.job);
+  std::vector<JobHandle> handles;
+  try {
+    handles = exec_->submit(jobs);
+    if (handles.size() != jobs.size()) throw std::runtime_error("executor returned a wrong number of job handles");
+  } catch (const std::exception& e) {
+    for (auto& b : batch) {
+      if (exec_->detached()) {  // nothing ran: back to where it was, to be submitted again
+        const bool restart = !restart_files(b.active.dir).empty();
+        db_->release(b.active.run_id, restart ? "interrupted" : "pending", std::string("could not submit: ") + e.what());
+      } else {
+        db_->release(b.active.run_id, "failed", std::string("could not start: ") + e.what());
+      }
+    }
+    if (exec_->detached()) throw std::runtime_error(fmt::format("{} run(s) not submitted: {}", batch.size(), e.what()));
+    spdlog::error("run {}: could not start: {}", batch.front().active.run_id, e.what());
+    return;
+  }
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    auto& b = batch[i];
+    const auto& h = handles[i];
+    if (exec_->detached()) db_->hand_over(b.active.run_id, exec_->name(), h.job_id);
+    else db_->set_solver_pid(b.active.run_id, h.pid), db_->set_job(b.active.run_id, exec_->name(), h.job_id);
+    AttemptRow a;
+    a.run_id = b.active.run_id;
+    a.command = b.job.command;
+    a.argv = argv_text(b.job.argv);
+    a.start_time = now_unix();
+    a.host = host_;
+    a.manager_pid = pid_;
+    a.pid = h.pid;
+    a.executor = exec_->name();
+    a.job_id = h.job_id;
+    Active act = b.active;
+    act.attempt_id = db_->start_attempt(a);
+    act.pid = h.pid;
+    act.job_id = h.job_id;
+    active_.push_back(act);
+    if (h.job_id.empty()) spdlog::info("run {}: {} (pid {})", act.run_id, act.command, h.pid);
+    else spdlog::info("run {}: {} as {} job {}", act.run_id, act.command, exec_->name(), h.job_id);
+  }
+}
+
+void Manager::collect() {
+  if (!exec_->detached()) return;
+  for (auto& [id, job, dir] : db_->open_jobs(spec_.name, exec_->name())) {
+    if (std::any_of(active_.begin(), active_.end(), [&](const Active& a) { return a.run_id == id; })) continue;
+    auto atts = db_->attempts(id);
+    if (atts.empty()) continue;
+    Active a;
+    a.run_id = id;
+    a.dir = dir;
+    a.command = atts.back().command;
+    a.attempt_id = atts.back().id;
+    a.job_id = job;
+    exec_->track(id, job, dir);
+    active_.push_back(a);
+  }
+}
+
+bool Manager::handle(const JobResult& r, Active& a) {
+  if (exec_->detached()) {
+    // one manager records a job's end (a `campaign status` may look at the same time)
+    if (!db_->take_job_result(a.run_id, a.job_id, pid_, host_)) return false;
+  }
+  bool again = finish(r, a);
+  if (again) ++a.n_extend;
+  if (exec_->detached()) {
+    auto row = db_->run(a.run_id);
+    // a job we cancelled ourselves and the batch system has no record of: it was cancelled
+    const bool ours = row && row->state == "cancelled";
+    db_->set_job_state(a.run_id, !r.engine_state.empty() ? r.engine_state : ours ? "CANCELLED" : "UNKNOWN");
+    if (!again && row && row->state == "interrupted") {
+      // A batch system stopped it (time limit, preemption, node failure, kill): resubmit with a
+      // new job if the job got somewhere (a newer restart file) and the cap allows it.
+      auto rf = restart_files(a.dir);
+      const std::string now = rf.empty() ? "" : rf.back();
+      if (a.n_resubmit >= opts_.max_resubmits)
+        spdlog::warn("run {}: interrupted {} times in this submit; not resubmitted (campaign resume does)", a.run_id, a.n_resubmit);
+      else if (a.restart_at_start != "?" && now == a.restart_at_start)
+        spdlog::warn("run {}: its job wrote no new restart file; not resubmitted (campaign resume does)", a.run_id);
+      else
+        again = true, ++a.n_resubmit;
+    }
+  }
+  return again;
+}
+
+int Manager::refresh() {
+  if (!exec_->detached()) return 0;
+  collect();
+  int n = 0;
+  for (auto& r : exec_->poll()) {
+    auto it = std::find_if(active_.begin(), active_.end(), [&](const Active& a) { return a.run_id == r.run_id; });
+    if (it == active_.end()) continue;
+    Active a = *it;
+    active_.erase(it);
+    handle(r, a);  // resubmission is submit's business, not status's
+    ++n;
+  }
+  auto states = exec_->states();
+  for (auto& a : active_)
+    if (auto it = states.find(a.job_id); it != states.end()) db_->set_job_state(a.run_id, it->second.state);
+  return n;
 }
 
 bool Manager::finish(const JobResult& r, Active a) {
@@ -403,12 +528,18 @@ bool Manager::finish(const JobResult& r, Active a) {
     case 2: state = "failed", reason = "bad spec: " + msg; break;
     case 3: state = "diverged", reason = msg.empty() ? "diverged (no message)" : msg; break;
     case 4: state = "failed", reason = "I/O error: " + msg; break;
-    case 5: state = "interrupted", reason = "interrupted (SIGINT/SIGTERM), restart file written"; break;
+    case 5:
+      state = "interrupted";
+      reason = r.note.empty() ? "interrupted (SIGINT/SIGTERM), restart file written" : "interrupted, restart file written";
+      break;
     case 127: state = "failed", reason = "cannot execute solver " + opts_.solver; break;
+    case JobResult::kNoSolverExit: state = "interrupted", reason = "stopped by the batch system (resumable from its newest restart file)"; break;
+    case JobResult::kEngineFailed: state = "failed", reason = "the batch system failed the job"; break;
     default:
       if (r.exit_code < 0) state = "interrupted", reason = fmt::format("solver killed by signal {}", -r.exit_code);
       else state = "failed", reason = fmt::format("solver exit code {}: {}", r.exit_code, msg);
   }
+  if (!r.note.empty() && state != "done") reason = reason + " (" + r.note + ")";
   bool again = false;
   if (state == "done") {
     auto stats = analyse_run(a.run_id, a.dir);
@@ -434,6 +565,17 @@ bool Manager::finish(const JobResult& r, Active a) {
         }
       }
   }
+  if (state == "done" || state == "not_steady") {
+    // a finished run that had to be resumed says why (the first interruption and how many)
+    int n = 0;
+    std::string first;
+    for (auto& x : db_->attempts(a.run_id))
+      if (x.id != a.attempt_id && x.outcome == "interrupted") {
+        if (!n) first = x.reason;
+        ++n;
+      }
+    if (n) reason += fmt::format("{}resumed {}x, first after: {}", reason.empty() ? "" : "; ", n, first);
+  }
   AttemptRow at;
   at.id = a.attempt_id;
   at.end_time = now_unix();
@@ -449,7 +591,8 @@ bool Manager::finish(const JobResult& r, Active a) {
   db_->finish_attempt(at);
   // cancel may have marked the run while it ran: keep that.
   auto now = db_->run(a.run_id);
-  if (now && now->state == "cancelled") state = "cancelled", reason = "cancelled", again = false;
+  if (now && now->state == "cancelled")
+    state = "cancelled", reason = r.note.empty() ? "cancelled" : "cancelled (" + r.note + ")", again = false;
   db_->release(a.run_id, state, reason);
   CostRow c;
   c.run_id = a.run_id;
@@ -465,7 +608,11 @@ bool Manager::finish(const JobResult& r, Active a) {
   else if (prog) c.simulated = prog->t;
   db_->store_cost(c);
   auto lvl = state == "done" ? spdlog::level::info : spdlog::level::warn;
-  spdlog::log(lvl, "run {}: {} (exit {}){}{}", a.run_id, state, r.exit_code, reason.empty() ? "" : ": ", reason);
+  spdlog::log(lvl, "run {}: {} ({}){}{}", a.run_id, state,
+              r.exit_code == JobResult::kNoSolverExit ? "no solver exit status"
+              : r.exit_code == JobResult::kEngineFailed ? "failed by the batch system"
+                                                        : fmt::format("exit {}", r.exit_code),
+              reason.empty() ? "" : ": ", reason);
   return again;
 }
 
@@ -478,6 +625,14 @@ void Manager::print_progress(std::size_t queued, bool final_line) {
   double eta = 0;
   for (auto& a : active_) {
     auto pr = read_progress((fs::path(a.dir) / "progress.json").string());
+    if (!a.job_id.empty()) {
+      auto st = exec_->states();
+      auto it = st.find(a.job_id);
+      line += fmt::format(" | {} job {} {}", a.run_id.substr(0, 8), a.job_id, it == st.end() ? "" : it->second.state);
+      if (pr) line += fmt::format(" {:.0f}/{:.0f}", pr->step, pr->total_steps);
+      if (pr) eta = std::max(eta, pr->eta_s);
+      continue;
+    }
     if (!pr) {
       line += fmt::format(" | {} starting", a.run_id.substr(0, 8));
       continue;
@@ -496,43 +651,68 @@ void Manager::print_progress(std::size_t queued, bool final_line) {
 int Manager::run() {
   if (opts_.solver.empty()) throw UsageError("no solver found: pass --solver PATH or set SLURRY_BIN");
   if (planned_.empty()) plan();
-  std::vector<std::pair<PlannedRun, int>> queue;
+  struct Queued {
+    PlannedRun p;
+    int n_extend = 0, n_resubmit = 0;
+  };
+  std::vector<Queued> queue;
   for (auto& p : planned_)
     if (p.action == "new" || p.action == "resume" || p.action == "rerun" || p.action == "retry" ||
         p.action == "retry-resume" || p.action == "extend")
-      queue.push_back({p, 0});
+      queue.push_back({p});
     else if (p.action == "skip")
       spdlog::warn("run {}: {}", p.id, p.note);
+    else if (p.action == "running" && !p.note.empty() && !p.note.starts_with("held by") && !p.note.starts_with(exec_->name() + " "))
+      spdlog::warn("run {}: in {}; follow it with `campaign status` or the executor that holds it", p.id, p.note);
+  collect();  // jobs already in the batch system: followed like the ones submitted now
   std::size_t qi = 0;
   double last_beat = now_unix(), last_progress = 0, last_wait_note = 0;
   bool stopping = false;
+  const bool detached = exec_->detached();
   while (true) {
     if (stop_requested() && !stopping) {
       stopping = true;
-      spdlog::warn("stop requested: asking {} solver(s) to write a restart file and stop", active_.size());
-      for (auto& a : active_) exec_->terminate(a.pid);
+      if (detached) {
+        spdlog::warn("stop requested: no longer following {} job(s); they keep running in the batch system "
+                     "(`campaign status` follows them, `campaign cancel` stops them)", active_.size());
+      } else {
+        spdlog::warn("stop requested: asking {} solver(s) to write a restart file and stop", active_.size());
+        for (auto& a : active_) exec_->terminate({a.run_id, a.pid, a.job_id});
+      }
     }
-    while (!stopping && active_.size() < static_cast<std::size_t>(opts_.jobs) && qi < queue.size()) {
-      auto [p, n] = queue[qi++];
-      start(p, n);
+    if (!stopping && qi < queue.size()) {
+      // local: as many as there are free slots; a batch system: all of them, as one submission
+      std::vector<Prepared> batch;
+      for (std::size_t cap = exec_->capacity(); qi < queue.size() && batch.size() < cap;) {
+        auto q = queue[qi++];
+        if (auto x = prepare(q.p, q.n_extend, q.n_resubmit)) batch.push_back(std::move(*x));
+        if (!detached) {
+          launch(batch);
+          batch.clear();
+          cap = exec_->capacity() + batch.size();
+        }
+      }
+      launch(batch);
     }
+    if (detached && !opts_.wait && qi >= queue.size()) break;  // submitted: the batch system runs them
     for (auto& r : exec_->poll()) {
-      auto it = std::find_if(active_.begin(), active_.end(), [&](const Active& a) { return a.pid == r.pid; });
+      auto it = std::find_if(active_.begin(), active_.end(), [&](const Active& a) { return a.run_id == r.run_id; });
       if (it == active_.end()) continue;
       Active a = *it;
       active_.erase(it);
-      if (finish(r, a) && !stopping) {
+      if (handle(r, a) && !stopping) {
         for (auto& p : planned_)
           if (p.id == a.run_id) {
             PlannedRun q = p;
             q.action = "resume";
-            queue.push_back({q, a.n_extend + 1});
+            queue.push_back({q, a.n_extend, a.n_resubmit});
           }
       }
     }
     double now = now_unix();
     if (now - last_beat > 5) db_->heartbeat(pid_, host_), last_beat = now;
     bool finished = active_.empty() && (qi >= queue.size() || stopping);
+    if (detached && stopping) finished = true;
     if (finished && !stopping) {
       // Runs held by another manager: wait for them; if that manager dies, take them over.
       std::size_t elsewhere = 0;
@@ -542,10 +722,10 @@ int Manager::run() {
             spdlog::warn("run {}: its manager died, resuming it here", o);
             PlannedRun q = p;
             q.action = "resume";
-            queue.push_back({q, 0});
+            queue.push_back({q});
           }
       for (auto& p : planned_)
-        if (auto row = db_->run(p.id); row && row->state == "running") ++elsewhere;
+        if (auto row = db_->run(p.id); row && row->state == "running" && row->job_id.empty()) ++elsewhere;
       if (qi < queue.size()) continue;
       if (elsewhere) {
         if (now - last_wait_note > 30) {
@@ -564,12 +744,17 @@ int Manager::run() {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   int bad = 0;
-  std::size_t nsteady = 0;
+  std::size_t nsteady = 0, held = 0;
   for (auto& p : planned_) {
     auto row = db_->run(p.id);
-    if (!row || (row->state != "done" && row->state != "not_steady")) ++bad;
+    const bool in_job = row && row->state == "running" && !row->job_id.empty();
+    if (in_job) ++held;
+    if (!row || (row->state != "done" && row->state != "not_steady" && !(detached && !opts_.wait && in_job))) ++bad;
     if (row && row->state == "not_steady") ++nsteady;
   }
+  if (detached && !opts_.wait && held)
+    spdlog::info("{} run(s) in {} jobs; `campaign status {}` follows them, `campaign resume {}` resubmits interrupted ones",
+                 held, exec_->name(), spec_.name, spec_.name);
   if (nsteady) spdlog::warn("{} run(s) not steady by their end (see `campaign status`)", nsteady);
   if (bad) spdlog::warn("{} of {} run(s) not finished", bad, planned_.size());
   return bad ? kRunsFailed : kOk;

@@ -24,6 +24,11 @@ struct SubmitOptions {
   std::string solver_version;  // used in run ids
   double progress_every = 2.0; // s
   int max_extensions = 4;
+  // With a detached executor (a batch system): stay, follow the jobs and resubmit interrupted runs
+  // until every run is finished (true), or return once everything is submitted (false).
+  bool wait = true;
+  int max_resubmits = 50;  // per run and submit, for runs a batch system keeps interrupting
+  std::string db_path;     // --db: the database elsewhere than <root>/campaign.db
 };
 
 // The solver: --solver, $SLURRY_BIN, next to the campaign binary (../solver/slurry), PATH.
@@ -60,6 +65,9 @@ class Manager {
   std::vector<PlannedRun> plan();
   // Runs everything actionable; returns the campaign exit code.
   int run();
+  // Detached executors: records the end of jobs that ended and the engine state of the others,
+  // without planning or submitting anything (campaign status). Returns the number of jobs ended.
+  int refresh();
   Db& db() { return *db_; }
   const CampaignPaths& paths() const { return paths_; }
 
@@ -68,6 +76,13 @@ class Manager {
     std::string run_id, dir, command;
     long long attempt_id = 0, pid = 0;
     int n_extend = 0;
+    std::string job_id;
+    std::string restart_at_start = "?";  // newest restart file when it was submitted ("?" unknown)
+    int n_resubmit = 0;
+  };
+  struct Prepared {
+    Job job;
+    Active active;
   };
   CampaignSpec spec_;
   SubmitOptions opts_;
@@ -79,7 +94,15 @@ class Manager {
   std::string host_;
   long long pid_;
 
-  bool start(const PlannedRun& p, int n_extend);
+  // Claims a run and prepares its attempt (input, command); nullopt if it is not to run now.
+  std::optional<Prepared> prepare(const PlannedRun& p, int n_extend, int n_resubmit);
+  // Hands prepared attempts to the executor and records them.
+  void launch(std::vector<Prepared>& batch);
+  // Follows the open jobs of a detached executor (submitted by this or an earlier manager).
+  void collect();
+  // Records a job's end; returns true if the run should be queued again (extension, or a batch
+  // system interrupted it after progress), with the Active it had.
+  bool handle(const JobResult& r, Active& a);
   std::optional<double> extended_duration(const std::string& id, const StatRow& us, double t_end, std::string& why);
   // Returns true if the run should be queued again (extension).
   bool finish(const JobResult& r, Active a);

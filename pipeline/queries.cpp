@@ -49,12 +49,14 @@ const std::vector<std::string> kMainObs{"us", "us_seen", "upx", "upyz", "ux", "u
 
 Table status_table(const std::vector<RunView>& v) {
   Table t;
-  t.columns = {"run", "status"};
+  t.columns = {"run", "status", "job", "job_state"};
   auto keys = swept_keys(v);
   t.columns.insert(t.columns.end(), keys.begin(), keys.end());
   for (auto c : {"step", "total_steps", "progress", "steps_per_s", "eta_s", "attempts", "reason"}) t.columns.push_back(c);
   for (auto& r : v) {
-    std::vector<std::string> row{r.row.id, r.row.state};
+    // job: the engine's id of the current/last attempt (Slurm <array>_<task>; empty for local runs)
+    std::string js = r.row.job_state.starts_with("collecting") ? "ENDED" : r.row.job_state;
+    std::vector<std::string> row{r.row.id, r.row.state, r.row.job_id, r.row.job_id.empty() ? "" : js};
     for (auto& k : keys) row.push_back(r.spec.count(k) ? r.spec.at(k) : "");
     auto p = read_progress((std::filesystem::path(r.row.dir) / "progress.json").string());
     if (p) {

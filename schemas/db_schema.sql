@@ -83,3 +83,12 @@ CREATE TABLE IF NOT EXISTS cost (
 
 -- migration 2: extension requests
 ALTER TABLE runs ADD COLUMN duration_override REAL;  -- run.duration set by --until-error
+
+-- migration 3: executors (local, slurm): the engine and its job id per run and attempt
+ALTER TABLE runs ADD COLUMN executor TEXT;              -- engine of the current/last attempt: local, slurm
+ALTER TABLE runs ADD COLUMN job_id TEXT;                -- its job id in the engine (Slurm: <array job>_<task>)
+ALTER TABLE runs ADD COLUMN job_state TEXT;             -- engine state at the last look (PENDING, RUNNING, TIMEOUT, ...)
+ALTER TABLE attempts ADD COLUMN executor TEXT;
+ALTER TABLE attempts ADD COLUMN job_id TEXT;
+ALTER TABLE campaigns ADD COLUMN executor TEXT;          -- engine of the last submit
+ALTER TABLE campaigns ADD COLUMN executor_options TEXT;  -- its flags (key=value lines), reused by resume/status
