@@ -4,4 +4,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
-cd build && ctest --output-on-failure -j 2 "$@"
+cd build && ctest --output-on-failure -j 2 -LE slurm "$@"   # label slurm (a real Slurm, root): .ci/run runs it
