@@ -1,4 +1,5 @@
 #include "bench.hpp"
+#include "bench_particles.hpp"
 
 #include <omp.h>
 
@@ -120,7 +121,7 @@ ParticleResult particle_bench(double d, double lambda, int reps, int steps) {
   Lubrication lub{lu.nu};
   auto contacts = [&] {
     const auto& pairs = ns.find_pairs(p);
-    contact(p, pairs);
+    contact(p, ns);
     lub(p, pairs, 1.0);
   };
   auto tc = time_calls(coupling, steps, reps), tn = time_calls(contacts, steps, reps);
@@ -183,6 +184,10 @@ std::string run(const Options& o) {
                                json(r.contacts_ups));
     const auto& base = part[4];  // d = Delta, lambda = 1.5 d
     const double combined = 1.0 / (1.0 / base.coupling_ups.median + 1.0 / base.contacts_ups.median);
+    // the particle half (bench_particles.cpp): a larger box, the scaling table, the memory count
+    std::string particle_extra = particles_large_box_json(o.repetitions, o.quick);
+    if (o.scaling) particle_extra += ",\n   " + scaling_json(o.repetitions, o.quick, th);
+    if (ti == 0) particle_extra += ",\n   " + memory_json();
     std::string modules;
     double total = 0;
     for (double t : scene.timings().seconds) total += t;
@@ -194,9 +199,9 @@ std::string run(const Options& o) {
         "\"bytes_per_update_coupled\": {:.0f},\n   \"lattice\": [\n{}\n   ],\n"
         "   \"particle_updates_per_second\": {:.4g},\n   \"particles\": [\n{}\n   ],\n"
         "   \"base_case\": {{\"seconds_per_step\": {:.4g}, \"seconds_per_d_over_u_inf\": {:.4g}, "
-        "\"seconds_per_step_by_module\": {{{}}}}}}}{}\n",
+        "\"seconds_per_step_by_module\": {{{}}}}},\n   {}}}{}\n",
         th, json(roof), mid.mlups.median, mid.coupled_mlups.median, bytes, bytes_coupled, lat_json, combined,
-        part_json, per_step, per_step * lu.steps_per_time_unit, modules, ti + 1 < o.threads.size() ? "," : "");
+        part_json, per_step, per_step * lu.steps_per_time_unit, modules, particle_extra, ti + 1 < o.threads.size() ? "," : "");
   }
   return out + "]\n";
 }

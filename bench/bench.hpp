@@ -10,6 +10,7 @@ struct Options {
   std::vector<int> threads = {1, 2};
   std::vector<int> sizes = {64, 128, 192};
   int repetitions = 5;
+  bool scaling = false;  // also the scaling table (time per step against cells, particles, lambda/d)
   bool quick = false;  // small sizes and few steps, for a smoke test
 };
 

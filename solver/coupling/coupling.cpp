@@ -16,64 +16,82 @@ Coupling::Coupling(LatticeGrid grid, double lambda, double max_phi)
   W_ = uniform_ ? 0 : kernel_.width();
 }
 
+void Coupling::size_stencils(const Particles& p) {
+  const std::size_t N = p.size(), W = W_;
+  groups_ = std::max(1, grid_.nz / std::max(1, W_));
+  wx_.resize(N * W), wy_.resize(N * W), wz_.resize(N * W);
+  ix_.resize(N * W), iy_.resize(N * W), iz_.resize(N * W);
+  group_of_.resize(N), plane_of_.resize(N * W);
+}
+
+// Called by every thread of a parallel region (an omp for); size_stencils first, outside it.
 void Coupling::compute_stencils(const Particles& p) {
   const std::size_t N = p.size();
-  build_colours(p);
-  wx_.resize(N * W_), wy_.resize(N * W_), wz_.resize(N * W_);
-  ix_.resize(N * W_), iy_.resize(N * W_), iz_.resize(N * W_);
-#pragma omp parallel for schedule(static)
+  const int W = W_, nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
+  auto wrap_start = [](int s, int n) { return ((s % n) + n) % n; };
+  const std::int64_t row = nx, plane = std::int64_t(nx) * ny;
+#pragma omp for schedule(static)
   for (std::size_t k = 0; k < N; ++k) {
     int sx, sy, sz;  // stencil start cells (unwrapped)
-    kernel_.weights(p.x[k], sx, &wx_[k * W_]);
-    kernel_.weights(p.y[k], sy, &wy_[k * W_]);
-    kernel_.weights(p.z[k], sz, &wz_[k * W_]);
-    for (int a = 0; a < W_; ++a) {  // wrapped cell indices, once per step (no modulo in the hot loops)
-      ix_[k * W_ + a] = ((sx + a) % grid_.nx + grid_.nx) % grid_.nx;
-      iy_[k * W_ + a] = std::int64_t(grid_.nx) * (((sy + a) % grid_.ny + grid_.ny) % grid_.ny);
-      iz_[k * W_ + a] = std::int64_t(grid_.nx) * grid_.ny * (((sz + a) % grid_.nz + grid_.nz) % grid_.nz);
+    kernel_.weights(p.x[k], sx, &wx_[k * W]);
+    kernel_.weights(p.y[k], sy, &wy_[k * W]);
+    kernel_.weights(p.z[k], sz, &wz_[k * W]);
+    // wrapped cell indices, once per step (no modulo in the hot loops); one modulo per axis
+    int x = wrap_start(sx, nx), y = wrap_start(sy, ny), z = wrap_start(sz, nz);
+    group_of_[k] = std::min(groups_ - 1, z / std::max(1, W));
+    for (int a = 0; a < W; ++a) {
+      ix_[k * W + a] = x, iy_[k * W + a] = row * y, iz_[k * W + a] = plane * z;
+      plane_of_[k * W + a] = z;
+      if (++x == nx) x = 0;
+      if (++y == ny) y = 0;
+      if (++z == nz) z = 0;
     }
   }
 }
 
-
-// Race-free spreading without atomics: particles are grouped into z slabs of the stencil width W by
-// their wrapped stencil start; slabs two apart never touch the same cell, so the even slabs run in
-// parallel, then the odd ones (then the last slab alone if the count is odd: it wraps onto slab 0).
-// Within a slab particles keep their index order, so every cell sums its contributions in the same
-// order whatever the thread count: results are bit-identical for 1 and 2 threads.
+// The canonical summation order of spreading (kept from the z-slab colouring this replaced, so
+// results are bit-identical to it): particles are grouped into z slabs of the stencil width W by
+// their wrapped stencil start; every cell adds the contributions of the even slabs first, then
+// those of the odd ones (then those of the last slab if the count is odd: it wraps onto slab 0),
+// within a slab in particle index order. `order_` lists the particles in that order.
 void Coupling::build_colours(const Particles& p) {
-  const int W = std::max(1, W_);
-  groups_ = std::max(1, grid_.nz / W);
-  group_start_.assign(groups_ + 1, 0);
   const std::size_t N = p.size();
-  group_of_.resize(N);
-  for (std::size_t k = 0; k < N; ++k) {
-    const int s = static_cast<int>(std::floor(p.z[k] - kernel_.lambda()));
-    const int z0 = ((s % grid_.nz) + grid_.nz) % grid_.nz;
-    group_of_[k] = std::min(groups_ - 1, z0 / W);
-    ++group_start_[group_of_[k] + 1];
-  }
+  group_start_.assign(groups_ + 1, 0);
+  for (std::size_t k = 0; k < N; ++k) ++group_start_[group_of_[k] + 1];
   for (int g = 0; g < groups_; ++g) group_start_[g + 1] += group_start_[g];
   group_members_.resize(N);
-  std::vector<int> fill(group_start_.begin(), group_start_.end() - 1);
-  for (std::size_t k = 0; k < N; ++k) group_members_[fill[group_of_[k]]++] = static_cast<int>(k);
-}
-
-template <class F>
-void Coupling::for_each_coloured(F&& f) const {
-  if (groups_ < 2) {  // box too thin for two slabs: serial in slab order
-    for (int m : group_members_) f(static_cast<std::size_t>(m));
+  fill_.assign(group_start_.begin(), group_start_.end() - 1);
+  for (std::size_t k = 0; k < N; ++k) group_members_[fill_[group_of_[k]]++] = static_cast<int>(k);
+  order_.clear();
+  order_.reserve(N);
+  auto append = [&](int g) { order_.insert(order_.end(), &group_members_[group_start_[g]], &group_members_[group_start_[g + 1]]); };
+  if (groups_ < 2) {
+    for (int g = 0; g < groups_; ++g) append(g);
     return;
   }
   const bool odd = groups_ % 2 == 1;
-  for (int phase = 0; phase < (odd ? 3 : 2); ++phase) {
-    const int first = phase == 2 ? groups_ - 1 : phase;
-    const int last = phase == 2 ? groups_ : (odd ? groups_ - 1 : groups_);  // exclusive
-    const int step = phase == 2 ? 1 : 2;
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int g = first; g < last; g += step)
-      for (int a = group_start_[g]; a < group_start_[g + 1]; ++a) f(static_cast<std::size_t>(group_members_[a]));
-  }
+  const int paired = odd ? groups_ - 1 : groups_;
+  for (int g = 0; g < paired; g += 2) append(g);
+  for (int g = 1; g < paired; g += 2) append(g);
+  if (odd) append(groups_ - 1);
+}
+
+// Race-free spreading without atomics: each z plane of the grid is owned by one thread, which adds
+// the stencil rows that fall into it, visiting the particles in the canonical order. Every cell
+// therefore sums the same terms in the same order whatever the thread count (1 and 2 threads give
+// the same bytes), and the planes of any box, even one or two stencils thick, run in parallel.
+void Coupling::build_planes() {
+  const int nz = grid_.nz, W = W_;
+  plane_start_.assign(nz + 1, 0);
+  for (int k : order_)
+    for (int c = 0; c < W; ++c)
+      if (wz_[std::size_t(k) * W + c] != 0.0) ++plane_start_[plane_of_[std::size_t(k) * W + c] + 1];
+  for (int z = 0; z < nz; ++z) plane_start_[z + 1] += plane_start_[z];
+  plane_entries_.resize(plane_start_[nz]);
+  plane_fill_.assign(plane_start_.begin(), plane_start_.end() - 1);
+  for (int k : order_)
+    for (int c = 0; c < W; ++c)
+      if (wz_[std::size_t(k) * W + c] != 0.0) plane_entries_[plane_fill_[plane_of_[std::size_t(k) * W + c]]++] = k * W + c;
 }
 
 std::int64_t Coupling::map_solids_fraction(const Particles& p) {
@@ -85,12 +103,32 @@ std::int64_t Coupling::map_solids_fraction(const Particles& p) {
     std::fill(phi_.begin(), phi_.end(), global_phi_);
     std::fill(phic_.begin(), phic_.end(), 1.0 - global_phi_);
   } else {
-    compute_stencils(p);
-    std::fill(phi_.begin(), phi_.end(), 0.0);
-    for_each_coloured([&](std::size_t k) { for_each_weight(k, vp, [&](std::int64_t i, double w) { phi_[i] += w; }); });
-    for (std::int64_t i = 0; i < n; ++i) {
-      if (phi_[i] > max_phi_) phi_[i] = max_phi_, ++clipped;
-      phic_[i] = 1.0 - phi_[i];
+    const std::int64_t plane = std::int64_t(grid_.nx) * grid_.ny;
+    const int nz = grid_.nz;
+    double* __restrict ph = phi_.data();
+    double* __restrict pc = phic_.data();
+    const double max_phi = max_phi_;
+    size_stencils(p);
+#pragma omp parallel
+    {
+      compute_stencils(p);  // an omp for inside this region
+#pragma omp single
+      {
+        build_colours(p);
+        build_planes();
+      }
+#pragma omp for schedule(static) reduction(+ : clipped)
+      for (int z = 0; z < nz; ++z) {
+        const std::int64_t i0 = z * plane, i1 = i0 + plane;
+        std::fill(ph + i0, ph + i1, 0.0);
+        for_each_plane_entry(z, [&](std::size_t k, int c) {
+          for_each_weight_in_plane(k, c, vp, [&](std::int64_t i, double w) { ph[i] += w; });
+        });
+        for (std::int64_t i = i0; i < i1; ++i) {
+          if (ph[i] > max_phi) ph[i] = max_phi, ++clipped;
+          pc[i] = 1.0 - ph[i];
+        }
+      }
     }
   }
   if (!have_prev_) phic_prev_ = phic_, have_prev_ = true;  // no d phi_c/dt spike at step 0
@@ -170,23 +208,51 @@ void Coupling::spread_drag() {
     double sx = 0, sy = 0, sz = 0;
     for (std::size_t k = 0; k < drag_x.size(); ++k) sx += drag_x[k], sy += drag_y[k], sz += drag_z[k];
     const double inv = -1.0 / double(n);
+#pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
       fsx_[i] = sx * inv / phic_[i], fsy_[i] = sy * inv / phic_[i], fsz_[i] = sz * inv / phic_[i];
     }
     return;
   }
-  std::fill(fsx_.begin(), fsx_.end(), 0.0);
-  std::fill(fsy_.begin(), fsy_.end(), 0.0);
-  std::fill(fsz_.begin(), fsz_.end(), 0.0);
-  for_each_coloured([&](std::size_t k) {
-    for_each_weight(k, -1.0, [&](std::int64_t i, double w) {
-      fsx_[i] += w * drag_x[k], fsy_[i] += w * drag_y[k], fsz_[i] += w * drag_z[k];
+  const std::int64_t plane = std::int64_t(grid_.nx) * grid_.ny;
+  double* __restrict fx = fsx_.data();
+  double* __restrict fy = fsy_.data();
+  double* __restrict fz = fsz_.data();
+  const double* __restrict pc = phic_.data();
+#pragma omp parallel for schedule(static)
+  for (int z = 0; z < grid_.nz; ++z) {
+    const std::int64_t i0 = z * plane, i1 = i0 + plane;
+    std::fill(fx + i0, fx + i1, 0.0), std::fill(fy + i0, fy + i1, 0.0), std::fill(fz + i0, fz + i1, 0.0);
+    for_each_plane_entry(z, [&](std::size_t k, int c) {
+      const double dx = drag_x[k], dy = drag_y[k], dz = drag_z[k];
+      for_each_weight_in_plane(k, c, -1.0, [&](std::int64_t i, double w) {
+        fx[i] += w * dx, fy[i] += w * dy, fz[i] += w * dz;
+      });
     });
-  });
-  for (std::int64_t i = 0; i < n; ++i) {  // eq. 4 carries fs / phi_c
-    const double inv = 1.0 / phic_[i];
-    fsx_[i] *= inv, fsy_[i] *= inv, fsz_[i] *= inv;
+    for (std::int64_t i = i0; i < i1; ++i) {  // eq. 4 carries fs / phi_c
+      const double inv = 1.0 / pc[i];
+      fx[i] *= inv, fy[i] *= inv, fz[i] *= inv;
+    }
   }
+}
+
+namespace {
+template <class V> std::size_t bytes_of(const V& v) { return v.capacity() * sizeof(typename V::value_type); }
+}  // namespace
+
+std::size_t Coupling::cell_bytes() const {
+  return bytes_of(phi_) + bytes_of(phic_) + bytes_of(phic_prev_) + bytes_of(fsx_) + bytes_of(fsy_) + bytes_of(fsz_);
+}
+
+std::size_t Coupling::particle_bytes() const {
+  std::size_t b = 0;
+  for (const auto* v : {&wx_, &wy_, &wz_, &u_seen_x, &u_seen_y, &u_seen_z, &phi_seen, &drag_x, &drag_y, &drag_z})
+    b += bytes_of(*v);
+  for (const auto* v : {&ix_, &iy_, &iz_}) b += bytes_of(*v);
+  for (const auto* v : {&group_of_, &group_members_, &fill_, &order_, &plane_of_, &plane_entries_, &group_start_,
+                        &plane_start_, &plane_fill_})
+    b += bytes_of(*v);
+  return b;
 }
 
 }  // namespace slurry

@@ -49,29 +49,45 @@ class Coupling {
   std::vector<double> u_seen_x, u_seen_y, u_seen_z, phi_seen;
   std::vector<double> drag_x, drag_y, drag_z;
   void set_has_previous(bool b) { have_prev_ = b; }
+  // Bytes held by the coupling (capacities): the per-cell fields (phi, phi_c, previous phi_c, force)
+  // and the per-particle arrays (stencils, interpolated values, drag, spreading order).
+  std::size_t cell_bytes() const;
+  std::size_t particle_bytes() const;
   // Call after the lattice step: phi_c becomes the previous one.
   void end_step() { phic_prev_ = phic_; have_prev_ = true; }
 
  private:
+  void size_stencils(const Particles& p);
   void compute_stencils(const Particles& p);
   void build_colours(const Particles& p);
+  void build_planes();
   // Visits the cells of particle k's stencil with weight scale * eta_ijk (eq. 10), skipping zero rows.
   template <class F>
   void for_each_weight(std::size_t k, double scale, F&& f) const {
-    const double *wx = &wx_[k * W_], *wy = &wy_[k * W_], *wz = &wz_[k * W_];
-    const std::int64_t *ix = &ix_[k * W_], *iy = &iy_[k * W_], *iz = &iz_[k * W_];
-    for (int c = 0; c < W_; ++c) {
-      const double wzs = wz[c] * scale;
-      if (wzs == 0.0) continue;
-      for (int b = 0; b < W_; ++b) {
-        const double wyz = wy[b] * wzs;
-        if (wyz == 0.0) continue;
-        const std::int64_t row = iy[b] + iz[c];
-        for (int a = 0; a < W_; ++a) f(row + ix[a], wx[a] * wyz);
-      }
+    for (int c = 0; c < W_; ++c) for_each_weight_in_plane(k, c, scale, f);
+  }
+  // The part of particle k's stencil in its c-th z plane (same arithmetic and order as above).
+  template <class F>
+  void for_each_weight_in_plane(std::size_t k, int c, double scale, F&& f) const {
+    const double* __restrict wx = &wx_[k * W_];
+    const double* __restrict wy = &wy_[k * W_];
+    const std::int64_t* __restrict ix = &ix_[k * W_];
+    const std::int64_t* __restrict iy = &iy_[k * W_];
+    const double wzs = wz_[k * W_ + c] * scale;
+    if (wzs == 0.0) return;
+    const std::int64_t zoff = iz_[k * W_ + c];
+    for (int b = 0; b < W_; ++b) {
+      const double wyz = wy[b] * wzs;
+      if (wyz == 0.0) continue;
+      const std::int64_t row = iy[b] + zoff;
+      for (int a = 0; a < W_; ++a) f(row + ix[a], wx[a] * wyz);
     }
   }
-  template <class F> void for_each_coloured(F&& f) const;
+  // Plane-owner spreading: each z plane of the grid is written by one thread only, which adds the
+  // contributions of the particles whose stencil covers it in the canonical order (see .cpp).
+  template <class F> void for_each_plane_entry(int z, F&& f) const {
+    for (int e = plane_start_[z]; e < plane_start_[z + 1]; ++e) f(std::size_t(plane_entries_[e] / W_), plane_entries_[e] % W_);
+  }
   LatticeGrid grid_;
   bool uniform_;
   MappingKernel kernel_;
@@ -79,8 +95,11 @@ class Coupling {
   double max_phi_;
   std::vector<double> wx_, wy_, wz_;  // weights, W per particle
   std::vector<std::int64_t> ix_, iy_, iz_;
-  int groups_ = 1;                              // z slabs for race-free parallel spreading
-  std::vector<int> group_of_, group_start_, group_members_;  // wrapped x index, y and z row offsets, W per particle
+  int groups_ = 1;                              // z slabs of the canonical summation order
+  std::vector<int> group_of_, group_start_, group_members_, fill_;
+  std::vector<int> order_;                      // particles in the canonical summation order
+  std::vector<int> plane_of_;                   // wrapped z plane of (k, c), W per particle
+  std::vector<int> plane_start_, plane_entries_, plane_fill_;  // per z plane: k * W + c, canonical order
   std::vector<double> phi_, phic_, phic_prev_, fsx_, fsy_, fsz_;
   bool have_prev_ = false;
   double global_phi_ = 0;

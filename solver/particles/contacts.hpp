@@ -24,6 +24,31 @@ struct SoftSphereContact {
     }
     return max_overlap / p.diameter;
   }
+  // The same forces from the search's pairs, summed per particle over its pairs in pair order (the
+  // serial order above): parallel without atomics, the same bytes for any thread count.
+  double operator()(Particles& p, const NeighbourSearch& ns) const {
+    const std::vector<Pair>& pairs = ns.pairs();
+    const int* __restrict start = ns.incident_start().data();
+    const int* __restrict inc = ns.incident().data();
+    const int N = static_cast<int>(p.size());
+    const double d = p.diameter, k = stiffness;
+    double max_overlap = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : max_overlap)
+    for (int i = 0; i < N; ++i) {
+      double fx = p.fx[i], fy = p.fy[i], fz = p.fz[i];
+      for (int e = start[i]; e < start[i + 1]; ++e) {
+        const Pair& c = pairs[inc[e]];
+        const double delta = d - c.dist;
+        if (delta <= 0) continue;
+        max_overlap = std::fmax(max_overlap, delta);
+        const double F = k * delta;
+        if (c.j == i) fx += F * c.nx, fy += F * c.ny, fz += F * c.nz;
+        else fx -= F * c.nx, fy -= F * c.ny, fz -= F * c.nz;
+      }
+      p.fx[i] = fx, p.fy[i] = fy, p.fz[i] = fz;
+    }
+    return max_overlap / p.diameter;
+  }
 };
 
 // Radial lubrication F = -3/8 pi nu rho d^2 du_r (1/s - 10/d) for s < d/10, saturated at s = d/100.
@@ -46,6 +71,9 @@ struct Lubrication {
     (*this)(p, pairs, dt, p.ux, p.uy, p.uz);
   }
   // u0*: particle velocities at the start of the step (before drag and contacts).
+  // Serial on purpose: pairs are applied one after the other (each sees the velocities the earlier
+  // pairs left, Gauss-Seidel), so the result depends on the pair order; a parallel version would need
+  // a dependency-ordered schedule to give the same bytes.
   void operator()(Particles& p, const std::vector<Pair>& pairs, double dt, const std::vector<double>& u0x,
                   const std::vector<double>& u0y, const std::vector<double>& u0z) const {
     for (const Pair& c : pairs) {

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+
+#include <omp.h>
 
 namespace slurry {
 
@@ -42,54 +45,123 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
   cell_of_.resize(N);
   cell_start_.assign(ncell + 1, 0);
   const double sx = nc[0] / p.box[0], sy = nc[1] / p.box[1], sz = nc[2] / p.box[2];
-  for (int i = 0; i < N; ++i) {
-    const int cx = std::min(nc[0] - 1, static_cast<int>(p.x[i] * sx));
-    const int cy = std::min(nc[1] - 1, static_cast<int>(p.y[i] * sy));
-    const int cz = std::min(nc[2] - 1, static_cast<int>(p.z[i] * sz));
-    cell_of_[i] = cx + nc[0] * (cy + nc[1] * cz);
-    ++cell_start_[cell_of_[i] + 1];
-  }
-  for (int c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
-  sorted_.resize(N);
-  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
-  for (int i = 0; i < N; ++i) sorted_[fill_[cell_of_[i]]++] = i;
-
-  pairs_.clear();
   const double c2 = cutoff_ * cutoff_;
   const double Lx = p.box[0], Ly = p.box[1], Lz = p.box[2];
-  // positions in cell order: the inner loop reads contiguous memory
   xs_.resize(N), ys_.resize(N), zs_.resize(N);
-  for (int a = 0; a < N; ++a) xs_[a] = p.x[sorted_[a]], ys_[a] = p.y[sorted_[a]], zs_[a] = p.z[sorted_[a]];
-  auto check = [&](int a, int b) {
-    const double dx = min_image(xs_[b] - xs_[a], Lx), dy = min_image(ys_[b] - ys_[a], Ly);
-    const double dz = min_image(zs_[b] - zs_[a], Lz);
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    if (r2 >= c2 || r2 == 0.0) return;
-    const double r = std::sqrt(r2);
-    const int i = sorted_[a], j = sorted_[b];
-    if (i < j) pairs_.push_back({i, j, dx / r, dy / r, dz / r, r});
-    else pairs_.push_back({j, i, -dx / r, -dy / r, -dz / r, r});
-  };
-  if (half_shell_) {
-    // each pair once: same cell with b > a, and the 13 forward neighbour cells
-    for (int c = 0; c < ncell; ++c)
-      for (int a = cell_start_[c]; a < cell_start_[c + 1]; ++a) {
-        for (int b = a + 1; b < cell_start_[c + 1]; ++b) check(a, b);
-        for (int nb = neighbour_start_[c]; nb < neighbour_start_[c + 1]; ++nb) {
-          const int d = neighbour_cells_[nb];
-          for (int b = cell_start_[d]; b < cell_start_[d + 1]; ++b) check(a, b);
+  sorted_.resize(N);
+  const int T = omp_get_max_threads();
+  if (int(buffers_.size()) < T) buffers_.resize(T);
+  std::vector<Pair>* buffers = buffers_.data();
+  // One parallel region: binning (serial, a counting sort keeps each cell in increasing index), then
+  // the pair search over contiguous ranges of cells of about equal particle counts, each thread into
+  // its own buffer, concatenated in range order: the list is the same for every thread count.
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (int i = 0; i < N; ++i) {
+      const int cx = std::min(nc[0] - 1, static_cast<int>(p.x[i] * sx));
+      const int cy = std::min(nc[1] - 1, static_cast<int>(p.y[i] * sy));
+      const int cz = std::min(nc[2] - 1, static_cast<int>(p.z[i] * sz));
+      cell_of_[i] = cx + nc[0] * (cy + nc[1] * cz);
+    }
+#pragma omp single
+    {
+      for (int i = 0; i < N; ++i) ++cell_start_[cell_of_[i] + 1];
+      for (int c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+      fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+      for (int i = 0; i < N; ++i) sorted_[fill_[cell_of_[i]]++] = i;
+    }
+    // positions in cell order: the inner loop reads contiguous memory
+#pragma omp for schedule(static)
+    for (int a = 0; a < N; ++a) xs_[a] = p.x[sorted_[a]], ys_[a] = p.y[sorted_[a]], zs_[a] = p.z[sorted_[a]];
+    const int nth = omp_get_num_threads(), t = omp_get_thread_num();
+    // cells [c0, c1): the first cells holding particle t N / nth and (t + 1) N / nth
+    auto first_cell = [&](int t) {
+      if (t >= nth) return ncell;
+      const int target = int(std::int64_t(t) * N / nth);
+      return int(std::upper_bound(cell_start_.begin(), cell_start_.end(), target) - cell_start_.begin()) - 1;
+    };
+    const int c0 = t == 0 ? 0 : first_cell(t), c1 = first_cell(t + 1);
+    std::vector<Pair>& out = buffers[t];
+    out.clear();
+    const int* __restrict srt = sorted_.data();
+    const double* __restrict xs = xs_.data();
+    const double* __restrict ys = ys_.data();
+    const double* __restrict zs = zs_.data();
+    const int* __restrict cs = cell_start_.data();
+    auto check = [&](int a, int b) {
+      const double dx = min_image(xs[b] - xs[a], Lx), dy = min_image(ys[b] - ys[a], Ly);
+      const double dz = min_image(zs[b] - zs[a], Lz);
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= c2 || r2 == 0.0) return;
+      const double r = std::sqrt(r2);
+      const int i = srt[a], j = srt[b];
+      if (i < j) out.push_back({i, j, dx / r, dy / r, dz / r, r});
+      else out.push_back({j, i, -dx / r, -dy / r, -dz / r, r});
+    };
+    auto scan = [&](int a, int b0, int b1) {
+      for (int b = b0; b < b1; ++b) check(a, b);
+    };
+    if (half_shell_) {
+      // each pair once: same cell with b > a, and the 13 forward neighbour cells, in the order of
+      // neighbour_cells_: (0,0,+1), then rows (0,+1,-1..+1), (+1,-1,-1..+1), (+1,0,..), (+1,+1,..).
+      // Cells adjacent in x are adjacent in the sorted array (unless the row wraps), so a row of
+      // three cells is one contiguous range: the same b in the same order, fewer loop starts.
+      for (int c = c0; c < c1; ++c) {
+        const int* nb = &neighbour_cells_[neighbour_start_[c]];
+        for (int a = cs[c]; a < cs[c + 1]; ++a) {
+          if (nb[0] == c + 1) scan(a, a + 1, cs[c + 2]);
+          else scan(a, a + 1, cs[c + 1]), scan(a, cs[nb[0]], cs[nb[0] + 1]);
+          for (int m = 0; m < 4; ++m) {
+            const int l = nb[1 + 3 * m], r = nb[3 + 3 * m];
+            if (r == l + 2) scan(a, cs[l], cs[r + 1]);
+            else
+              for (int q = 1 + 3 * m; q <= 3 + 3 * m; ++q) scan(a, cs[nb[q]], cs[nb[q] + 1]);
+          }
         }
       }
-  } else {
-    for (int c = 0; c < ncell; ++c)
-      for (int a = cell_start_[c]; a < cell_start_[c + 1]; ++a)
-        for (int nb = neighbour_start_[c]; nb < neighbour_start_[c + 1]; ++nb) {
-          const int d = neighbour_cells_[nb];
-          for (int b = cell_start_[d]; b < cell_start_[d + 1]; ++b)
-            if (sorted_[b] > sorted_[a]) check(a, b);
-        }
+    } else {
+      for (int c = c0; c < c1; ++c)
+        for (int a = cs[c]; a < cs[c + 1]; ++a)
+          for (int nb = neighbour_start_[c]; nb < neighbour_start_[c + 1]; ++nb) {
+            const int d = neighbour_cells_[nb];
+            for (int b = cs[d]; b < cs[d + 1]; ++b)
+              if (srt[b] > srt[a]) check(a, b);
+          }
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      offsets_.assign(nth + 1, 0);
+      for (int u = 0; u < nth; ++u) offsets_[u + 1] = offsets_[u] + buffers[u].size();
+      pairs_.resize(offsets_[nth]);
+    }
+    std::copy(out.begin(), out.end(), pairs_.begin() + offsets_[t]);
   }
+  build_incidence(N);
   return pairs_;
+}
+
+std::size_t NeighbourSearch::bytes() const {
+  std::size_t b = pairs_.capacity() * sizeof(Pair) + offsets_.capacity() * sizeof(std::size_t);
+  for (const auto& v : buffers_) b += v.capacity() * sizeof(Pair);
+  for (const auto* v : {&neighbour_start_, &neighbour_cells_, &cell_of_, &cell_start_, &sorted_, &fill_, &incident_start_, &incident_})
+    b += v->capacity() * sizeof(int);
+  for (const auto* v : {&xs_, &ys_, &zs_}) b += v->capacity() * sizeof(double);
+  return b;
+}
+
+// Per particle, the pairs it belongs to, in pair order (a counting sort over the pair list).
+void NeighbourSearch::build_incidence(int N) {
+  incident_start_.assign(N + 1, 0);
+  for (const Pair& c : pairs_) ++incident_start_[c.i + 1], ++incident_start_[c.j + 1];
+  for (int i = 0; i < N; ++i) incident_start_[i + 1] += incident_start_[i];
+  incident_.resize(incident_start_[N]);
+  fill_.assign(incident_start_.begin(), incident_start_.end() - 1);
+  for (int e = 0; e < static_cast<int>(pairs_.size()); ++e) {
+    incident_[fill_[pairs_[e].i]++] = e;
+    incident_[fill_[pairs_[e].j]++] = e;
+  }
 }
 
 }  // namespace slurry

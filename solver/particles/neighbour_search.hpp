@@ -18,6 +18,13 @@ class NeighbourSearch {
   // Rebuilds the pair list (i < j, n from i to j); each pair appears once, in cell order.
   const std::vector<Pair>& find_pairs(const Particles& p);
   const std::vector<Pair>& pairs() const { return pairs_; }
+  // Per particle, the indices into pairs() of its pairs, in pair order: incident()[incident_start()[i]
+  // .. incident_start()[i + 1]). Rebuilt with the pairs. Lets pair forces be summed per particle in
+  // parallel in exactly the serial order.
+  const std::vector<int>& incident_start() const { return incident_start_; }
+  const std::vector<int>& incident() const { return incident_; }
+  // Bytes held (capacities): cell list, positions in cell order, pair list and thread buffers, incidence.
+  std::size_t bytes() const;
 
  private:
   double cutoff_;
@@ -27,6 +34,10 @@ class NeighbourSearch {
   std::vector<double> xs_, ys_, zs_;  // positions in cell order
   bool half_shell_ = false;
   std::vector<Pair> pairs_;
+  std::vector<std::vector<Pair>> buffers_;  // one per thread, reused
+  std::vector<std::size_t> offsets_;
+  std::vector<int> incident_start_, incident_;
+  void build_incidence(int N);
 };
 
 }  // namespace slurry

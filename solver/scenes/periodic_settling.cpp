@@ -114,7 +114,7 @@ void PeriodicSettling::step() {
   const std::vector<Pair>* pairs = neighbours_ ? &neighbours_->find_pairs(p_) : nullptr;
   if (lubrication_) u0x_ = p_.ux, u0y_ = p_.uy, u0z_ = p_.uz;  // start-of-step velocities
   clock.lap(Module::neighbour_search);
-  if (contacts_) max_overlap_since_row_ = std::max(max_overlap_since_row_, (*contacts_)(p_, *pairs));
+  if (contacts_) max_overlap_since_row_ = std::max(max_overlap_since_row_, (*contacts_)(p_, *neighbours_));
   clock.lap(Module::contacts);
   const double body[3] = {liquid_body_force_ + correction_[0], correction_[1], correction_[2]};
   coupling_.apply_drag(p_, drag_, 1.0, body);           // eq. 5 with F_h = F_D (eq. 8), implicit

@@ -1,0 +1,238 @@
+#include "bench_particles.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "coupling/coupling.hpp"
+#include "io/spec.hpp"
+#include "particles/contacts.hpp"
+#include "particles/neighbour_search.hpp"
+#include "particles/packing.hpp"
+#include "scenes/lattice_units.hpp"
+#include "scenes/periodic_settling.hpp"
+
+namespace slurry::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+struct Stats { double min, median, max; };
+Stats stats(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return {v.front(), v[v.size() / 2], v.back()};
+}
+std::string json(const Stats& s) { return fmt::format("{{\"min\": {:.4g}, \"median\": {:.4g}, \"max\": {:.4g}}}", s.min, s.median, s.max); }
+std::vector<double> time_calls(const std::function<void()>& f, int calls, int reps) {
+  f();  // warm up
+  std::vector<double> t;
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = Clock::now();
+    for (int c = 0; c < calls; ++c) f();
+    t.push_back(std::chrono::duration<double>(Clock::now() - t0).count() / calls);
+  }
+  return t;
+}
+RunSpec spec_with(const std::vector<std::string>& sets) { return parse_run_spec("scene: periodic_settling\n", sets, "bench"); }
+std::string num(double x) { return std::isfinite(x) ? fmt::format("{:.4g}", x) : "null"; }  // a quick run cannot fit
+int stencil_width(double lambda) { return std::isinf(lambda) ? 0 : static_cast<int>(std::floor(2 * lambda)) + 2; }
+
+struct Rates { std::int64_t cells, particles; Stats coupling, contacts, combined; };
+
+// Particle updates per second (the same work as bench.cpp's particle section) at d = Delta,
+// lambda = 1.5 d, in a box `factor` times the base case's per side.
+Rates particle_rates(int factor, int reps, int steps) {
+  const RunSpec spec = spec_with({"numerics.d_over_dx=1", "numerics.lambda_over_d=1.5",
+                                  fmt::format("suspension.d_over_nx={}", 1.0 / (24.0 * factor))});
+  const LatticeUnits lu = derive_lattice_units(spec);
+  LatticeGrid g{lu.nx, lu.ny, lu.nz};
+  Particles p;
+  p.diameter = lu.d, p.mass = lu.particle_mass;
+  p.box[0] = lu.nx, p.box[1] = lu.ny, p.box[2] = lu.nz;
+  build_random_packing(p, lu.n_particles, 1);
+  for (std::size_t k = 0; k < p.size(); ++k) p.ux[k] = 1e-3 * std::sin(double(k)), p.fx[k] = -1e-4;
+  Coupling c(g, lu.lambda, 0.9);
+  std::vector<double> ux(g.n(), 1e-3), uy(g.n(), 0.0), uz(g.n(), 0.0);
+  DragLaw law{lu.nu, lu.d, 2.65, false};
+  const double accel[3] = {1e-5, 0, 0};
+  NeighbourSearch ns(1.1 * lu.d);
+  SoftSphereContact contact{lu.contact_stiffness};
+  Lubrication lub{lu.nu};
+  auto coupling = [&] {
+    c.map_solids_fraction(p);
+    c.interpolate(p, ux, uy, uz);
+    c.apply_drag(p, law, 1.0, accel);
+    c.spread_drag();
+  };
+  auto contacts = [&] {
+    const auto& pairs = ns.find_pairs(p);
+    contact(p, ns);
+    lub(p, pairs, 1.0);
+  };
+  // interleaved samples: a burst of load hits both alike
+  std::vector<double> tc, tn, tb;
+  coupling(), contacts();
+  for (int r = 0; r < reps; ++r) {
+    auto t0 = Clock::now();
+    for (int s = 0; s < steps; ++s) coupling();
+    auto t1 = Clock::now();
+    for (int s = 0; s < steps; ++s) contacts();
+    auto t2 = Clock::now();
+    const double a = std::chrono::duration<double>(t1 - t0).count() / steps;
+    const double b = std::chrono::duration<double>(t2 - t1).count() / steps;
+    tc.push_back(double(p.size()) / a), tn.push_back(double(p.size()) / b), tb.push_back(double(p.size()) / (a + b));
+  }
+  return {g.n(), std::int64_t(p.size()), stats(tc), stats(tn), stats(tb)};
+}
+
+struct Row {
+  std::string axis;
+  double value;
+  std::int64_t cells, particles;
+  int stencil;  // W^3, 0 for uniform mapping
+  Stats seconds;
+  double model = 0, fit = 0;
+};
+
+Row scene_row(const std::string& axis, double value, const std::vector<std::string>& sets, int reps, int steps) {
+  const RunSpec spec = spec_with(sets);
+  const LatticeUnits lu = derive_lattice_units(spec);
+  PeriodicSettling scene(spec, lu);
+  scene.initialise();
+  for (int s = 0; s < 10; ++s) scene.step();  // leave the start (particles at rest)
+  const int W = stencil_width(lu.lambda);
+  return {axis, value, lu.n_cells, lu.n_particles, W * W * W, stats(time_calls([&] { scene.step(); }, steps, reps))};
+}
+
+// Least squares for t = a cells + b N + c N W^3 on relative errors (each row divided by its t).
+CostModel fit_model(const std::vector<Row>& rows) {
+  double A[3][3] = {}, r[3] = {};
+  for (const Row& w : rows) {
+    const double t = w.seconds.median, x[3] = {double(w.cells) / t, double(w.particles) / t,
+                                               double(w.particles) * w.stencil / t};
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) A[i][j] += x[i] * x[j];
+      r[i] += x[i];
+    }
+  }
+  // Gaussian elimination, 3 x 3
+  for (int i = 0; i < 3; ++i)
+    for (int k = i + 1; k < 3; ++k) {
+      const double f = A[k][i] / A[i][i];
+      for (int j = i; j < 3; ++j) A[k][j] -= f * A[i][j];
+      r[k] -= f * r[i];
+    }
+  double s[3];
+  for (int i = 2; i >= 0; --i) {
+    double v = r[i];
+    for (int j = i + 1; j < 3; ++j) v -= A[i][j] * s[j];
+    s[i] = v / A[i][i];
+  }
+  CostModel m;
+  m.per_cell = s[0], m.per_particle = s[1], m.per_stencil_cell = s[2];
+  return m;
+}
+
+}  // namespace
+
+std::string particles_large_box_json(int reps, bool quick) {
+  std::string out = "\"particles_large_box\": [";
+  for (int factor : {1, 2}) {
+    if (quick && factor > 1) break;
+    spdlog::info("bench: {} thread(s): particles, box x{} per side", omp_get_max_threads(), factor);
+    const Rates r = particle_rates(factor, reps, quick ? 2 : std::max(2, 20 / (factor * factor * factor)));
+    out += fmt::format("{}\n    {{\"box_factor\": {}, \"cells\": {}, \"particles\": {}, \"coupling_updates_per_s\": {}, "
+                       "\"contacts_updates_per_s\": {}, \"updates_per_s\": {}}}",
+                       factor > 1 ? "," : "", factor, r.cells, r.particles, json(r.coupling), json(r.contacts), json(r.combined));
+  }
+  return out + "\n   ]";
+}
+
+std::string scaling_json(int reps, bool quick, int threads) {
+  const int steps = quick ? 2 : 20;
+  std::vector<Row> rows;
+  // cells at fixed particles: resolution d/Delta at a fixed box in d and uniform mapping (no stencil)
+  for (double r : quick ? std::vector<double>{1.0} : std::vector<double>{1.0, 1.5, 2.0, 2.5})
+    rows.push_back(scene_row("cells", r, {fmt::format("numerics.d_over_dx={}", r), "numerics.lambda_over_d=inf"}, reps, steps));
+  // particles at fixed cells: solids fraction, d = Delta, lambda = 1.5 d
+  for (double phi : quick ? std::vector<double>{0.35} : std::vector<double>{0.1, 0.2, 0.35, 0.45})
+    rows.push_back(scene_row("particles", phi, {fmt::format("suspension.solids_fraction={}", phi), "numerics.lambda_over_d=1.5"}, reps, steps));
+  // kernel width at the base case
+  for (double l : quick ? std::vector<double>{1.5} : std::vector<double>{1.0, 1.5, 2.0, 3.0})
+    rows.push_back(scene_row("lambda_over_d", l, {fmt::format("numerics.lambda_over_d={}", l)}, reps, steps));
+  const CostModel model, fit = fit_model(rows);
+  std::string table = fmt::format(
+      "scaling, {} thread(s): seconds per step of the base-case scene; model = campaign --dry-run constants "
+      "({:.3g} us/cell, {:.3g} us/particle, {:.3g} ns/particle/stencil cell), fit = the same form fitted to these rows\n"
+      "{:>14} {:>6} {:>7} {:>9} {:>8} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9}\n",
+      threads, model.per_cell * 1e6, model.per_particle * 1e6, model.per_stencil_cell * 1e9, "axis", "value",
+      "cells", "particles", "stencil", "min_s", "median_s", "max_s", "model_s", "meas/mod", "meas/fit");
+  std::string js;
+  for (Row& w : rows) {
+    w.model = model.seconds_per_step(double(w.cells), double(w.particles), w.stencil);
+    w.fit = fit.seconds_per_step(double(w.cells), double(w.particles), w.stencil);
+    table += fmt::format("{:>14} {:>6} {:>7} {:>9} {:>8} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g} {:>9.2f} {:>9.2f}\n", w.axis,
+                         w.value, w.cells, w.particles, w.stencil, w.seconds.min, w.seconds.median, w.seconds.max, w.model,
+                         w.seconds.median / w.model, w.seconds.median / w.fit);
+    js += fmt::format("{}\n     {{\"axis\": \"{}\", \"value\": {}, \"cells\": {}, \"particles\": {}, \"stencil_cells\": {}, "
+                      "\"seconds_per_step\": {}, \"model_seconds\": {:.4g}, \"measured_over_model\": {:.3f}, "
+                      "\"measured_over_fit\": {}}}",
+                      js.empty() ? "" : ",", w.axis, w.value, w.cells, w.particles, w.stencil, json(w.seconds), w.model,
+                      w.seconds.median / w.model, num(w.seconds.median / w.fit));
+  }
+  table += fmt::format("fit: {:.4g} us/cell, {:.4g} us/particle, {:.4g} ns/particle/stencil cell\n", fit.per_cell * 1e6,
+                       fit.per_particle * 1e6, fit.per_stencil_cell * 1e9);
+  fmt::print(stderr, "{}", table);
+  return fmt::format("\"scaling\": {{\"rows\": [{}\n    ],\n    \"model\": {{\"us_per_cell\": {:.4g}, \"us_per_particle\": {:.4g}, "
+                     "\"ns_per_stencil_cell\": {:.4g}}},\n    \"fit\": {{\"us_per_cell\": {}, \"us_per_particle\": {}, "
+                     "\"ns_per_stencil_cell\": {}}}}}",
+                     js, model.per_cell * 1e6, model.per_particle * 1e6, model.per_stencil_cell * 1e9, num(fit.per_cell * 1e6),
+                     num(fit.per_particle * 1e6), num(fit.per_stencil_cell * 1e9));
+}
+
+std::string memory_json() {
+  // the base-case scene after some steps (every array at its working size)
+  const RunSpec spec = spec_with({});
+  const LatticeUnits lu = derive_lattice_units(spec);
+  PeriodicSettling scene(spec, lu);
+  scene.initialise();
+  for (int s = 0; s < 3; ++s) scene.step();
+  const double n = double(lu.n_cells), N = double(lu.n_particles);
+  auto bytes = [](const std::vector<double>& v) { return double(v.capacity() * sizeof(double)); };
+  const Lattice& lat = scene.lattice();
+  // Populations: solver/lattice/lattice.hpp keeps one array of 19 doubles per cell (AA pattern,
+  // `f_`); it is private, so counted from the code. rho, u from the accessors.
+  constexpr double kPopulationDoublesPerCell = 19;
+  const double lattice_cell = kPopulationDoublesPerCell * 8.0 + (bytes(lat.rho()) + bytes(lat.ux()) + bytes(lat.uy()) + bytes(lat.uz())) / n;
+  const double coupling_cell = double(scene.coupling().cell_bytes()) / n;
+  const double scene_cell = 3 * 8.0;  // the bare liquid velocity the coupling interpolates (u_bare_*)
+  const Particles& p = scene.particles();
+  double particles = 0;
+  for (const auto* v : {&p.x, &p.y, &p.z, &p.ux, &p.uy, &p.uz, &p.fx, &p.fy, &p.fz, &p.wx, &p.wy, &p.wz}) particles += bytes(*v);
+  Particles copy = p;
+  NeighbourSearch ns(1.1 * lu.d);  // the scene's search, rebuilt on the same particles
+  ns.find_pairs(copy);
+  const double pairs_per_particle = double(ns.pairs().size()) / N;
+  const double particle = particles / N + double(scene.coupling().particle_bytes()) / N + double(ns.bytes()) / N +
+                          3 * 8.0;  // + the start-of-step velocities of lubrication (u0*)
+  const double cell = lattice_cell + coupling_cell + scene_cell;
+  // the paper's lab-scale tank: about 37 million cells and 10 million particles (d = Delta, lambda = 1.5 d)
+  const double tank = (37e6 * cell + 10e6 * particle) / double(1ull << 30);
+  spdlog::info("bench: memory: {:.0f} B per cell (lattice {:.0f}, coupling {:.0f}, scene {:.0f}), {:.0f} B per particle "
+               "({:.2f} pairs per particle); lab tank {:.2f} GiB", cell, lattice_cell, coupling_cell, scene_cell,
+               particle, pairs_per_particle, tank);
+  return fmt::format("\"memory\": {{\"bytes_per_cell\": {:.0f}, \"bytes_per_cell_by_module\": {{\"lattice\": {:.0f}, "
+                     "\"coupling\": {:.0f}, \"scene\": {:.0f}}}, \"bytes_per_particle\": {:.0f}, \"pairs_per_particle\": {:.3f}, "
+                     "\"base_case_bytes\": {:.0f}, \"lab_tank_cells\": 37e6, \"lab_tank_particles\": 10e6, \"lab_tank_gib\": {:.2f}, "
+                     "\"lab_tank_fits_24_gib\": {}}}",
+                     cell, lattice_cell, coupling_cell, scene_cell, particle, pairs_per_particle, n * cell + N * particle, tank,
+                     tank <= 24.0 ? "true" : "false");
+}
+
+}  // namespace slurry::bench

@@ -1,0 +1,137 @@
+// Parallel particle paths (issue 4): neighbour search, soft-sphere contacts and the coupling's
+// plane-owner spreading give the same bytes for 1 and 2 threads, and the same as the serial code.
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "coupling/coupling.hpp"
+#include "particles/contacts.hpp"
+#include "particles/neighbour_search.hpp"
+#include "particles/packing.hpp"
+
+using namespace slurry;
+
+namespace {
+// A packing with overlaps (contacts active): random packing, then every position jittered.
+Particles dense_particles(double Lx, double Ly, double Lz, std::size_t n, unsigned seed) {
+  Particles p;
+  p.diameter = 1.0, p.mass = 0.5;
+  p.box[0] = Lx, p.box[1] = Ly, p.box[2] = Lz;
+  build_random_packing(p, n, seed);
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    p.x[k] = wrap(p.x[k] + u(g), Lx), p.y[k] = wrap(p.y[k] + u(g), Ly), p.z[k] = wrap(p.z[k] + u(g), Lz);
+    p.ux[k] = 1e-3 * u(g), p.uy[k] = 1e-3 * u(g), p.uz[k] = 1e-3 * u(g);
+    p.fx[k] = -1e-4, p.fy[k] = 0.0, p.fz[k] = 0.0;
+  }
+  return p;
+}
+
+bool same_bytes(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+bool same_bytes(const double* a, const double* b, std::size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+
+struct ThreadGuard {
+  int saved = omp_get_max_threads();
+  ~ThreadGuard() { omp_set_num_threads(saved); }
+};
+}  // namespace
+
+TEST(ParallelNeighbourSearch, SamePairListForOneAndTwoThreadsAndBruteForce) {
+  ThreadGuard guard;
+  for (auto box : {std::vector<double>{24, 12, 12}, std::vector<double>{9, 7, 5}, std::vector<double>{2.5, 12, 12}}) {
+    const std::size_t n = static_cast<std::size_t>(0.3 * box[0] * box[1] * box[2] / (M_PI / 6.0));
+    Particles p = dense_particles(box[0], box[1], box[2], n, 7);
+    std::vector<Pair> lists[2];
+    std::vector<int> incidence[2];
+    for (int th : {1, 2}) {
+      omp_set_num_threads(th);
+      NeighbourSearch ns(1.1);
+      lists[th - 1] = ns.find_pairs(p);
+      incidence[th - 1] = ns.incident();
+      // incidence: every pair listed under both particles, in increasing pair order
+      for (std::size_t i = 0; i < p.size(); ++i)
+        for (int e = ns.incident_start()[i]; e < ns.incident_start()[i + 1]; ++e) {
+          const Pair& c = ns.pairs()[ns.incident()[e]];
+          EXPECT_TRUE(c.i == int(i) || c.j == int(i));
+          if (e > ns.incident_start()[i]) EXPECT_LT(ns.incident()[e - 1], ns.incident()[e]);
+        }
+    }
+    ASSERT_EQ(lists[0].size(), lists[1].size());
+    ASSERT_GT(lists[0].size(), 0u);
+    EXPECT_EQ(std::memcmp(lists[0].data(), lists[1].data(), lists[0].size() * sizeof(Pair)), 0);
+    EXPECT_EQ(incidence[0], incidence[1]);
+    std::size_t brute = 0;  // the same number of pairs as the O(N^2) search
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j) {
+        const double dx = min_image(p.x[j] - p.x[i], p.box[0]), dy = min_image(p.y[j] - p.y[i], p.box[1]);
+        const double dz = min_image(p.z[j] - p.z[i], p.box[2]);
+        if (dx * dx + dy * dy + dz * dz < 1.21) ++brute;
+      }
+    EXPECT_EQ(lists[0].size(), brute);
+  }
+}
+
+TEST(ParallelContacts, PerParticleSumEqualsSerialPairLoopForOneAndTwoThreads) {
+  ThreadGuard guard;
+  const Particles p0 = dense_particles(24, 12, 12, 2310, 3);
+  const SoftSphereContact contact{0.37};
+  Particles serial = p0;
+  NeighbourSearch ns0(1.1);
+  const double ov_serial = contact(serial, ns0.find_pairs(serial));
+  ASSERT_GT(ov_serial, 0.0);
+  for (int th : {1, 2}) {
+    omp_set_num_threads(th);
+    Particles q = p0;
+    NeighbourSearch ns(1.1);
+    ns.find_pairs(q);
+    EXPECT_EQ(contact(q, ns), ov_serial);
+    EXPECT_TRUE(same_bytes(q.fx, serial.fx)) << th << " threads";
+    EXPECT_TRUE(same_bytes(q.fy, serial.fy)) << th << " threads";
+    EXPECT_TRUE(same_bytes(q.fz, serial.fz)) << th << " threads";
+  }
+}
+
+// Coupling (map, interpolate, drag, spread) for boxes whose z extent gives 1, 2 and 3 slabs of the
+// canonical order: identical fields for 1 and 2 threads, and the volume is conserved.
+TEST(ParallelCoupling, PlaneOwnerSpreadingIsThreadCountIndependent) {
+  ThreadGuard guard;
+  for (int nz : {6, 12, 16}) {
+    const LatticeGrid g{24, 12, nz};
+    const std::size_t n = static_cast<std::size_t>(0.3 * g.n() / (M_PI / 6.0));
+    const Particles p0 = dense_particles(g.nx, g.ny, g.nz, n, 11);
+    std::vector<double> ux(g.n()), uy(g.n()), uz(g.n());
+    for (std::int64_t i = 0; i < g.n(); ++i) ux[i] = 1e-3 * std::sin(0.1 * i), uy[i] = 1e-4 * std::cos(0.3 * i), uz[i] = 0;
+    const DragLaw law{0.05, 1.0, 2.65, false};
+    const double accel[3] = {1e-5, 0, 0};
+    std::vector<double> phi[2], fx[2], fy[2], fz[2], useen[2];
+    for (int th : {1, 2}) {
+      omp_set_num_threads(th);
+      Particles p = p0;
+      Coupling c(g, 1.5, 0.9);
+      c.map_solids_fraction(p);
+      c.interpolate(p, ux, uy, uz);
+      c.apply_drag(p, law, 1.0, accel);
+      c.spread_drag();
+      phi[th - 1] = c.solids_fraction(), useen[th - 1] = c.u_seen_x;
+      fx[th - 1].assign(c.force_x(), c.force_x() + g.n());
+      fy[th - 1].assign(c.force_y(), c.force_y() + g.n());
+      fz[th - 1].assign(c.force_z(), c.force_z() + g.n());
+      double vol = 0;
+      for (double v : c.solids_fraction()) vol += v;
+      EXPECT_NEAR(vol, double(n) * M_PI / 6.0, 1e-9 * double(n)) << "nz " << nz;
+    }
+    EXPECT_TRUE(same_bytes(phi[0], phi[1])) << "nz " << nz;
+    EXPECT_TRUE(same_bytes(useen[0], useen[1])) << "nz " << nz;
+    EXPECT_TRUE(same_bytes(fx[0], fx[1])) << "nz " << nz;
+    EXPECT_TRUE(same_bytes(fy[0].data(), fy[1].data(), g.n())) << "nz " << nz;
+    EXPECT_TRUE(same_bytes(fz[0].data(), fz[1].data(), g.n())) << "nz " << nz;
+  }
+}
