@@ -5,17 +5,19 @@
 #   PART BAD_INPUTS FAULTS LOST CHANGED CHECKS_FAILED
 # This prints the table (also to SUMMARY_DIR/table.txt) and the line
 #   reliability: N bad inputs tried, M faults injected, L runs lost, C results changed
-# and fails if a part did not report, lost a run, changed a result or failed a check.
+# and fails if a part lost a run, changed a result or failed a check. A part that did not report
+# is listed as such (ctest adds this test to any selection of one part, e.g. -R ReliabilityDiskFull).
 set -u
 DIR=${1:?usage: summary.sh SUMMARY_DIR PART...}; shift
-fail=0 tb=0 tf=0 tl=0 tc=0 tx=0
+tb=0 tf=0 tl=0 tc=0 tx=0
 {
   printf '%-16s | %16s | %15s | %9s | %15s | %13s\n' part "bad inputs tried" "faults injected" "runs lost" "results changed" "checks failed"
   printf '%s\n' "-----------------+------------------+-----------------+-----------+-----------------+--------------"
   for p in "$@"; do
     name=""; [[ -f $DIR/$p.txt ]] && read -r name b f l c x <"$DIR/$p.txt"
     if [[ $name != "$p" ]]; then
-      printf '%-16s | %s\n' "$p" "did not report (the test did not run or died): FAIL"; fail=1; continue
+      # not selected in this ctest run, or it died (then its own test has failed)
+      printf '%-16s | %s\n' "$p" "did not report (not run in this ctest invocation, or it died)"; continue
     fi
     printf '%-16s | %16d | %15d | %9d | %15d | %13d\n' "$p" "$b" "$f" "$l" "$c" "$x"
     tb=$((tb + b)) tf=$((tf + f)) tl=$((tl + l)) tc=$((tc + c)) tx=$((tx + x))
@@ -25,4 +27,4 @@ fail=0 tb=0 tf=0 tl=0 tc=0 tx=0
   echo "reliability: $tb bad inputs tried, $tf faults injected, $tl runs lost, $tc results changed"
 } >"$DIR/table.txt"
 cat "$DIR/table.txt"
-((fail == 0 && tl == 0 && tc == 0 && tx == 0))
+((tl == 0 && tc == 0 && tx == 0))
