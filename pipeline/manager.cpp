@@ -490,8 +490,8 @@ bool Manager::handle(const JobResult& r, Active& a) {
       const std::string now = rf.empty() ? "" : rf.back();
       if (a.n_resubmit >= opts_.max_resubmits)
         spdlog::warn("run {}: interrupted {} times in this submit; not resubmitted (campaign resume does)", a.run_id, a.n_resubmit);
-      else if (a.restart_at_start != "?" && now == a.restart_at_start)
-        spdlog::warn("run {}: its job wrote no new restart file; not resubmitted (campaign resume does)", a.run_id);
+      else if (a.restart_at_start != "?" && now == a.restart_at_start && a.n_resubmit >= 3)
+        spdlog::warn("run {}: its last jobs wrote no new restart file; not resubmitted (campaign resume does)", a.run_id);
       else
         again = true, ++a.n_resubmit;
     }

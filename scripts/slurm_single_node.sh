@@ -15,7 +15,7 @@ export SLURM_CONF=$BASE/etc/slurm.conf
 
 stop_daemons() {
   local pids=() f p
-  for f in "$BASE/run/slurmd.pid" "$BASE/run/slurmctld.pid" "$BASE/run/munged.pid"; do
+  for f in "$BASE/run/slurmd.pid" "$BASE/run/slurmctld.pid" /run/munge/munged.pid; do
     [ -s "$f" ] || continue
     p=$(cat "$f"); rm -f "$f"
     if kill -0 "$p" 2>/dev/null; then kill "$p"; pids+=("$p"); fi
@@ -52,7 +52,7 @@ chmod 0700 /etc/munge /var/log/munge
 chown munge:munge /etc/munge/munge.key
 chmod 0400 /etc/munge/munge.key
 stop_daemons  # leftovers of an earlier start of this script
-runuser -u munge -- /usr/sbin/munged --force --pid-file="$BASE/run/munged.pid"
+runuser -u munge -- /usr/sbin/munged --force  # pid file /run/munge/munged.pid (munge-owned)
 for _ in $(seq 50); do munge -n 2>/dev/null | unmunge >/dev/null 2>&1 && break; sleep 0.1; done
 munge -n | unmunge >/dev/null || { echo "munged does not answer" >&2; exit 1; }
 
