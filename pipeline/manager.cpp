@@ -417,10 +417,13 @@ void Manager::launch(std::vector<Prepared>& batch) {
     handles = exec_->submit(jobs);
     if (handles.size() != jobs.size()) throw std::runtime_error("executor returned a wrong number of job handles");
   } catch (const std::exception& e) {
+    std::string one_line = e.what();  // the reason column is one line
+    for (auto& c : one_line)
+      if (c == '\n') c = ' ';
     for (auto& b : batch) {
       if (exec_->detached()) {  // nothing ran: back to where it was, to be submitted again
         const bool restart = !restart_files(b.active.dir).empty();
-        db_->release(b.active.run_id, restart ? "interrupted" : "pending", std::string("could not submit: ") + e.what());
+        db_->release(b.active.run_id, restart ? "interrupted" : "pending", "could not submit: " + one_line);
       } else {
         db_->release(b.active.run_id, "failed", std::string("could not start: ") + e.what());
       }

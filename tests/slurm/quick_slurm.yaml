@@ -1,5 +1,5 @@
 # campaigns/quick.yaml for the Slurm suite (tests/slurm/run_suite.sh): the same two runs and the same
-# name, except that the uniform-mapping run lasts longer (800 d/u_inf instead of 40, about 2 min on
+# name, except that the uniform-mapping run lasts longer (1200 d/u_inf instead of 40, about 2.5 min on
 # one core) so that its first job outlasts a 1-minute time limit and has to be resumed.
 name: quick
 description: "quick.yaml through Slurm: lambda/d in {1.5, inf}; the inf run long enough to hit a 1-minute job limit."
@@ -8,4 +8,4 @@ base:
   numerics: {d_over_dx: 1.0}
   run: {sample_every: 0.05, restart_every: 5.0, snapshot_every: 0.0, seed: 1, threads: 1}
 zip:
-  - {numerics.lambda_over_d: [1.5, inf], run.duration: [40.0, 800.0]}
+  - {numerics.lambda_over_d: [1.5, inf], run.duration: [40.0, 1200.0]}

@@ -103,7 +103,8 @@ CDB=$WORK/runs/slurm_cancel/campaign.db
 [ "$(q "$CDB" "SELECT count(DISTINCT substr(job_id, 1, instr(job_id, '_') - 1)) FROM runs")" = 2 ] \
   || fail "--max-array-size 1 should give two job arrays: $(q "$CDB" "SELECT job_id FROM runs")"
 CJOBS=$(q "$CDB" "SELECT job_id FROM runs" | tr '\n' ' ')
-wait_for 120 "a run of the cancel campaign to be RUNNING" bash -c "squeue -h -r --name=slurry:slurm_cancel -o '%T' | grep -q RUNNING"
+# cancel once a solver is past its start-up (a restart file written: its SIGTERM handler is in place)
+wait_for 120 "a run of the cancel campaign to write a restart file" bash -c "ls '$WORK'/runs/slurm_cancel/*/restart/restart_*.h5 >/dev/null 2>&1"
 C cancel slurm_cancel || fail "campaign cancel exited $?"
 wait_for 60 "the cancelled jobs to leave squeue" bash -c "[ -z \"\$(squeue -h -r --name=slurry:slurm_cancel)\" ]"
 say "cancelled jobs $CJOBS; waiting until slurmctld forgets them (MinJobAge)"
