@@ -190,6 +190,23 @@ Manager::Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<E
   db_ = std::make_unique<Db>(paths_.db);
 }
 
+// Cost model of `campaign submit --dry-run`, in core-seconds (CPU time, what the database records):
+//   total_steps * (cells * kCostPerCell + particles * (kCostPerParticle + kCostPerStencilCell * W^3))
+//     + particles * kCostStartPerParticle
+// with W = floor(2 lambda) + 2 the stencil's cells per side (lambda in lattice units; none for uniform
+// mapping). The three rates are the 1-thread fit of `slurry bench --json --scaling --threads 1`
+// (JSON "scaling" -> "fit", in us and ns; the same numbers as CostModel in bench/bench_particles.hpp:
+// keep them equal), 2-core development machine, 2026-12-13. kCostPerCell is all the per-cell work of a
+// step (lattice step, bare velocity, coupling fields, diagnostics): when the lattice kernel changes,
+// rerun the bench and copy the fit's us_per_cell here. kCostStartPerParticle: packing and set-up
+// (CPU time of a 0.02 d/u_inf base-case run / particles). Calibrated below against finished runs.
+namespace {
+constexpr double kCostPerCell = 0.158e-6;          // s per cell and step
+constexpr double kCostPerParticle = 0.341e-6;      // s per particle and step: drag, neighbours, contacts, lubrication
+constexpr double kCostPerStencilCell = 3.02e-9;   // s per particle, stencil cell and step: map, interpolate, spread
+constexpr double kCostStartPerParticle = 50e-6; // s per particle, once per run
+}  // namespace
+
 double Manager::predict(const PlannedRun& p) {
   if (opts_.solver.empty()) return -1;
   const SolverInfo& info = solver_info(opts_.solver, p.plan.spec);
@@ -198,16 +215,13 @@ double Manager::predict(const PlannedRun& p) {
     YAML::Node n = parse_json(info.json);
     double steps = n["total_steps"].as<double>(), cells = n["n_cells"].as<double>(),
            parts = n["particles"].as<double>(0.0);
-    // Default model from `slurry bench` on a 2-core machine (1 thread): 0.125 us per cell update
-    // (lattice plus the coupling's moment pass), and per particle 0.3 us (drag, contacts,
-    // lubrication) plus 2.9 ns per stencil cell (map, interpolate, spread over (floor(2 lambda)+2)^3
-    // cells). Calibrated below against finished runs of the campaign.
     double stencil = 0;
     if (n["lambda_lattice"] && n["lambda_lattice"].as<std::string>() != "inf") {
       const double w = std::floor(2.0 * n["lambda_lattice"].as<double>()) + 2.0;
       stencil = w * w * w;
     }
-    return steps * (cells * 0.125e-6 + parts * (0.3e-6 + 2.9e-9 * stencil));
+    return steps * (cells * kCostPerCell + parts * (kCostPerParticle + kCostPerStencilCell * stencil)) +
+           parts * kCostStartPerParticle;
   } catch (...) {
     return -1;
   }
