@@ -7,7 +7,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")
+# x86-64-v3 (AVX2): the lattice kernel is vectorised for it; this machine kind has it (/proc/cpuinfo).
+# No FMA contraction: every result stays bit-identical to the x86-64-v2 build outside the lattice,
+# and a scalar and a vectorised path of the same expression round the same way.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v3 -ffp-contract=off -DNDEBUG")
 option(SLURRY_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 if(SLURRY_SANITIZE)
   # -fno-sanitize-recover: a UBSan finding aborts the process, so it fails the test (scripts/sanitize.sh)

@@ -1,17 +1,166 @@
 #include "lattice/lattice.hpp"
 
+#include <stdexcept>
+#include <utility>
+
 #include "lattice/d3q19.hpp"
+
+// In-place streaming, AA pattern (Bailey et al. 2009): one population array A, two kinds of step.
+// The canonical layout is the one a two-array pull scheme stores: P[q][x] = f*_q(x), the
+// post-collision populations of the last step, not yet streamed (the next step pulls P[q][x - c_q]).
+//   parity 0 (A = P):
+//     cell x reads f_q = A[q][x - c_q], collides, writes f*_q to A[qb][x + c_q]
+//   parity 1 (A[qb][x] = P[q][x - c_q]: streamed, in the opposite slot):
+//     cell x reads f_q = A[qb][x], collides, writes f*_q to A[q][x]            (all local)
+// Either way each cell reads and writes the same 19 locations, which no other cell touches, so the
+// update is in place and race-free; after a parity-1 step A = P again. Both kinds feed the
+// collision the same f_q(x) as a two-array pull step would. Per row the 19 read and write offsets
+// are computed once; the x loop is a plain SIMD loop over contiguous memory, with the periodic
+// wrap in x handled by giving the two end cells of a row their own offsets.
 
 namespace slurry {
 using namespace d3q19;
+
+namespace {
+
+inline int wrap(int i, int n) { return i < 0 ? i + n : (i >= n ? i - n : i); }
+
+// Offsets such that cell x of row (y, z) reads f_q at A[rd[q] + x] and writes f*_q to A[wr[q] + x];
+// valid for every x when parity is 1, for 0 < x < nx - 1 when parity is 0 (see cell_offsets).
+void row_offsets(const LatticeGrid& g, int parity, int y, int z, std::int64_t rd[Q], std::int64_t wr[Q]) {
+  const std::int64_t n = g.n();
+  for (int q = 0; q < Q; ++q) {
+    const int qb = opposite[q];
+    if (parity == 0) {
+      rd[q] = q * n + g.index(0, wrap(y - cy[q], g.ny), wrap(z - cz[q], g.nz)) - cx[q];
+      wr[q] = qb * n + g.index(0, wrap(y + cy[q], g.ny), wrap(z + cz[q], g.nz)) + cx[q];
+    } else {
+      rd[q] = qb * n + g.index(0, y, z);
+      wr[q] = q * n + g.index(0, y, z);
+    }
+  }
+}
+
+// The same for the single cell x of the row, with the periodic wrap in x (any parity, any nx).
+void cell_offsets(const LatticeGrid& g, int parity, int x, int y, int z, std::int64_t rd[Q], std::int64_t wr[Q]) {
+  row_offsets(g, parity, y, z, rd, wr);
+  if (parity == 1) return;
+  for (int q = 0; q < Q; ++q) {
+    rd[q] += cx[q] + wrap(x - cx[q], g.nx) - x;
+    wr[q] += -cx[q] + wrap(x + cx[q], g.nx) - x;
+  }
+}
+
+// Density and momentum of the 19 populations.
+inline void moments(const double f[Q], double& r0, double& jx, double& jy, double& jz) {
+  // c_x = +1: 1 7 9 11 13, -1: 2 8 10 12 14; c_y = +1: 3 7 10 15 17, -1: 4 8 9 16 18;
+  // c_z = +1: 5 11 14 15 18, -1: 6 12 13 16 17
+  jx = ((f[1] - f[2]) + (f[7] - f[8])) + ((f[9] - f[10]) + (f[11] - f[12])) + (f[13] - f[14]);
+  jy = ((f[3] - f[4]) + (f[7] - f[8])) + ((f[10] - f[9]) + (f[15] - f[16])) + (f[17] - f[18]);
+  jz = ((f[5] - f[6]) + (f[11] - f[12])) + ((f[14] - f[13]) + (f[15] - f[16])) + (f[18] - f[17]);
+  r0 = (((f[0] + f[1]) + (f[2] + f[3])) + ((f[4] + f[5]) + (f[6] + f[7]))) +
+       (((f[8] + f[9]) + (f[10] + f[11])) + ((f[12] + f[13]) + (f[14] + f[15]))) + ((f[16] + f[17]) + f[18]);
+}
+
+struct Collision {
+  double op, om, kp, km;  // TRT rates and the Guo half-step factors per mode
+  double body[3];
+  const double *fx, *fy, *fz;        // per-cell force, or null
+  const double *phic, *phic_prev;    // phi_c now and before, or null
+  double *rho, *ux, *uy, *uz;        // macroscopic fields of the collision
+};
+
+// Collides cells x0 <= x < x1 of the row starting at cell index `row`. Offsets of the phi_c
+// neighbours along x: phi_c[pxm + x], phi_c[pxp + x]; along y and z: rows ym, yp, zm, zp.
+template <bool kForce, bool kPhi>
+void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[Q], const std::int64_t wr_in[Q],
+             std::int64_t row, std::int64_t pxm, std::int64_t pxp, std::int64_t rym, std::int64_t ryp,
+             std::int64_t rzm, std::int64_t rzp, int x0, int x1) {
+  std::int64_t rd[Q], wr[Q];
+  for (int q = 0; q < Q; ++q) rd[q] = rd_in[q], wr[q] = wr_in[q];
+  const double op = c.op, om = c.om, kp = c.kp, km = c.km;
+  const double bx = c.body[0], by = c.body[1], bz = c.body[2];
+  const double* __restrict phic = c.phic;
+  const double* __restrict phic_prev = c.phic_prev;
+  const double* __restrict fxp = c.fx;
+  const double* __restrict fyp = c.fy;
+  const double* __restrict fzp = c.fz;
+  double* __restrict rho_out = c.rho;
+  double* __restrict ux_out = c.ux;
+  double* __restrict uy_out = c.uy;
+  double* __restrict uz_out = c.uz;
+#pragma GCC ivdep  // each cell reads and writes its own 19 locations: no loop-carried dependence
+  for (int x = x0; x < x1; ++x) {
+    const std::int64_t i = row + x;
+    double f[Q];
+#pragma GCC unroll 19
+    for (int q = 0; q < Q; ++q) f[q] = A[rd[q] + x];
+    double r0, jx, jy, jz;
+    moments(f, r0, jx, jy, jz);
+    double Fx = bx, Fy = by, Fz = bz;
+    if constexpr (kForce) Fx += fxp[i], Fy += fyp[i], Fz += fzp[i];
+    const double inv = 1.0 / r0;
+    const double ux = (jx + 0.5 * Fx) * inv, uy = (jy + 0.5 * Fy) * inv, uz = (jz + 0.5 * Fz) * inv;
+    double S = 0.0;  // mass source of eq. 3 per time step: -(rho/phi_c)(d phi_c/dt + u . grad phi_c)
+    if constexpr (kPhi) {
+      const double p = phic[i];
+      const double gx = 0.5 * (phic[pxp + x] - phic[pxm + x]);
+      const double gy = 0.5 * (phic[ryp + x] - phic[rym + x]);
+      const double gz = 0.5 * (phic[rzp + x] - phic[rzm + x]);
+      const double dt = p - phic_prev[i];
+      S = -(r0 / p) * (dt + ux * gx + uy * gy + uz * gz);
+    }
+    const double rho = r0 + 0.5 * S;
+    const double usq = ux * ux + uy * uy + uz * uz;
+    const double uF = ux * Fx + uy * Fy + uz * Fz;
+    const double base = rho * (1.0 - 1.5 * usq);  // rho (1 - u^2 / (2 cs^2))
+    const double se0 = S - 3.0 * uF;              // even Guo part + source, without w_q and the c terms
+    // rest population: no odd part
+    A[wr[0] + x] = f[0] - op * (f[0] - w[0] * base) + kp * (w[0] * se0);
+    // the 9 pairs (q, q + 1) = (q, opposite q): even and odd parts of f, f_eq and the sources
+#pragma GCC unroll 9
+    for (int q = 1; q < Q; q += 2) {
+      const double cu = cx[q] * ux + cy[q] * uy + cz[q] * uz;
+      const double cF = cx[q] * Fx + cy[q] * Fy + cz[q] * Fz;
+      const double fp = 0.5 * (f[q] + f[q + 1]), fm = 0.5 * (f[q] - f[q + 1]);
+      const double ep = w[q] * (base + 4.5 * rho * cu * cu), em = w[q] * (3.0 * rho * cu);
+      const double src_even = w[q] * (se0 + 9.0 * cu * cF), src_odd = w[q] * (3.0 * cF + 3.0 * S * cu);
+      const double even = kp * src_even - op * (fp - ep), odd = km * src_odd - om * (fm - em);
+      A[wr[q] + x] = f[q] + even + odd;
+      A[wr[q + 1] + x] = f[q + 1] + even - odd;
+    }
+    rho_out[i] = rho;
+    ux_out[i] = ux;
+    uy_out[i] = uy;
+    uz_out[i] = uz;
+  }
+}
+
+// j/rho of the populations cells x0 <= x < x1 would read.
+void bare_cells(const double* __restrict A, const std::int64_t rd_in[Q], std::int64_t row, double* __restrict vx,
+                double* __restrict vy, double* __restrict vz, int x0, int x1) {
+  std::int64_t rd[Q];
+  for (int q = 0; q < Q; ++q) rd[q] = rd_in[q];
+#pragma GCC ivdep  // reads only
+  for (int x = x0; x < x1; ++x) {
+    double f[Q];
+#pragma GCC unroll 19
+    for (int q = 0; q < Q; ++q) f[q] = A[rd[q] + x];
+    double r0, jx, jy, jz;
+    moments(f, r0, jx, jy, jz);
+    const double inv = 1.0 / r0;
+    vx[row + x] = jx * inv, vy[row + x] = jy * inv, vz[row + x] = jz * inv;
+  }
+}
+
+}  // namespace
 
 Lattice::Lattice(LatticeGrid grid, double tau, double trt_magic) : grid_(grid), tau_plus_(tau) {
   omega_plus_ = 1.0 / tau;
   const double tau_minus = 0.5 + trt_magic / (tau - 0.5);  // Lambda = (tau+ - 1/2)(tau- - 1/2)
   omega_minus_ = 1.0 / tau_minus;
   const auto n = grid_.n();
-  f_[0].assign(Q * n, 0.0);
-  f_[1].assign(Q * n, 0.0);
+  f_.assign(Q * n, 0.0);
   rho_.assign(n, 1.0);
   ux_.assign(n, 0.0);
   uy_.assign(n, 0.0);
@@ -36,113 +185,88 @@ void Lattice::initialise_fields(const std::vector<double>& rho, const std::vecto
   rho_ = rho, ux_ = ux, uy_ = uy, uz_ = uz;
   for (std::int64_t i = 0; i < n; ++i) {
     const double usq = ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i];
-    for (int q = 0; q < Q; ++q) f_[cur_][q * n + i] = equilibrium(q, rho[i], ux[i], uy[i], uz[i], usq);
+    for (int q = 0; q < Q; ++q) f_[q * n + i] = equilibrium(q, rho[i], ux[i], uy[i], uz[i], usq);
   }
+  parity_ = 0;
 }
 
-// Offsets of the source rows of (y, z) for every direction (pull streaming, periodic).
-static inline void source_rows(int y, int z, int nx, int ny, int nz, std::int64_t row_src[Q]) {
-  for (int q = 0; q < Q; ++q)
-    row_src[q] = std::int64_t(nx) * ((y - cy[q] + ny) % ny + std::int64_t(ny) * ((z - cz[q] + nz) % nz));
+std::vector<double> Lattice::populations() const {
+  if (parity_ == 0) return f_;
+  const std::int64_t n = grid_.n();
+  std::vector<double> out(Q * n);
+  for (int z = 0; z < grid_.nz; ++z)
+    for (int y = 0; y < grid_.ny; ++y)
+      for (int x = 0; x < grid_.nx; ++x)
+        for (int q = 0; q < Q; ++q) {  // P[q][x] = A[qb][x + c_q]
+          const auto to = grid_.index(wrap(x + cx[q], grid_.nx), wrap(y + cy[q], grid_.ny), wrap(z + cz[q], grid_.nz));
+          out[q * n + grid_.index(x, y, z)] = f_[opposite[q] * n + to];
+        }
+  return out;
 }
 
-// Pulls the 19 populations streaming into cell x of a row; returns their density and momentum.
-static inline void pull(const double* __restrict src, std::int64_t n, const std::int64_t row_src[Q], int x, int nx,
-                        double f[Q], double& r0, double& jx, double& jy, double& jz) {
-  r0 = jx = jy = jz = 0;
-  for (int q = 0; q < Q; ++q) {
-    int xs = x - cx[q];
-    xs = xs < 0 ? xs + nx : (xs >= nx ? xs - nx : xs);
-    f[q] = src[q * n + row_src[q] + xs];
-    r0 += f[q];
-    jx += cx[q] * f[q];
-    jy += cy[q] * f[q];
-    jz += cz[q] * f[q];
-  }
+void Lattice::set_populations(std::vector<double> f) {
+  if (f.size() != f_.size())
+    throw std::invalid_argument("Lattice::set_populations: expected 19 values per cell");
+  f_ = std::move(f);
+  parity_ = 0;
 }
 
 void Lattice::bare_velocity(std::vector<double>& vx, std::vector<double>& vy, std::vector<double>& vz) const {
   const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
   const std::int64_t n = grid_.n();
   vx.resize(n), vy.resize(n), vz.resize(n);
-  const double* __restrict src = f_[cur_].data();
+  const double* A = f_.data();
+  const int p = parity_;
 #pragma omp parallel for schedule(static)
-  for (int z = 0; z < nz; ++z) {
-    double f[Q];
+  for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y) {
-      std::int64_t row_src[Q];
-      source_rows(y, z, nx, ny, nz, row_src);
-      const std::int64_t row = std::int64_t(nx) * (y + std::int64_t(ny) * z);
-      for (int x = 0; x < nx; ++x) {
-        double r0, jx, jy, jz;
-        pull(src, n, row_src, x, nx, f, r0, jx, jy, jz);
-        const double inv = 1.0 / r0;
-        vx[row + x] = jx * inv, vy[row + x] = jy * inv, vz[row + x] = jz * inv;
+      std::int64_t rd[Q], wr[Q];
+      const std::int64_t row = grid_.index(0, y, z);
+      row_offsets(grid_, p, y, z, rd, wr);
+      if (nx > 2) bare_cells(A, rd, row, vx.data(), vy.data(), vz.data(), 1, nx - 1);
+      for (int x = 0; x < nx; x += nx - 1) {  // the two end cells of the row, with the wrap in x
+        cell_offsets(grid_, p, x, y, z, rd, wr);
+        bare_cells(A, rd, row, vx.data(), vy.data(), vz.data(), x, x + 1);
+        if (nx == 1) break;
       }
     }
-  }
 }
 
 void Lattice::step(const LatticeSources& s) {
   const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
-  const std::int64_t n = grid_.n();
-  const double* __restrict src = f_[cur_].data();
-  double* __restrict dst = f_[1 - cur_].data();
-  const double op = omega_plus_, om = omega_minus_;
-  const double kp = 1.0 - 0.5 * op, km = 1.0 - 0.5 * om;  // Guo half-step factors per TRT mode
-  const double* phic = s.liquid_fraction;
-  const double* phic_prev = s.liquid_fraction_prev;
-  const bool field_force = s.force_x != nullptr;
+  Collision c;
+  c.op = omega_plus_, c.om = omega_minus_;
+  c.kp = 1.0 - 0.5 * c.op, c.km = 1.0 - 0.5 * c.om;  // Guo half-step factors per TRT mode
+  for (int a = 0; a < 3; ++a) c.body[a] = s.body_force[a];
+  c.fx = s.force_x, c.fy = s.force_y, c.fz = s.force_z;
+  c.phic = s.liquid_fraction, c.phic_prev = s.liquid_fraction_prev;
+  c.rho = rho_.data(), c.ux = ux_.data(), c.uy = uy_.data(), c.uz = uz_.data();
+  const bool field_force = s.force_x != nullptr, phi = s.liquid_fraction != nullptr;
+  auto run = field_force ? (phi ? &collide<true, true> : &collide<true, false>)
+                         : (phi ? &collide<false, true> : &collide<false, false>);
+  double* A = f_.data();
+  const int p = parity_;
 
 #pragma omp parallel for schedule(static)
-  for (int z = 0; z < nz; ++z) {
-    double f[Q], feq[Q];
+  for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y) {
-      std::int64_t row_src[Q];
-      source_rows(y, z, nx, ny, nz, row_src);
-      const std::int64_t row = std::int64_t(nx) * (y + std::int64_t(ny) * z);
-      for (int x = 0; x < nx; ++x) {
-        const std::int64_t i = row + x;
-        double r0, jx, jy, jz;
-        pull(src, n, row_src, x, nx, f, r0, jx, jy, jz);
-        double Fx = s.body_force[0], Fy = s.body_force[1], Fz = s.body_force[2];
-        if (field_force) Fx += s.force_x[i], Fy += s.force_y[i], Fz += s.force_z[i];
-        const double inv = 1.0 / r0;
-        const double ux = (jx + 0.5 * Fx) * inv, uy = (jy + 0.5 * Fy) * inv, uz = (jz + 0.5 * Fz) * inv;
-        double S = 0.0;  // mass source of eq. 3 per time step: -(rho/phi_c)(d phi_c/dt + u . grad phi_c)
-        if (phic) {
-          const int xm = x == 0 ? nx - 1 : x - 1, xp = x == nx - 1 ? 0 : x + 1;
-          const int ym = y == 0 ? ny - 1 : y - 1, yp = y == ny - 1 ? 0 : y + 1;
-          const int zm = z == 0 ? nz - 1 : z - 1, zp = z == nz - 1 ? 0 : z + 1;
-          const double gx = 0.5 * (phic[row + xp] - phic[row + xm]);
-          const double gy = 0.5 * (phic[grid_.index(x, yp, z)] - phic[grid_.index(x, ym, z)]);
-          const double gz = 0.5 * (phic[grid_.index(x, y, zp)] - phic[grid_.index(x, y, zm)]);
-          const double dt = phic[i] - phic_prev[i];
-          S = -(r0 / phic[i]) * (dt + ux * gx + uy * gy + uz * gz);
-        }
-        const double rho = r0 + 0.5 * S;
-        const double usq = ux * ux + uy * uy + uz * uz;
-        const double uF = ux * Fx + uy * Fy + uz * Fz;
-        for (int q = 0; q < Q; ++q) feq[q] = equilibrium(q, rho, ux, uy, uz, usq);
-        for (int q = 0; q < Q; ++q) {
-          const int qb = opposite[q];
-          const double fp = 0.5 * (f[q] + f[qb]), fm = 0.5 * (f[q] - f[qb]);
-          const double ep = 0.5 * (feq[q] + feq[qb]), em = 0.5 * (feq[q] - feq[qb]);
-          const double cu = cx[q] * ux + cy[q] * uy + cz[q] * uz;
-          const double cF = cx[q] * Fx + cy[q] * Fy + cz[q] * Fz;
-          // Guo forcing split into its even and odd parts, plus the mass source w_q S (1 + c.u/cs^2)
-          const double src_even = w[q] * (9.0 * cu * cF - 3.0 * uF + S);
-          const double src_odd = w[q] * (3.0 * cF + 3.0 * S * cu);
-          dst[q * n + i] = f[q] - op * (fp - ep) - om * (fm - em) + kp * src_even + km * src_odd;
-        }
-        rho_[i] = rho;
-        ux_[i] = ux;
-        uy_[i] = uy;
-        uz_[i] = uz;
+      std::int64_t rd[Q], wr[Q];
+      const std::int64_t row = grid_.index(0, y, z);
+      const std::int64_t rym = grid_.index(0, wrap(y - 1, ny), z), ryp = grid_.index(0, wrap(y + 1, ny), z);
+      const std::int64_t rzm = grid_.index(0, y, wrap(z - 1, nz)), rzp = grid_.index(0, y, wrap(z + 1, nz));
+      row_offsets(grid_, p, y, z, rd, wr);
+      // The same split into interior and end cells for both parities and in bare_velocity, so that
+      // a cell takes the same code path (SIMD body or scalar) whatever the parity: a run resumed
+      // from a canonical restart file stays bit-identical to the straight run.
+      if (nx > 2) run(A, c, rd, wr, row, row - 1, row + 1, rym, ryp, rzm, rzp, 1, nx - 1);
+      // the two end cells of the row, with the periodic wrap in x
+      for (int x = 0; x < nx; x += nx - 1) {
+        cell_offsets(grid_, p, x, y, z, rd, wr);
+        run(A, c, rd, wr, row, row + wrap(x - 1, nx) - x, row + wrap(x + 1, nx) - x, rym, ryp, rzm, rzp, x, x + 1);
+        if (nx == 1) break;
       }
     }
-  }
-  cur_ = 1 - cur_;
+  parity_ = 1 - parity_;
 }
 
 }  // namespace slurry

@@ -28,7 +28,8 @@ class Lattice {
   const LatticeGrid& grid() const { return grid_; }
   double tau() const { return tau_plus_; }
 
-  // One fused collide + stream (pull) step. Updates rho/u to the values used in this collision.
+  // One fused stream + collide step, in place (AA pattern: one population array). Updates rho/u to
+  // the values used in this collision. The result is the same scheme as a two-array pull step.
   void step(const LatticeSources& src);
 
   // Bare velocity j/rho of the streamed populations, at the start of the coming step, before any
@@ -47,9 +48,15 @@ class Lattice {
   void initialise_fields(const std::vector<double>& rho, const std::vector<double>& ux,
                          const std::vector<double>& uy, const std::vector<double>& uz);
 
-  // Populations of the current time level, SoA: f[q * n + cell]. For restart files.
-  std::vector<double>& populations() { return f_[cur_]; }
-  const std::vector<double>& populations() const { return f_[cur_]; }
+  // Populations in the canonical layout, SoA f[q * n + cell]: the post-collision populations of the
+  // last step, not yet streamed (what a two-array pull scheme stores), whatever the AA parity.
+  // For restart files.
+  std::vector<double> populations() const;
+  // Sets the populations from the canonical layout (19 n values); rho/u are left alone.
+  void set_populations(std::vector<double> f);
+  // Steps since initialise*/set_populations modulo 2: 0 means the array holds the canonical
+  // layout, 1 that it holds the streamed populations in the opposite slots (lattice.cpp).
+  int parity() const { return parity_; }
   std::vector<double>& rho_mut() { return rho_; }
   std::vector<double>& ux_mut() { return ux_; }
   std::vector<double>& uy_mut() { return uy_; }
@@ -58,8 +65,8 @@ class Lattice {
  private:
   LatticeGrid grid_;
   double tau_plus_, omega_plus_, omega_minus_;
-  std::vector<double> f_[2];
-  int cur_ = 0;
+  std::vector<double> f_;  // AA pattern, see lattice.cpp
+  int parity_ = 0;
   std::vector<double> rho_, ux_, uy_, uz_;
 };
 

@@ -55,8 +55,8 @@ LatticeUnits derive_unchecked(const RunSpec& s) {
   lu.weight_overlap = (1.0 - lu.solids_fraction) * (lu.rho_s - 1.0) * lu.g * vp / lu.contact_stiffness / lu.d;
   // saturated lubrication (s <= d/100) relaxes a pair at 2 c / m per step
   lu.lubrication_damping = 2.0 * Lubrication{lu.nu}.coefficient(0.0, lu.d) / lu.particle_mass;
-  // populations (2 x 19) + rho, u (4) + phi_c and previous (2) + force (3) doubles per cell
-  double per_cell = (38 + 4 + 2 + 3) * 8.0 + (s.rotation ? 24.0 : 0.0);
+  // populations (19, in place) + rho, u (4) + phi_c and previous (2) + force (3) doubles per cell
+  double per_cell = (19 + 4 + 2 + 3) * 8.0 + (s.rotation ? 24.0 : 0.0);
   double per_particle = 13 * 8.0 + (s.rotation ? 48.0 : 0.0);
   lu.memory_bytes = per_cell * double(lu.n_cells) + per_particle * double(lu.n_particles);
   return lu;

@@ -263,7 +263,7 @@ void PeriodicSettling::load(const io::H5Reader& r) {
   };
   const std::size_t n = lu_.n_cells, N = lu_.n_particles;
   step_ = r.get_i64("step").at(0);
-  lattice_.populations() = expect(r.get_f64("populations"), 19 * n, "populations");
+  lattice_.set_populations(expect(r.get_f64("populations"), 19 * n, "populations"));
   lattice_.rho_mut() = expect(r.get_f64("rho"), n, "rho");
   lattice_.ux_mut() = expect(r.get_f64("ux"), n, "ux");
   lattice_.uy_mut() = expect(r.get_f64("uy"), n, "uy");
