@@ -46,14 +46,17 @@ std::vector<double> time_calls(const std::function<void()>& f, int calls, int re
 
 // Roofline probe: streams 19 arrays in place, read and write, the way an in-place lattice step
 // moves its populations: 19 * 8 * 2 = 304 B per cell update.
-Stats roofline_mlups(std::int64_t n, int reps) {
-  std::vector<std::vector<double>> a(19, std::vector<double>(n));
+struct RooflineProbe {
+  std::int64_t n;
+  std::vector<std::vector<double>> a;
+  explicit RooflineProbe(std::int64_t cells) : n(cells), a(19, std::vector<double>(cells)) {
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i)
-    for (int q = 0; q < 19; ++q) a[q][i] = 1.0 + 1e-3 * q;
-  double* p[19];
-  for (int q = 0; q < 19; ++q) p[q] = a[q].data();
-  auto sweep = [&] {
+    for (std::int64_t i = 0; i < n; ++i)
+      for (int q = 0; q < 19; ++q) a[q][i] = 1.0 + 1e-3 * q;
+  }
+  void sweep() {
+    double* p[19];
+    for (int q = 0; q < 19; ++q) p[q] = a[q].data();
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
       double s = 0;
@@ -61,20 +64,38 @@ Stats roofline_mlups(std::int64_t n, int reps) {
       s *= 1.0 / 19.0;
       for (int q = 0; q < 19; ++q) p[q][i] = 0.999 * p[q][i] + 0.001 * s;
     }
-  };
-  auto t = time_calls(sweep, 3, reps);
+  }
+  double sample() {  // MLUPS of one sample of 3 sweeps
+    const auto t0 = Clock::now();
+    for (int c = 0; c < 3; ++c) sweep();
+    return 3.0 * double(n) / std::chrono::duration<double>(Clock::now() - t0).count() * 1e-6;
+  }
+};
+
+Stats roofline_mlups(std::int64_t n, int reps) {
+  RooflineProbe probe(n);
+  auto t = time_calls([&] { probe.sweep(); }, 3, reps);
   for (double& x : t) x = double(n) / x * 1e-6;
   return stats(t);
 }
 
-struct LatticeResult { int size; Stats mlups, coupled_mlups; };
+// Bytes per cell update of the in-place (AA) lattice step: the 19 populations read and written
+// back in place, plus rho, u written every step (the scene reads them every step: momentum
+// remedy, diagnostics). Coupled: + phi_c, previous phi_c and the 3 force components read (the
+// phi_c neighbours of the gradient come from cache). Write-allocate traffic of the rho, u stores
+// is not counted, as the roofline probe has none.
+constexpr double kLatticeBytes = 19 * 8 * 2 + 4 * 8;         // 336
+constexpr double kLatticeBytesCoupled = kLatticeBytes + 5 * 8;  // 376
 
-LatticeResult lattice_bench(int size, int reps, int steps) {
+struct LatticeResult { int size; Stats mlups, coupled_mlups, fraction, coupled_fraction; };
+
+// Each repetition times a roofline sample and then the lattice, single phase and coupled, back to
+// back, so every fraction of the roofline is a same-moment ratio; an even number of steps per
+// sample weighs both AA step kinds equally.
+LatticeResult lattice_bench(int size, int reps, int steps, RooflineProbe& roof) {
   LatticeGrid g{size, size, size};
   Lattice lat(g, 0.55, 0.1875);
   LatticeSources none;
-  auto t = time_calls([&] { lat.step(none); }, steps, reps);
-  for (double& x : t) x = double(g.n()) / x * 1e-6;
   // with the coupling fields the step really reads: phi_c, previous phi_c, a force field
   const auto n = g.n();
   std::vector<double> phic(n), prev(n), fx(n, 1e-6), fy(n, 0.0), fz(n, 0.0);
@@ -82,9 +103,20 @@ LatticeResult lattice_bench(int size, int reps, int steps) {
   LatticeSources s;
   s.liquid_fraction = phic.data(), s.liquid_fraction_prev = prev.data();
   s.force_x = fx.data(), s.force_y = fy.data(), s.force_z = fz.data();
-  auto tc = time_calls([&] { lat.step(s); }, steps, reps);
-  for (double& x : tc) x = double(n) / x * 1e-6;
-  return {size, stats(t), stats(tc)};
+  steps += steps % 2;
+  auto mlups = [&](const LatticeSources& src) {
+    const auto t0 = Clock::now();
+    for (int c = 0; c < steps; ++c) lat.step(src);
+    return double(steps) * double(n) / std::chrono::duration<double>(Clock::now() - t0).count() * 1e-6;
+  };
+  lat.step(none), lat.step(s);  // warm up (page faults, caches)
+  std::vector<double> m, mc, fr, frc;
+  for (int r = 0; r < reps; ++r) {
+    const double R = roof.sample(), a = mlups(none), b = mlups(s);
+    m.push_back(a), mc.push_back(b);
+    fr.push_back(a * kLatticeBytes / (R * 304.0)), frc.push_back(b * kLatticeBytesCoupled / (R * 304.0));
+  }
+  return {size, stats(m), stats(mc), stats(fr), stats(frc)};
 }
 
 RunSpec spec_for(double d_over_dx, double lambda_over_d) {
@@ -141,16 +173,21 @@ std::string run(const Options& o) {
   // huge-page promotion): one discarded probe at the largest thread count first.
   omp_set_num_threads(*std::max_element(o.threads.begin(), o.threads.end()));
   roofline_mlups(roof_cells, 2);
+  std::vector<LatticeResult> first_lat;  // the first thread count's lattice figures, for the speedup
   for (std::size_t ti = 0; ti < o.threads.size(); ++ti) {
     const int th = o.threads[ti];
     omp_set_num_threads(th);
     spdlog::info("bench: {} thread(s): roofline probe ({} cells)", th, roof_cells);
     const Stats roof = roofline_mlups(roof_cells, o.repetitions);
     std::vector<LatticeResult> lat;
-    for (int n : o.sizes) {
-      spdlog::info("bench: {} thread(s): lattice {}^3", th, n);
-      lat.push_back(lattice_bench(n, o.repetitions, n >= 192 ? std::max(1, steps / 2) : steps));
+    {
+      RooflineProbe probe(roof_cells);
+      for (int n : o.sizes) {
+        spdlog::info("bench: {} thread(s): lattice {}^3", th, n);
+        lat.push_back(lattice_bench(n, o.repetitions, n >= 192 ? std::max(1, steps / 2) : steps, probe));
+      }
     }
+    if (ti == 0) first_lat = lat;
     std::vector<ParticleResult> part;
     for (double d : {0.75, 1.0, 2.0})
       for (double l : {1.0, 1.5, 3.0}) {
@@ -167,16 +204,23 @@ std::string run(const Options& o) {
     const auto t0 = Clock::now();
     for (int s = 0; s < base_steps; ++s) scene.step();
     const double per_step = std::chrono::duration<double>(Clock::now() - t0).count() / base_steps;
-    const double bytes = 19 * 8 * 2 + 4 * 8;            // two-array pull: 19 read + 19 written + rho, u
-    const double bytes_coupled = bytes + 5 * 8;         // + phi_c, previous phi_c, 3 force components
+    const double bytes = kLatticeBytes;                 // in place (AA): 19 read + 19 written + rho, u
+    const double bytes_coupled = kLatticeBytesCoupled;  // + phi_c, previous phi_c, 3 force components
     const auto& mid = lat[std::min<std::size_t>(1, lat.size() - 1)];
     std::string lat_json, part_json;
-    for (const auto& l : lat)
-      lat_json += fmt::format("{}    {{\"cells_per_side\": {}, \"mlups\": {}, \"coupled_mlups\": {}, "
-                              "\"fraction_of_roofline\": {:.3f}, \"coupled_fraction_of_roofline\": {:.3f}}}",
+    for (std::size_t li = 0; li < lat.size(); ++li) {
+      const auto& l = lat[li];
+      // fraction of the roofline sampled just before, per repetition; speedup: ratio of medians
+      std::string speedup;
+      if (ti > 0 && li < first_lat.size())
+        speedup = fmt::format(", \"speedup_vs_{}_threads\": {{\"single_phase\": {:.3f}, \"coupled\": {:.3f}}}",
+                              o.threads[0], l.mlups.median / first_lat[li].mlups.median,
+                              l.coupled_mlups.median / first_lat[li].coupled_mlups.median);
+      lat_json += fmt::format("{}    {{\"cells_per_side\": {}, \"mlups\": {}, \"coupled_mlups\": {},\n"
+                              "     \"fraction_of_roofline\": {}, \"coupled_fraction_of_roofline\": {}{}}}",
                               lat_json.empty() ? "" : ",\n", l.size, json(l.mlups), json(l.coupled_mlups),
-                              l.mlups.median * bytes / (roof.median * 304.0),
-                              l.coupled_mlups.median * bytes_coupled / (roof.median * 304.0));
+                              json(l.fraction), json(l.coupled_fraction), speedup);
+    }
     for (const auto& r : part)
       part_json += fmt::format("{}    {{\"d_over_dx\": {}, \"lambda_over_d\": {}, \"stencil_cells\": {:.0f}, "
                                "\"coupling_updates_per_s\": {}, \"contacts_updates_per_s\": {}}}",
