@@ -3,12 +3,13 @@
 # g++, -O1 -g, UBSan without recovery so any finding aborts) in build-asan/ and runs ctest on it.
 # Usage: scripts/sanitize.sh [extra ctest args]
 #
-# Excluded here (and only here; scripts/test.sh runs them):
-#   label slurm  - the Slurm executor tests (another engineer's; they need a Slurm setup)
-#   the three longest validation tests (~50 s each in Release, several minutes under ASan):
-#   Momentum.RemedyKeepsTotalMomentumAtZero, Momentum.DriftIsThereWithoutRemedy and
-#   StabilityWindow.RefusedCornerRunsInsideTheQuotedWindow. They run the same solver code as the
-#   remaining validation tests (lattice, coupling, contacts, remedy), only for much longer.
+# Excluded here (and only here; scripts/test.sh runs them), measured under ASan on this machine:
+#   label slurm  - the Slurm suite (another engineer's; .ci/run runs it on the normal build)
+#   the long physics validation runs, 15-20x slower under ASan -O1 than in Release:
+#   Momentum.* (~50 s each in Release), StabilityWindow.* (~45 s), Extremes/StabilityCorner.*
+#   (30-490 s each under ASan) and Corners/UniformMapping.* (30-240 s each under ASan). They step
+#   the same lattice, coupling, contact and remedy code as the validation tests that stay in
+#   (ShearWave, LatticeSources, Restart, Packing), only for many more steps.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -21,7 +22,7 @@ echo "sanitize: build $((SECONDS - T0)) s" >&2
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=0
 export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-EXCLUDE='^(Momentum\.RemedyKeepsTotalMomentumAtZero|Momentum\.DriftIsThereWithoutRemedy|StabilityWindow\.RefusedCornerRunsInsideTheQuotedWindow)$'
+EXCLUDE='^(Momentum\.|StabilityWindow\.|Extremes/StabilityCorner\.|Corners/UniformMapping\.)'
 cd build-asan
 ctest --output-on-failure -j 2 --timeout 900 -LE slurm -E "$EXCLUDE" "$@"
 echo "sanitize: total $((SECONDS - T0)) s" >&2
