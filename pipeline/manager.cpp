@@ -196,14 +196,14 @@ Manager::Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<E
 // with W = floor(2 lambda) + 2 the stencil's cells per side (lambda in lattice units; none for uniform
 // mapping). The three rates are the 1-thread fit of `slurry bench --json --scaling --threads 1`
 // (JSON "scaling" -> "fit", in us and ns; the same numbers as CostModel in bench/bench_particles.hpp:
-// keep them equal), 2-core development machine, 2026-12-13. kCostPerCell is all the per-cell work of a
+// keep them equal), 2-core development machine, 2026-12-13, with the in-place (AA) lattice. kCostPerCell is all the per-cell work of a
 // step (lattice step, bare velocity, coupling fields, diagnostics): when the lattice kernel changes,
 // rerun the bench and copy the fit's us_per_cell here. kCostStartPerParticle: packing and set-up
 // (CPU time of a 0.02 d/u_inf base-case run / particles). Calibrated below against finished runs.
 namespace {
-constexpr double kCostPerCell = 0.158e-6;          // s per cell and step
-constexpr double kCostPerParticle = 0.341e-6;      // s per particle and step: drag, neighbours, contacts, lubrication
-constexpr double kCostPerStencilCell = 3.02e-9;   // s per particle, stencil cell and step: map, interpolate, spread
+constexpr double kCostPerCell = 0.035e-6;          // s per cell and step
+constexpr double kCostPerParticle = 0.328e-6;      // s per particle and step: drag, neighbours, contacts, lubrication
+constexpr double kCostPerStencilCell = 3.32e-9;   // s per particle, stencil cell and step: map, interpolate, spread
 constexpr double kCostStartPerParticle = 50e-6; // s per particle, once per run
 }  // namespace
 
