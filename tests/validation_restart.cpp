@@ -109,3 +109,22 @@ TEST(Restart, ThreadCountDoesNotChangeResults) {
   expect_same_state(newest_restart(base / "t1"), newest_restart(base / "t2"));
   fs::remove_all(base);
 }
+
+// A restart file whose checksum is valid but whose scalar datasets are empty (a writer bug, or a
+// file from a broken build) is refused like a corrupt one: resume falls back to the previous file.
+TEST(Restart, EmptyScalarDatasetFallsBackToThePreviousFile) {
+  const fs::path base = fresh_dir("empty_scalar");
+  const fs::path spec = write_spec(base);
+  ASSERT_EQ(kFinished, run_new(spec.string(), (base / "straight").string(), {}));
+  ASSERT_EQ(kFinished, run_new(spec.string(), (base / "split").string(), {"run.duration=4"}));
+  const fs::path newest = newest_restart(base / "split");
+  {
+    io::H5Writer w(newest.string(), "slurry-restart", 1);
+    w.put_i64("step", {});
+    w.commit();
+  }
+  ASSERT_EQ(kFinished, run_resume((base / "split").string(), {"run.duration=8"}));
+  EXPECT_EQ(slurp(base / "straight" / "series.csv"), slurp(base / "split" / "series.csv"));
+  expect_same_state(newest_restart(base / "straight"), newest_restart(base / "split"));
+  fs::remove_all(base);
+}

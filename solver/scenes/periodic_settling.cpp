@@ -261,8 +261,14 @@ void PeriodicSettling::load(const io::H5Reader& r) {
       throw io::CorruptFile(fmt::format("restart dataset '{}' has {} values, the spec needs {}", name, v.size(), n));
     return v;
   };
+  auto scalar_i64 = [&](const char* name) {  // an empty dataset is a corrupt file, not an out_of_range
+    const auto v = r.get_i64(name);
+    if (v.size() != 1)
+      throw io::CorruptFile(fmt::format("restart dataset '{}' has {} values, expected 1", name, v.size()));
+    return v[0];
+  };
   const std::size_t n = lu_.n_cells, N = lu_.n_particles;
-  step_ = r.get_i64("step").at(0);
+  step_ = scalar_i64("step");
   lattice_.set_populations(expect(r.get_f64("populations"), 19 * n, "populations"));
   lattice_.rho_mut() = expect(r.get_f64("rho"), n, "rho");
   lattice_.ux_mut() = expect(r.get_f64("ux"), n, "ux");
@@ -285,7 +291,7 @@ void PeriodicSettling::load(const io::H5Reader& r) {
   std::copy(c.begin(), c.end(), correction_);
   auto acc = expect(r.get_f64("accumulators"), 4, "accumulators");
   correction_since_row_ = acc[0], max_overlap_since_row_ = acc[1], liquid_mass0_ = acc[2], total_mass_ = acc[3];
-  clipped_since_row_ = r.get_i64("clipped_since_row").at(0);
+  clipped_since_row_ = scalar_i64("clipped_since_row");
   auto rem = expect(r.get_f64("remedy"), 11, "remedy");
   for (int a = 0; a < 3; ++a) last_body_[a] = rem[8 + a];
   for (int a = 0; a < 3; ++a) prev_momentum_[a] = rem[a], drift_[a] = rem[3 + a];
