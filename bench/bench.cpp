@@ -1,5 +1,6 @@
 #include "bench.hpp"
 #include "bench_particles.hpp"
+#include "particle_workload.hpp"
 
 #include <omp.h>
 
@@ -132,30 +133,10 @@ struct ParticleResult { double d, lambda; Stats coupling_ups, contacts_ups; doub
 ParticleResult particle_bench(double d, double lambda, int reps, int steps) {
   const RunSpec spec = spec_for(d, lambda);
   const LatticeUnits lu = derive_lattice_units(spec);
-  LatticeGrid g{lu.nx, lu.ny, lu.nz};
-  Particles p;
-  p.diameter = lu.d, p.mass = lu.particle_mass;
-  p.box[0] = lu.nx, p.box[1] = lu.ny, p.box[2] = lu.nz;
-  build_random_packing(p, lu.n_particles, 1);
-  for (std::size_t k = 0; k < p.size(); ++k) p.ux[k] = 1e-3 * std::sin(double(k)), p.fx[k] = -1e-4;
-  Coupling c(g, lu.lambda, 0.9);
-  std::vector<double> ux(g.n(), 1e-3), uy(g.n(), 0.0), uz(g.n(), 0.0);
-  DragLaw law{lu.nu, lu.d, 2.65, false};
-  const double accel[3] = {1e-5, 0, 0};
-  auto coupling = [&] {
-    c.map_solids_fraction(p);
-    c.interpolate(p, ux, uy, uz);
-    c.apply_drag(p, law, 1.0, accel);
-    c.spread_drag();
-  };
-  NeighbourSearch ns(1.1 * lu.d);
-  SoftSphereContact contact{lu.contact_stiffness};
-  Lubrication lub{lu.nu};
-  auto contacts = [&] {
-    const auto& pairs = ns.find_pairs(p);
-    contact(p, ns);
-    lub(p, pairs, 1.0);
-  };
+  ParticleWorkload w(lu);
+  const auto& p = w.p;
+  auto coupling = [&] { w.coupling(); };
+  auto contacts = [&] { w.contacts(); };
   auto tc = time_calls(coupling, steps, reps), tn = time_calls(contacts, steps, reps);
   for (double& x : tc) x = double(p.size()) / x;
   for (double& x : tn) x = double(p.size()) / x;

@@ -1,4 +1,5 @@
 #include "bench_particles.hpp"
+#include "particle_workload.hpp"
 
 #include <omp.h>
 
@@ -62,30 +63,11 @@ Rates particle_rates(int factor, int reps, int steps) {
   const RunSpec spec = spec_with({"numerics.d_over_dx=1", "numerics.lambda_over_d=1.5",
                                   fmt::format("suspension.d_over_nx={}", 1.0 / (24.0 * factor))});
   const LatticeUnits lu = derive_lattice_units(spec);
-  LatticeGrid g{lu.nx, lu.ny, lu.nz};
-  Particles p;
-  p.diameter = lu.d, p.mass = lu.particle_mass;
-  p.box[0] = lu.nx, p.box[1] = lu.ny, p.box[2] = lu.nz;
-  build_random_packing(p, lu.n_particles, 1);
-  for (std::size_t k = 0; k < p.size(); ++k) p.ux[k] = 1e-3 * std::sin(double(k)), p.fx[k] = -1e-4;
-  Coupling c(g, lu.lambda, 0.9);
-  std::vector<double> ux(g.n(), 1e-3), uy(g.n(), 0.0), uz(g.n(), 0.0);
-  DragLaw law{lu.nu, lu.d, 2.65, false};
-  const double accel[3] = {1e-5, 0, 0};
-  NeighbourSearch ns(1.1 * lu.d);
-  SoftSphereContact contact{lu.contact_stiffness};
-  Lubrication lub{lu.nu};
-  auto coupling = [&] {
-    c.map_solids_fraction(p);
-    c.interpolate(p, ux, uy, uz);
-    c.apply_drag(p, law, 1.0, accel);
-    c.spread_drag();
-  };
-  auto contacts = [&] {
-    const auto& pairs = ns.find_pairs(p);
-    contact(p, ns);
-    lub(p, pairs, 1.0);
-  };
+  ParticleWorkload w(lu);
+  const auto& g = w.grid;
+  const auto& p = w.p;
+  auto coupling = [&] { w.coupling(); };
+  auto contacts = [&] { w.contacts(); };
   // interleaved samples: a burst of load hits both alike
   std::vector<double> tc, tn, tb, cc, cn, cb;
   coupling(), contacts();

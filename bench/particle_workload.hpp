@@ -1,0 +1,49 @@
+// The particle work of one step that the benchmarks time, on a random packing of the spec's box:
+// coupling = map volume, interpolate u and phi, drag, spread force; contacts = neighbour search,
+// soft sphere, lubrication. Shared by the particle section of bench.cpp and bench_particles.cpp.
+#pragma once
+#include <cmath>
+#include <vector>
+
+#include "coupling/coupling.hpp"
+#include "particles/contacts.hpp"
+#include "particles/neighbour_search.hpp"
+#include "particles/packing.hpp"
+#include "scenes/lattice_units.hpp"
+
+namespace slurry::bench {
+
+struct ParticleWorkload {
+  explicit ParticleWorkload(const LatticeUnits& lu)
+      : grid{lu.nx, lu.ny, lu.nz}, liquid_coupling(grid, lu.lambda, 0.9), law{lu.nu, lu.d, 2.65, false},
+        ns(1.1 * lu.d), contact{lu.contact_stiffness}, lub{lu.nu} {
+    p.diameter = lu.d, p.mass = lu.particle_mass;
+    p.box[0] = lu.nx, p.box[1] = lu.ny, p.box[2] = lu.nz;
+    build_random_packing(p, lu.n_particles, 1);
+    for (std::size_t k = 0; k < p.size(); ++k) p.ux[k] = 1e-3 * std::sin(double(k)), p.fx[k] = -1e-4;
+    ux.assign(grid.n(), 1e-3), uy.assign(grid.n(), 0.0), uz.assign(grid.n(), 0.0);
+  }
+  void coupling() {
+    liquid_coupling.map_solids_fraction(p);
+    liquid_coupling.interpolate(p, ux, uy, uz);
+    liquid_coupling.apply_drag(p, law, 1.0, accel);
+    liquid_coupling.spread_drag();
+  }
+  void contacts() {
+    const auto& pairs = ns.find_pairs(p);
+    contact(p, ns);
+    lub(p, pairs, 1.0);
+  }
+
+  LatticeGrid grid;
+  Particles p;
+  Coupling liquid_coupling;
+  std::vector<double> ux, uy, uz;
+  DragLaw law;
+  double accel[3] = {1e-5, 0, 0};
+  NeighbourSearch ns;
+  SoftSphereContact contact;
+  Lubrication lub;
+};
+
+}  // namespace slurry::bench
