@@ -53,7 +53,7 @@ std::map<std::string, std::string> read_match(const YAML::Node& n, const std::st
   if (!n) return m;
   if (!n.IsMap()) throw SpecError(where(n, file) + ": match/applies must be a map key path -> value");
   for (auto it : n) {
-    std::string k = it.first.as<std::string>();
+    std::string k = key_name(it.first, file);
     m[k] = RunSchema::get().check(k, it.second, where(it.second, file));
   }
   return m;
@@ -86,7 +86,7 @@ BenchmarkSet parse_benchmark(const std::string& text, const std::string& file) {
                                                 "definition", "rel_error", "applies", "validity", "entries",
                                                 "match_rel_tol"};
   for (auto it : r) {
-    std::string k = it.first.as<std::string>();
+    std::string k = key_name(it.first, file);
     if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
       throw SpecError(fmt::format("{}: unknown benchmark key '{}' (did you mean '{}'?)", where(it.first, file), k,
                                   closest(k, allowed)));
@@ -103,7 +103,7 @@ BenchmarkSet parse_benchmark(const std::string& text, const std::string& file) {
   b.applies = read_match(r["applies"], file);
   if (auto v = r["validity"])
     for (auto it : v) {
-      std::string k = it.first.as<std::string>();
+      std::string k = key_name(it.first, file);
       RunSchema::get().require(k, where(it.first, file));
       b.validity[k] = {it.second[0].as<double>(), it.second[1].as<double>()};
     }

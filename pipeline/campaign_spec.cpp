@@ -60,7 +60,7 @@ CampaignSpec parse_campaign(const std::string& text, const std::string& source) 
   c.text = text;
   const auto keys = campaign_keys();
   for (auto it : root) {
-    std::string k = it.first.as<std::string>();
+    std::string k = key_name(it.first, source);
     if (std::find(keys.begin(), keys.end(), k) == keys.end())
       throw SpecError(fmt::format("{}: unknown campaign-spec key '{}' (did you mean '{}'?)",
                                   where(it.first, source), k, closest(k, keys)));
@@ -88,7 +88,7 @@ CampaignSpec parse_campaign(const std::string& text, const std::string& source) 
   if (YAML::Node sw = root["sweep"]) {
     if (!sw.IsMap()) throw SpecError(where(sw, source) + ": sweep must be a map key path -> list");
     for (auto it : sw) {
-      std::string k = it.first.as<std::string>();
+      std::string k = key_name(it.first, source);
       std::string w = where(it.first, source);
       RunSchema::get().require(k, w);
       add_key(k, it.first);
@@ -105,7 +105,7 @@ CampaignSpec parse_campaign(const std::string& text, const std::string& source) 
       Axis a;
       std::vector<std::vector<std::string>> cols;
       for (auto it : g) {
-        std::string k = it.first.as<std::string>();
+        std::string k = key_name(it.first, source);
         RunSchema::get().require(k, where(it.first, source));
         add_key(k, it.first);
         if (!it.second.IsSequence())
@@ -131,7 +131,7 @@ CampaignSpec parse_campaign(const std::string& text, const std::string& source) 
       if (!e.IsMap()) throw SpecError(where(e, source) + ": each exclude entry must be a map key -> value");
       std::map<std::string, std::vector<std::string>> m;
       for (auto it : e) {
-        std::string k = it.first.as<std::string>();
+        std::string k = key_name(it.first, source);
         RunSchema::get().require(k, where(it.first, source));
         m[k] = value_list(it.second, k, where(it.second, source));
       }

@@ -35,6 +35,13 @@ std::string where(const YAML::Node& n, const std::string& source) {
   return fmt::format("{}:{}:{}", source, n.Mark().line + 1, n.Mark().column + 1);
 }
 
+std::string key_name(const YAML::Node& key, const std::string& source) {
+  if (!key.IsScalar())
+    throw SpecError(fmt::format("{}: a key must be a plain name, not a {}", where(key, source),
+                                key.IsMap() ? "map" : key.IsSequence() ? "list" : "null"));
+  return key.Scalar();
+}
+
 const RunSchema& RunSchema::get() {
   static const RunSchema s(schema::kRunSpecSchema);
   return s;
@@ -124,7 +131,7 @@ std::string RunSchema::check_text(const std::string& path, const std::string& te
 void flatten(const YAML::Node& n, const std::string& prefix, std::map<std::string, YAML::Node>& out) {
   if (n.IsMap()) {
     for (auto it : n) {
-      std::string k = it.first.as<std::string>();
+      std::string k = key_name(it.first, "run spec");
       if (prefix.empty() && (k == "derived" || k == "solver_version")) continue;
       flatten(it.second, prefix.empty() ? k : prefix + "." + k, out);
     }

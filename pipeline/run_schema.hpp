@@ -43,6 +43,8 @@ class RunSchema {
 
 // "file:line:col" of a node (line 1-based), or the source name alone.
 std::string where(const YAML::Node& n, const std::string& source);
+// A map key as text; throws SpecError (with where()) for a key that is a map, a list or null.
+std::string key_name(const YAML::Node& key, const std::string& source);
 
 // Flattens nested maps (or dotted keys) of a run spec into path -> node; a scalar or a sequence
 // ends the path. `solver-side` sections (derived, solver_version) are skipped.

@@ -82,6 +82,14 @@ std::string where(const YAML::Node& n, const std::string& src) {
   return src.empty() ? "" : src + ": ";
 }
 
+// A map key as text; a key that is itself a map or a list (YAML "? a: b") is refused.
+std::string key_name(const YAML::Node& key, const std::string& src) {
+  if (!key.IsScalar())
+    throw SpecError(fmt::format("{}a key must be a plain name, not a {}", where(key, src),
+                                key.IsMap() ? "map" : key.IsSequence() ? "list" : "null"));
+  return key.Scalar();
+}
+
 std::string range_text(const YAML::Node& s) {
   std::string lo = s["min"] ? "[" + s["min"].as<std::string>()
                  : s["min_exclusive"] ? "(" + s["min_exclusive"].as<std::string>() : "(-inf";
@@ -148,7 +156,7 @@ YAML::Node check_value(const KeySchema& k, const YAML::Node& v, const std::strin
 void flatten(const YAML::Node& n, const std::string& prefix, std::map<std::string, YAML::Node>& out,
              std::map<std::string, std::string>& seen, const std::string& src) {
   for (const auto& kv : n) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = key_name(kv.first, src);
     const std::string path = prefix.empty() ? key : prefix + "." + key;
     if (path == "derived" || path == "solver_version") continue;  // written by the solver itself
     const std::string here = where(kv.first, src);
