@@ -14,6 +14,7 @@
 
 #include "coupling/coupling.hpp"
 #include "io/spec.hpp"
+#include "lattice/huge_page_buffer.hpp"
 #include "lattice/lattice.hpp"
 #include "particles/contacts.hpp"
 #include "particles/neighbour_search.hpp"
@@ -46,23 +47,26 @@ std::vector<double> time_calls(const std::function<void()>& f, int calls, int re
 }
 
 // Roofline probe: streams 19 arrays in place, read and write, the way an in-place lattice step
-// moves its populations: 19 * 8 * 2 = 304 B per cell update.
+// moves its populations: 19 * 8 * 2 = 304 B per cell update. Laid out like the lattice's population
+// array (one huge-page buffer, the same padded stride between the 19 arrays), so the ratio compares
+// like with like; the sum is pairwise so that the probe is bound by memory, not by a chain of adds.
 struct RooflineProbe {
-  std::int64_t n;
-  std::vector<std::vector<double>> a;
-  explicit RooflineProbe(std::int64_t cells) : n(cells), a(19, std::vector<double>(cells)) {
+  std::int64_t n, stride;
+  HugePageBuffer a;
+  explicit RooflineProbe(std::int64_t cells) : n(cells), stride(population_stride(cells)), a(19 * stride) {
+    double* p = a.data();
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i)
-      for (int q = 0; q < 19; ++q) a[q][i] = 1.0 + 1e-3 * q;
+      for (int q = 0; q < 19; ++q) p[q * stride + i] = 1.0 + 1e-3 * q;
   }
   void sweep() {
     double* p[19];
-    for (int q = 0; q < 19; ++q) p[q] = a[q].data();
+    for (int q = 0; q < 19; ++q) p[q] = a.data() + q * stride;
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      double s = 0;
-      for (int q = 0; q < 19; ++q) s += p[q][i];
-      s *= 1.0 / 19.0;
+      double s0 = 0, s1 = 0;
+      for (int q = 0; q < 18; q += 2) s0 += p[q][i], s1 += p[q + 1][i];
+      const double s = (s0 + s1 + p[18][i]) * (1.0 / 19.0);
       for (int q = 0; q < 19; ++q) p[q][i] = 0.999 * p[q][i] + 0.001 * s;
     }
   }

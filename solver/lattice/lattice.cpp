@@ -21,31 +21,40 @@
 namespace slurry {
 using namespace d3q19;
 
+// Doubles per q-array: n rounded up to 4 KiB, plus kPadLines cache lines. With a stride that is a
+// multiple of 4 KiB (n = 2^k, 64^3, 192^3) the 19 streams of a cell map to one L1 set (12 ways)
+// and alias in the 4 KiB store-to-load check; the pad puts each stream 2 sets past the last.
+std::int64_t population_stride(std::int64_t n) {
+  constexpr std::int64_t kPadLines = 2;
+  return (n + 511) / 512 * 512 + 8 * kPadLines;
+}
+
 namespace {
 
 inline int wrap(int i, int n) { return i < 0 ? i + n : (i >= n ? i - n : i); }
 
-// Offsets such that cell x of row (y, z) reads f_q at A[rd[q] + x] and writes f*_q to A[wr[q] + x];
-// valid for every x when parity is 1, for 0 < x < nx - 1 when parity is 0 (see cell_offsets).
-void row_offsets(const LatticeGrid& g, int parity, int y, int z, std::int64_t rd[Q], std::int64_t wr[Q]) {
-  const std::int64_t n = g.n();
+// Offsets such that cell x of row (y, z) reads f_q at A[rd[q] + x] and writes f*_q to A[wr[q] + x],
+// with s doubles per q-array; valid for every x when parity is 1, for 0 < x < nx - 1 when parity
+// is 0 (see end_offsets).
+void row_offsets(const LatticeGrid& g, std::int64_t s, int parity, int y, int z, std::int64_t rd[Q], std::int64_t wr[Q]) {
   for (int q = 0; q < Q; ++q) {
     const int qb = opposite[q];
     if (parity == 0) {
-      rd[q] = q * n + g.index(0, wrap(y - cy[q], g.ny), wrap(z - cz[q], g.nz)) - cx[q];
-      wr[q] = qb * n + g.index(0, wrap(y + cy[q], g.ny), wrap(z + cz[q], g.nz)) + cx[q];
+      rd[q] = q * s + g.index(0, wrap(y - cy[q], g.ny), wrap(z - cz[q], g.nz)) - cx[q];
+      wr[q] = qb * s + g.index(0, wrap(y + cy[q], g.ny), wrap(z + cz[q], g.nz)) + cx[q];
     } else {
-      rd[q] = qb * n + g.index(0, y, z);
-      wr[q] = q * n + g.index(0, y, z);
+      rd[q] = qb * s + g.index(0, y, z);
+      wr[q] = q * s + g.index(0, y, z);
     }
   }
 }
 
-// The same for the single cell x of the row, with the periodic wrap in x (any parity, any nx).
-void cell_offsets(const LatticeGrid& g, int parity, int x, int y, int z, std::int64_t rd[Q], std::int64_t wr[Q]) {
-  row_offsets(g, parity, y, z, rd, wr);
-  if (parity == 1) return;
+// The row offsets corrected for the single cell x of the row, with the periodic wrap in x.
+void end_offsets(const LatticeGrid& g, int parity, int x, const std::int64_t rd_row[Q], const std::int64_t wr_row[Q],
+                 std::int64_t rd[Q], std::int64_t wr[Q]) {
   for (int q = 0; q < Q; ++q) {
+    rd[q] = rd_row[q], wr[q] = wr_row[q];
+    if (parity == 1) continue;
     rd[q] += cx[q] + wrap(x - cx[q], g.nx) - x;
     wr[q] += -cx[q] + wrap(x + cx[q], g.nx) - x;
   }
@@ -160,7 +169,8 @@ Lattice::Lattice(LatticeGrid grid, double tau, double trt_magic) : grid_(grid), 
   const double tau_minus = 0.5 + trt_magic / (tau - 0.5);  // Lambda = (tau+ - 1/2)(tau- - 1/2)
   omega_minus_ = 1.0 / tau_minus;
   const auto n = grid_.n();
-  f_.assign(Q * n, 0.0);
+  stride_ = population_stride(n);
+  f_ = HugePageBuffer(std::size_t(Q * stride_ + kLead));
   rho_.assign(n, 1.0);
   ux_.assign(n, 0.0);
   uy_.assign(n, 0.0);
@@ -185,29 +195,35 @@ void Lattice::initialise_fields(const std::vector<double>& rho, const std::vecto
   rho_ = rho, ux_ = ux, uy_ = uy, uz_ = uz;
   for (std::int64_t i = 0; i < n; ++i) {
     const double usq = ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i];
-    for (int q = 0; q < Q; ++q) f_[q * n + i] = equilibrium(q, rho[i], ux[i], uy[i], uz[i], usq);
+    for (int q = 0; q < Q; ++q) pop()[q * stride_ + i] = equilibrium(q, rho[i], ux[i], uy[i], uz[i], usq);
   }
   parity_ = 0;
 }
 
 std::vector<double> Lattice::populations() const {
-  if (parity_ == 0) return f_;
   const std::int64_t n = grid_.n();
   std::vector<double> out(Q * n);
+  if (parity_ == 0) {
+    for (int q = 0; q < Q; ++q)
+      for (std::int64_t i = 0; i < n; ++i) out[q * n + i] = pop()[q * stride_ + i];
+    return out;
+  }
   for (int z = 0; z < grid_.nz; ++z)
     for (int y = 0; y < grid_.ny; ++y)
       for (int x = 0; x < grid_.nx; ++x)
         for (int q = 0; q < Q; ++q) {  // P[q][x] = A[qb][x + c_q]
           const auto to = grid_.index(wrap(x + cx[q], grid_.nx), wrap(y + cy[q], grid_.ny), wrap(z + cz[q], grid_.nz));
-          out[q * n + grid_.index(x, y, z)] = f_[opposite[q] * n + to];
+          out[q * n + grid_.index(x, y, z)] = pop()[opposite[q] * stride_ + to];
         }
   return out;
 }
 
 void Lattice::set_populations(std::vector<double> f) {
-  if (f.size() != f_.size())
+  const std::int64_t n = grid_.n();
+  if (std::int64_t(f.size()) != Q * n)
     throw std::invalid_argument("Lattice::set_populations: expected 19 values per cell");
-  f_ = std::move(f);
+  for (int q = 0; q < Q; ++q)
+    for (std::int64_t i = 0; i < n; ++i) pop()[q * stride_ + i] = f[q * n + i];
   parity_ = 0;
 }
 
@@ -215,18 +231,18 @@ void Lattice::bare_velocity(std::vector<double>& vx, std::vector<double>& vy, st
   const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
   const std::int64_t n = grid_.n();
   vx.resize(n), vy.resize(n), vz.resize(n);
-  const double* A = f_.data();
+  const double* A = pop();
   const int p = parity_;
 #pragma omp parallel for schedule(static)
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y) {
-      std::int64_t rd[Q], wr[Q];
+      std::int64_t rd[Q], wr[Q], erd[Q], ewr[Q];
       const std::int64_t row = grid_.index(0, y, z);
-      row_offsets(grid_, p, y, z, rd, wr);
+      row_offsets(grid_, stride_, p, y, z, rd, wr);
       if (nx > 2) bare_cells(A, rd, row, vx.data(), vy.data(), vz.data(), 1, nx - 1);
       for (int x = 0; x < nx; x += nx - 1) {  // the two end cells of the row, with the wrap in x
-        cell_offsets(grid_, p, x, y, z, rd, wr);
-        bare_cells(A, rd, row, vx.data(), vy.data(), vz.data(), x, x + 1);
+        end_offsets(grid_, p, x, rd, wr, erd, ewr);
+        bare_cells(A, erd, row, vx.data(), vy.data(), vz.data(), x, x + 1);
         if (nx == 1) break;
       }
     }
@@ -244,25 +260,25 @@ void Lattice::step(const LatticeSources& s) {
   const bool field_force = s.force_x != nullptr, phi = s.liquid_fraction != nullptr;
   auto run = field_force ? (phi ? &collide<true, true> : &collide<true, false>)
                          : (phi ? &collide<false, true> : &collide<false, false>);
-  double* A = f_.data();
+  double* A = pop();
   const int p = parity_;
 
 #pragma omp parallel for schedule(static)
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y) {
-      std::int64_t rd[Q], wr[Q];
+      std::int64_t rd[Q], wr[Q], erd[Q], ewr[Q];
       const std::int64_t row = grid_.index(0, y, z);
       const std::int64_t rym = grid_.index(0, wrap(y - 1, ny), z), ryp = grid_.index(0, wrap(y + 1, ny), z);
       const std::int64_t rzm = grid_.index(0, y, wrap(z - 1, nz)), rzp = grid_.index(0, y, wrap(z + 1, nz));
-      row_offsets(grid_, p, y, z, rd, wr);
+      row_offsets(grid_, stride_, p, y, z, rd, wr);
       // The same split into interior and end cells for both parities and in bare_velocity, so that
       // a cell takes the same code path (SIMD body or scalar) whatever the parity: a run resumed
       // from a canonical restart file stays bit-identical to the straight run.
       if (nx > 2) run(A, c, rd, wr, row, row - 1, row + 1, rym, ryp, rzm, rzp, 1, nx - 1);
       // the two end cells of the row, with the periodic wrap in x
       for (int x = 0; x < nx; x += nx - 1) {
-        cell_offsets(grid_, p, x, y, z, rd, wr);
-        run(A, c, rd, wr, row, row + wrap(x - 1, nx) - x, row + wrap(x + 1, nx) - x, rym, ryp, rzm, rzp, x, x + 1);
+        end_offsets(grid_, p, x, rd, wr, erd, ewr);
+        run(A, c, erd, ewr, row, row + wrap(x - 1, nx) - x, row + wrap(x + 1, nx) - x, rym, ryp, rzm, rzp, x, x + 1);
         if (nx == 1) break;
       }
     }

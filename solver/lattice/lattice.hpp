@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "lattice/huge_page_buffer.hpp"
+
 namespace slurry {
 
 struct LatticeGrid {
@@ -21,6 +23,10 @@ struct LatticeSources {
   const double* liquid_fraction = nullptr;       // phi_c at this step
   const double* liquid_fraction_prev = nullptr;  // phi_c at the previous step (backward Euler d phi_c/dt)
 };
+
+// Doubles from one q-array of the population array to the next for n cells: n padded so that the
+// 19 streams of a cell do not share an L1 set (lattice.cpp). The bench's roofline probe uses it too.
+std::int64_t population_stride(std::int64_t n);
 
 class Lattice {
  public:
@@ -65,7 +71,13 @@ class Lattice {
  private:
   LatticeGrid grid_;
   double tau_plus_, omega_plus_, omega_minus_;
-  std::vector<double> f_;  // AA pattern, see lattice.cpp
+  // rho, u and the coupling fields (std::vectors, 16 bytes past a page) stream through L1 sets 0
+  // and 1: f_0 starts 4 cache lines past the (2 MiB aligned) start of f_.
+  static constexpr std::int64_t kLead = 4 * 8;
+  std::int64_t stride_;  // population_stride(n)
+  HugePageBuffer f_;     // AA pattern, pop()[q * stride_ + cell], see lattice.cpp
+  double* pop() { return f_.data() + kLead; }
+  const double* pop() const { return f_.data() + kLead; }
   int parity_ = 0;
   std::vector<double> rho_, ux_, uy_, uz_;
 };

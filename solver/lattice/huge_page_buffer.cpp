@@ -1,0 +1,40 @@
+#include "lattice/huge_page_buffer.hpp"
+
+#include <sys/mman.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <utility>
+
+namespace slurry {
+
+namespace {
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+}
+
+HugePageBuffer::HugePageBuffer(std::size_t n) : n_(n) {
+  if (n == 0) return;
+  const std::size_t bytes = (n * sizeof(double) + kHugePage - 1) / kHugePage * kHugePage;
+  p_ = static_cast<double*>(std::aligned_alloc(kHugePage, bytes));
+  if (!p_) throw std::bad_alloc();
+  madvise(p_, bytes, MADV_HUGEPAGE);  // advice only: without THP the buffer still works on 4 KiB pages  // advice only: without THP the buffer still works on 4 KiB pages
+  std::memset(p_, 0, bytes);          // first touch here, after the advice
+}
+
+HugePageBuffer::HugePageBuffer(const HugePageBuffer& o) : HugePageBuffer(o.n_) {
+  if (n_) std::memcpy(p_, o.p_, n_ * sizeof(double));
+}
+
+HugePageBuffer::HugePageBuffer(HugePageBuffer&& o) noexcept
+    : p_(std::exchange(o.p_, nullptr)), n_(std::exchange(o.n_, 0)) {}
+
+HugePageBuffer& HugePageBuffer::operator=(HugePageBuffer o) noexcept {
+  std::swap(p_, o.p_);
+  std::swap(n_, o.n_);
+  return *this;
+}
+
+HugePageBuffer::~HugePageBuffer() { std::free(p_); }
+
+}  // namespace slurry
