@@ -1,9 +1,11 @@
-// Parallel particle paths (issue 4): neighbour search, soft-sphere contacts and the coupling's
-// plane-owner spreading give the same bytes for 1 and 2 threads, and the same as the serial code.
+// Parallel particle paths (issue 4): neighbour search, soft-sphere contacts, lubrication and the
+// coupling's plane-owner mapping and spreading give the same bytes for 1 and 2 threads, and the same
+// as the serial code.
 #include <gtest/gtest.h>
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -133,5 +135,103 @@ TEST(ParallelCoupling, PlaneOwnerSpreadingIsThreadCountIndependent) {
     EXPECT_TRUE(same_bytes(fx[0], fx[1])) << "nz " << nz;
     EXPECT_TRUE(same_bytes(fy[0].data(), fy[1].data(), g.n())) << "nz " << nz;
     EXPECT_TRUE(same_bytes(fz[0].data(), fz[1].data(), g.n())) << "nz " << nz;
+  }
+}
+
+// Lubrication: the parallel pre-pass (coefficients, exponentials) with the serial sweep gives the
+// bytes of the plain pair loop (each pair seeing the velocities the earlier pairs left), for 1 and 2
+// threads, with start-of-step velocities apart from the current ones and aliased to them.
+TEST(ParallelLubrication, SameBytesAsThePlainSerialSweepForOneAndTwoThreads) {
+  ThreadGuard guard;
+  const Particles p0 = dense_particles(24, 12, 12, 2310, 5);
+  NeighbourSearch ns(1.1);
+  Particles q0 = p0;
+  const std::vector<Pair> pairs = ns.find_pairs(q0);
+  ASSERT_GT(pairs.size(), 1000u);
+  std::vector<double> u0x = p0.ux, u0y = p0.uy, u0z = p0.uz;
+  for (std::size_t k = 0; k < p0.size(); ++k) u0x[k] *= 0.7, u0y[k] += 1e-5, u0z[k] -= 2e-5;
+  const double nu = 0.05, dt = 1.0;
+  const Lubrication lub{nu};
+  // the sweep as it was before the pre-pass, inline
+  auto plain = [&](Particles& p, const std::vector<double>& ax, const std::vector<double>& ay, const std::vector<double>& az) {
+    for (const Pair& c : pairs) {
+      const double k = lub.coefficient(c.dist - p.diameter, p.diameter);
+      if (k == 0.0) continue;
+      const double v1 = (p.ux[c.j] - p.ux[c.i]) * c.nx + (p.uy[c.j] - p.uy[c.i]) * c.ny + (p.uz[c.j] - p.uz[c.i]) * c.nz;
+      const double v0 = (ax[c.j] - ax[c.i]) * c.nx + (ay[c.j] - ay[c.i]) * c.ny + (az[c.j] - az[c.i]) * c.nz;
+      const double g = 2.0 * k * dt / p.mass, e = std::exp(-g);
+      const double v = v0 * e + (v1 - v0) * (1.0 - e) / g;
+      const double dv = v - v1;
+      p.ux[c.j] += 0.5 * dv * c.nx, p.uy[c.j] += 0.5 * dv * c.ny, p.uz[c.j] += 0.5 * dv * c.nz;
+      p.ux[c.i] -= 0.5 * dv * c.nx, p.uy[c.i] -= 0.5 * dv * c.ny, p.uz[c.i] -= 0.5 * dv * c.nz;
+    }
+  };
+  Particles ref = p0, ref_alias = p0;
+  plain(ref, u0x, u0y, u0z);
+  plain(ref_alias, ref_alias.ux, ref_alias.uy, ref_alias.uz);
+  ASSERT_FALSE(same_bytes(ref.ux, p0.ux));
+  for (int th : {1, 2}) {
+    omp_set_num_threads(th);
+    Particles q = p0, qa = p0;
+    lub(q, pairs, dt, u0x, u0y, u0z);
+    lub(qa, pairs, dt);
+    EXPECT_TRUE(same_bytes(q.ux, ref.ux) && same_bytes(q.uy, ref.uy) && same_bytes(q.uz, ref.uz)) << th << " threads";
+    EXPECT_TRUE(same_bytes(qa.ux, ref_alias.ux) && same_bytes(qa.uy, ref_alias.uy) && same_bytes(qa.uz, ref_alias.uz))
+        << th << " threads, u0 = u";
+  }
+}
+
+// Mapping: phi equals, to the bit, the volume added cell by cell in the canonical order written out
+// plainly (particles of the even z slabs, then the odd ones, then the last slab if the count is odd,
+// each slab in index order), for 1 to 4 slabs and 1 and 2 threads.
+TEST(ParallelCoupling, MappedVolumeFollowsTheCanonicalOrder) {
+  ThreadGuard guard;
+  for (int nz : {4, 6, 12, 16, 20}) {
+    const LatticeGrid g{24, 12, nz};
+    const std::size_t n = static_cast<std::size_t>(0.3 * g.n() / (M_PI / 6.0));
+    const Particles p = dense_particles(g.nx, g.ny, g.nz, n, 13);
+    const MappingKernel kernel(1.5);
+    const int W = kernel.width(), groups = std::max(1, nz / W);
+    auto start = [&](double x, int n) {
+      const int s = static_cast<int>(std::floor(x - 1.5));
+      return ((s % n) + n) % n;
+    };
+    std::vector<std::vector<int>> slab(groups);
+    for (std::size_t k = 0; k < n; ++k) slab[std::min(groups - 1, start(p.z[k], nz) / W)].push_back(int(k));
+    std::vector<int> order;
+    auto append = [&](int s) { order.insert(order.end(), slab[s].begin(), slab[s].end()); };
+    const int paired = groups >= 2 && groups % 2 == 1 ? groups - 1 : groups;
+    if (groups < 2) append(0);
+    else {
+      for (int s = 0; s < paired; s += 2) append(s);
+      for (int s = 1; s < paired; s += 2) append(s);
+      if (paired < groups) append(groups - 1);
+    }
+    const double vp = M_PI / 6.0;
+    std::vector<double> ref(g.n(), 0.0);
+    for (int k : order) {
+      double wx[8], wy[8], wz[8];
+      int sx, sy, sz;
+      kernel.weights(p.x[k], sx, wx), kernel.weights(p.y[k], sy, wy), kernel.weights(p.z[k], sz, wz);
+      for (int c = 0; c < W; ++c) {
+        const double wzs = wz[c] * vp;
+        if (wzs == 0.0) continue;
+        for (int b = 0; b < W; ++b) {
+          const double wyz = wy[b] * wzs;
+          if (wyz == 0.0) continue;
+          for (int a = 0; a < W; ++a)
+            ref[g.index((start(p.x[k], g.nx) + a) % g.nx, (start(p.y[k], g.ny) + b) % g.ny, (start(p.z[k], nz) + c) % nz)] +=
+                wx[a] * wyz;
+        }
+      }
+    }
+    for (double& v : ref)
+      if (v > 0.9) v = 0.9;  // the clip at max_phi
+    for (int th : {1, 2}) {
+      omp_set_num_threads(th);
+      Coupling cp(g, 1.5, 0.9);
+      cp.map_solids_fraction(p);
+      EXPECT_TRUE(same_bytes(cp.solids_fraction(), ref)) << "nz " << nz << ", " << th << " threads";
+    }
   }
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include <omp.h>
+
 namespace slurry {
 
 Coupling::Coupling(LatticeGrid grid, double lambda, double max_phi)
@@ -16,82 +18,93 @@ Coupling::Coupling(LatticeGrid grid, double lambda, double max_phi)
   W_ = uniform_ ? 0 : kernel_.width();
 }
 
-void Coupling::size_stencils(const Particles& p) {
-  const std::size_t N = p.size(), W = W_;
-  groups_ = std::max(1, grid_.nz / std::max(1, W_));
-  wx_.resize(N * W), wy_.resize(N * W), wz_.resize(N * W);
-  ix_.resize(N * W), iy_.resize(N * W), iz_.resize(N * W);
-  group_of_.resize(N), plane_of_.resize(N * W);
-}
-
-// Called by every thread of a parallel region (an omp for); size_stencils first, outside it.
-void Coupling::compute_stencils(const Particles& p) {
-  const std::size_t N = p.size();
-  const int W = W_, nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
-  auto wrap_start = [](int s, int n) { return ((s % n) + n) % n; };
-  const std::int64_t row = nx, plane = std::int64_t(nx) * ny;
-#pragma omp for schedule(static)
-  for (std::size_t k = 0; k < N; ++k) {
-    int sx, sy, sz;  // stencil start cells (unwrapped)
-    kernel_.weights(p.x[k], sx, &wx_[k * W]);
-    kernel_.weights(p.y[k], sy, &wy_[k * W]);
-    kernel_.weights(p.z[k], sz, &wz_[k * W]);
-    // wrapped cell indices, once per step (no modulo in the hot loops); one modulo per axis
-    int x = wrap_start(sx, nx), y = wrap_start(sy, ny), z = wrap_start(sz, nz);
-    group_of_[k] = std::min(groups_ - 1, z / std::max(1, W));
-    for (int a = 0; a < W; ++a) {
-      ix_[k * W + a] = x, iy_[k * W + a] = row * y, iz_[k * W + a] = plane * z;
-      plane_of_[k * W + a] = z;
-      if (++x == nx) x = 0;
-      if (++y == ny) y = 0;
-      if (++z == nz) z = 0;
-    }
-  }
-}
-
 // The canonical summation order of spreading (kept from the z-slab colouring this replaced, so
 // results are bit-identical to it): particles are grouped into z slabs of the stencil width W by
 // their wrapped stencil start; every cell adds the contributions of the even slabs first, then
 // those of the odd ones (then those of the last slab if the count is odd: it wraps onto slab 0),
-// within a slab in particle index order. `order_` lists the particles in that order.
-void Coupling::build_colours(const Particles& p) {
-  const std::size_t N = p.size();
-  group_start_.assign(groups_ + 1, 0);
-  for (std::size_t k = 0; k < N; ++k) ++group_start_[group_of_[k] + 1];
-  for (int g = 0; g < groups_; ++g) group_start_[g + 1] += group_start_[g];
-  group_members_.resize(N);
-  fill_.assign(group_start_.begin(), group_start_.end() - 1);
-  for (std::size_t k = 0; k < N; ++k) group_members_[fill_[group_of_[k]]++] = static_cast<int>(k);
-  order_.clear();
-  order_.reserve(N);
-  auto append = [&](int g) { order_.insert(order_.end(), &group_members_[group_start_[g]], &group_members_[group_start_[g + 1]]); };
-  if (groups_ < 2) {
-    for (int g = 0; g < groups_; ++g) append(g);
-    return;
+// within a slab in particle index order. rank_of_group_ gives each slab's place in that order.
+void Coupling::size_stencils(const Particles& p) {
+  const std::size_t N = p.size(), W = W_;
+  const int groups = std::max(1, grid_.nz / std::max(1, W_));
+  if (groups != groups_) {
+    groups_ = groups;
+    rank_of_group_.resize(groups);
+    const int paired = groups % 2 == 1 ? groups - 1 : groups;
+    for (int g = 0; g < groups; ++g)
+      rank_of_group_[g] = groups < 2 || g >= paired ? g : g % 2 == 0 ? g / 2 : paired / 2 + g / 2;
   }
-  const bool odd = groups_ % 2 == 1;
-  const int paired = odd ? groups_ - 1 : groups_;
-  for (int g = 0; g < paired; g += 2) append(g);
-  for (int g = 1; g < paired; g += 2) append(g);
-  if (odd) append(groups_ - 1);
+  wx_.resize(N * W), wy_.resize(N * W), wz_.resize(N * W);
+  ix_.resize(N * W), iy_.resize(N * W), iz_.resize(N * W);
+  rank_of_.resize(N), plane_of_.resize(N * W);
+  plane_count_.resize(std::size_t(omp_get_max_threads()) * count_stride());
 }
 
 // Race-free spreading without atomics: each z plane of the grid is owned by one thread, which adds
 // the stencil rows that fall into it, visiting the particles in the canonical order. Every cell
 // therefore sums the same terms in the same order whatever the thread count (1 and 2 threads give
 // the same bytes), and the planes of any box, even one or two stencils thick, run in parallel.
-void Coupling::build_planes() {
-  const int nz = grid_.nz, W = W_;
-  plane_start_.assign(nz + 1, 0);
-  for (int k : order_)
+// The plane lists hold (k, c) sorted by (plane, slab rank, k, c): thread t counts the entries of
+// its particles [t N / T, (t + 1) N / T) per (plane, rank), one thread turns the counts into fill
+// positions (keys in order, threads in order within a key), then every thread fills its entries.
+void Coupling::build_stencils_and_planes(const Particles& p) {
+  const int T = omp_get_num_threads(), t = omp_get_thread_num();
+  const std::size_t N = p.size(), k0 = N * t / T, k1 = N * (t + 1) / T;
+  const int W = W_, nx = grid_.nx, ny = grid_.ny, nz = grid_.nz, G = groups_, keys = nz * G;
+  auto wrap_start = [](int s, int n) { return ((s % n) + n) % n; };
+  const std::int64_t row = nx, plane = std::int64_t(nx) * ny;
+  const std::size_t stride = count_stride();
+  int* cnt = &plane_count_[t * stride];
+  std::fill(cnt, cnt + keys, 0);
+  for (std::size_t k = k0; k < k1; ++k) {
+    int sx, sy, sz;  // stencil start cells (unwrapped)
+    kernel_.weights(p.x[k], sx, &wx_[k * W]);
+    kernel_.weights(p.y[k], sy, &wy_[k * W]);
+    kernel_.weights(p.z[k], sz, &wz_[k * W]);
+    // wrapped cell indices, once per step (no modulo in the hot loops); one modulo per axis
+    int x = wrap_start(sx, nx), y = wrap_start(sy, ny), z = wrap_start(sz, nz);
+    const int rank = rank_of_group_[std::min(G - 1, z / std::max(1, W))];
+    rank_of_[k] = rank;
+    for (int a = 0; a < W; ++a) {
+      ix_[k * W + a] = x, iy_[k * W + a] = row * y, iz_[k * W + a] = plane * z;
+      plane_of_[k * W + a] = z;
+      if (wz_[k * W + a] != 0.0) ++cnt[z * G + rank];
+      if (++x == nx) x = 0;
+      if (++y == ny) y = 0;
+      if (++z == nz) z = 0;
+    }
+  }
+#pragma omp barrier
+#pragma omp single
+  {
+    plane_start_.resize(nz + 1);
+    int run = 0;
+    for (int key = 0; key < keys; ++key) {
+      if (key % G == 0) plane_start_[key / G] = run;
+      for (int u = 0; u < T; ++u) {
+        int& c = plane_count_[u * stride + key];
+        const int n = c;
+        c = run, run += n;
+      }
+    }
+    plane_start_[nz] = run;
+    plane_entries_.resize(run);
+  }
+  for (std::size_t k = k0; k < k1; ++k)
     for (int c = 0; c < W; ++c)
-      if (wz_[std::size_t(k) * W + c] != 0.0) ++plane_start_[plane_of_[std::size_t(k) * W + c] + 1];
-  for (int z = 0; z < nz; ++z) plane_start_[z + 1] += plane_start_[z];
-  plane_entries_.resize(plane_start_[nz]);
-  plane_fill_.assign(plane_start_.begin(), plane_start_.end() - 1);
-  for (int k : order_)
-    for (int c = 0; c < W; ++c)
-      if (wz_[std::size_t(k) * W + c] != 0.0) plane_entries_[plane_fill_[plane_of_[std::size_t(k) * W + c]]++] = k * W + c;
+      if (wz_[k * W + c] != 0.0) plane_entries_[cnt[plane_of_[k * W + c] * G + rank_of_[k]]++] = {int(k), c};
+#pragma omp barrier
+}
+
+void Coupling::plane_range(int t, int T, int& z0, int& z1) const {
+  const int nz = grid_.nz;
+  auto first = [&](int u) {
+    if (u <= 0) return 0;
+    if (u >= T) return nz;
+    const int target = int(std::int64_t(plane_start_[nz]) * u / T);
+    const int z = int(std::lower_bound(plane_start_.begin(), plane_start_.end() - 1, target) - plane_start_.begin());
+    return z > 0 && target - plane_start_[z - 1] < plane_start_[z] - target ? z - 1 : z;  // the nearer boundary
+  };
+  z0 = first(t), z1 = first(t + 1);
 }
 
 std::int64_t Coupling::map_solids_fraction(const Particles& p) {
@@ -104,21 +117,16 @@ std::int64_t Coupling::map_solids_fraction(const Particles& p) {
     std::fill(phic_.begin(), phic_.end(), 1.0 - global_phi_);
   } else {
     const std::int64_t plane = std::int64_t(grid_.nx) * grid_.ny;
-    const int nz = grid_.nz;
     double* __restrict ph = phi_.data();
     double* __restrict pc = phic_.data();
     const double max_phi = max_phi_;
     size_stencils(p);
-#pragma omp parallel
+#pragma omp parallel reduction(+ : clipped)
     {
-      compute_stencils(p);  // an omp for inside this region
-#pragma omp single
-      {
-        build_colours(p);
-        build_planes();
-      }
-#pragma omp for schedule(static) reduction(+ : clipped)
-      for (int z = 0; z < nz; ++z) {
+      build_stencils_and_planes(p);
+      int z0, z1;
+      plane_range(omp_get_thread_num(), omp_get_num_threads(), z0, z1);
+      for (int z = z0; z < z1; ++z) {
         const std::int64_t i0 = z * plane, i1 = i0 + plane;
         std::fill(ph + i0, ph + i1, 0.0);
         for_each_plane_entry(z, [&](std::size_t k, int c) {
@@ -219,19 +227,23 @@ void Coupling::spread_drag() {
   double* __restrict fy = fsy_.data();
   double* __restrict fz = fsz_.data();
   const double* __restrict pc = phic_.data();
-#pragma omp parallel for schedule(static)
-  for (int z = 0; z < grid_.nz; ++z) {
-    const std::int64_t i0 = z * plane, i1 = i0 + plane;
-    std::fill(fx + i0, fx + i1, 0.0), std::fill(fy + i0, fy + i1, 0.0), std::fill(fz + i0, fz + i1, 0.0);
-    for_each_plane_entry(z, [&](std::size_t k, int c) {
-      const double dx = drag_x[k], dy = drag_y[k], dz = drag_z[k];
-      for_each_weight_in_plane(k, c, -1.0, [&](std::int64_t i, double w) {
-        fx[i] += w * dx, fy[i] += w * dy, fz[i] += w * dz;
+#pragma omp parallel
+  {
+    int z0, z1;
+    plane_range(omp_get_thread_num(), omp_get_num_threads(), z0, z1);
+    for (int z = z0; z < z1; ++z) {
+      const std::int64_t i0 = z * plane, i1 = i0 + plane;
+      std::fill(fx + i0, fx + i1, 0.0), std::fill(fy + i0, fy + i1, 0.0), std::fill(fz + i0, fz + i1, 0.0);
+      for_each_plane_entry(z, [&](std::size_t k, int c) {
+        const double dx = drag_x[k], dy = drag_y[k], dz = drag_z[k];
+        for_each_weight_in_plane(k, c, -1.0, [&](std::int64_t i, double w) {
+          fx[i] += w * dx, fy[i] += w * dy, fz[i] += w * dz;
+        });
       });
-    });
-    for (std::int64_t i = i0; i < i1; ++i) {  // eq. 4 carries fs / phi_c
-      const double inv = 1.0 / pc[i];
-      fx[i] *= inv, fy[i] *= inv, fz[i] *= inv;
+      for (std::int64_t i = i0; i < i1; ++i) {  // eq. 4 carries fs / phi_c
+        const double inv = 1.0 / pc[i];
+        fx[i] *= inv, fy[i] *= inv, fz[i] *= inv;
+      }
     }
   }
 }
@@ -249,8 +261,8 @@ std::size_t Coupling::particle_bytes() const {
   for (const auto* v : {&wx_, &wy_, &wz_, &u_seen_x, &u_seen_y, &u_seen_z, &phi_seen, &drag_x, &drag_y, &drag_z})
     b += bytes_of(*v);
   for (const auto* v : {&ix_, &iy_, &iz_}) b += bytes_of(*v);
-  for (const auto* v : {&group_of_, &group_members_, &fill_, &order_, &plane_of_, &plane_entries_, &group_start_,
-                        &plane_start_, &plane_fill_})
+  b += bytes_of(plane_entries_);
+  for (const auto* v : {&rank_of_group_, &rank_of_, &plane_of_, &plane_count_, &plane_start_})
     b += bytes_of(*v);
   return b;
 }

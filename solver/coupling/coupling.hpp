@@ -58,9 +58,13 @@ class Coupling {
 
  private:
   void size_stencils(const Particles& p);
-  void compute_stencils(const Particles& p);
-  void build_colours(const Particles& p);
-  void build_planes();
+  // Called by every thread of a parallel region: the stencils of this thread's particles, then the
+  // plane lists by a counting sort over (plane, slab rank) with per-thread counts (see .cpp).
+  void build_stencils_and_planes(const Particles& p);
+  // Planes [z0, z1) of thread t of T: contiguous ranges of about equal numbers of plane entries.
+  void plane_range(int t, int T, int& z0, int& z1) const;
+  // Ints per thread in plane_count_: the (plane, rank) keys, padded to whole cache lines.
+  std::size_t count_stride() const { return (std::size_t(grid_.nz) * groups_ + 15) / 16 * 16; }
   // Visits the cells of particle k's stencil with weight scale * eta_ijk (eq. 10), skipping zero rows.
   template <class F>
   void for_each_weight(std::size_t k, double scale, F&& f) const {
@@ -86,7 +90,7 @@ class Coupling {
   // Plane-owner spreading: each z plane of the grid is written by one thread only, which adds the
   // contributions of the particles whose stencil covers it in the canonical order (see .cpp).
   template <class F> void for_each_plane_entry(int z, F&& f) const {
-    for (int e = plane_start_[z]; e < plane_start_[z + 1]; ++e) f(std::size_t(plane_entries_[e] / W_), plane_entries_[e] % W_);
+    for (int e = plane_start_[z]; e < plane_start_[z + 1]; ++e) f(std::size_t(plane_entries_[e].k), plane_entries_[e].c);
   }
   LatticeGrid grid_;
   bool uniform_;
@@ -95,11 +99,14 @@ class Coupling {
   double max_phi_;
   std::vector<double> wx_, wy_, wz_;  // weights, W per particle
   std::vector<std::int64_t> ix_, iy_, iz_;
-  int groups_ = 1;                              // z slabs of the canonical summation order
-  std::vector<int> group_of_, group_start_, group_members_, fill_;
-  std::vector<int> order_;                      // particles in the canonical summation order
+  int groups_ = 0;                              // z slabs of the canonical summation order
+  std::vector<int> rank_of_group_;              // position of each slab in the canonical order
+  std::vector<int> rank_of_;                    // per particle: the rank of its slab
   std::vector<int> plane_of_;                   // wrapped z plane of (k, c), W per particle
-  std::vector<int> plane_start_, plane_entries_, plane_fill_;  // per z plane: k * W + c, canonical order
+  std::vector<int> plane_count_;                // per thread and (plane, rank): entries, then fill positions
+  struct PlaneEntry { int k, c; };              // particle k's c-th z plane of its stencil
+  std::vector<int> plane_start_;
+  std::vector<PlaneEntry> plane_entries_;       // per z plane, in the canonical order
   std::vector<double> phi_, phic_, phic_prev_, fsx_, fsy_, fsz_;
   bool have_prev_ = false;
   double global_phi_ = 0;

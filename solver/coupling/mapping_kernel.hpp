@@ -19,7 +19,9 @@ class MappingKernel {
   }
   // Antiderivative M(xi) clipped to [-lambda, lambda]: M(lambda) - M(-lambda) = 1.
   double antiderivative(double xi) const {
-    xi = std::fmin(std::fmax(xi, -l_), l_);
+    // the clamp of fmin(fmax(xi, -lambda), lambda), NaN included, without the libm calls
+    xi = xi > -l_ ? xi : -l_;
+    xi = xi < l_ ? xi : l_;
     const double a = xi / l_, a2 = a * a;
     return 15.0 / 16.0 * a * (a2 * a2 / 5.0 - 2.0 * a2 / 3.0 + 1.0);
   }
