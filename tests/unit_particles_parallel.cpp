@@ -138,9 +138,9 @@ TEST(ParallelCoupling, PlaneOwnerSpreadingIsThreadCountIndependent) {
   }
 }
 
-// Lubrication: the parallel pre-pass (coefficients, exponentials) with the serial sweep gives the
-// bytes of the plain pair loop (each pair seeing the velocities the earlier pairs left), for 1 and 2
-// threads, with start-of-step velocities apart from the current ones and aliased to them.
+// Lubrication gives the bytes of the plain pair loop (each pair seeing the velocities the earlier
+// pairs left) for 1 and 2 threads, with start-of-step velocities apart from the current ones and
+// aliased to them: a guard for any parallel version of the sweep.
 TEST(ParallelLubrication, SameBytesAsThePlainSerialSweepForOneAndTwoThreads) {
   ThreadGuard guard;
   const Particles p0 = dense_particles(24, 12, 12, 2310, 5);
@@ -152,7 +152,7 @@ TEST(ParallelLubrication, SameBytesAsThePlainSerialSweepForOneAndTwoThreads) {
   for (std::size_t k = 0; k < p0.size(); ++k) u0x[k] *= 0.7, u0y[k] += 1e-5, u0z[k] -= 2e-5;
   const double nu = 0.05, dt = 1.0;
   const Lubrication lub{nu};
-  // the sweep as it was before the pre-pass, inline
+  // the Gauss-Seidel sweep in pair order, inline
   auto plain = [&](Particles& p, const std::vector<double>& ax, const std::vector<double>& ay, const std::vector<double>& az) {
     for (const Pair& c : pairs) {
       const double k = lub.coefficient(c.dist - p.diameter, p.diameter);

@@ -71,35 +71,24 @@ struct Lubrication {
     (*this)(p, pairs, dt, p.ux, p.uy, p.uz);
   }
   // u0*: particle velocities at the start of the step (before drag and contacts).
-  // The sweep is serial on purpose: pairs are applied one after the other (each sees the velocities
-  // the earlier pairs left, Gauss-Seidel), so the result depends on the pair order; a parallel sweep
-  // would need a dependency-ordered schedule to give the same bytes. What depends on the gap alone
-  // (the coefficient, the decay exponent and its exponential) is computed first, in parallel.
+  // Serial on purpose: pairs are applied one after the other (each sees the velocities the earlier
+  // pairs left, Gauss-Seidel), so the result depends on the pair order; a parallel version would need
+  // a dependency-ordered schedule to give the same bytes.
   void operator()(Particles& p, const std::vector<Pair>& pairs, double dt, const std::vector<double>& u0x,
                   const std::vector<double>& u0y, const std::vector<double>& u0z) const {
-    const int n = static_cast<int>(pairs.size());
-    decay_.resize(3 * std::size_t(n));
-    double* __restrict kge = decay_.data();  // per pair: c(s), g, exp(-g)
-#pragma omp parallel for schedule(static)
-    for (int e = 0; e < n; ++e) {
-      const double k = coefficient(pairs[e].dist - p.diameter, p.diameter);
-      const double g = 2.0 * k * dt / p.mass;
-      kge[3 * e] = k, kge[3 * e + 1] = g, kge[3 * e + 2] = k == 0.0 ? 0.0 : std::exp(-g);
-    }
-    for (int e = 0; e < n; ++e) {
-      if (kge[3 * e] == 0.0) continue;
-      const Pair& c = pairs[e];
-      const double g = kge[3 * e + 1], ex = kge[3 * e + 2];
+    for (const Pair& c : pairs) {
+      const double k = coefficient(c.dist - p.diameter, p.diameter);
+      if (k == 0.0) continue;
       const double v1 = (p.ux[c.j] - p.ux[c.i]) * c.nx + (p.uy[c.j] - p.uy[c.i]) * c.ny +
                         (p.uz[c.j] - p.uz[c.i]) * c.nz;
       const double v0 = (u0x[c.j] - u0x[c.i]) * c.nx + (u0y[c.j] - u0y[c.i]) * c.ny + (u0z[c.j] - u0z[c.i]) * c.nz;
-      const double v = v0 * ex + (v1 - v0) * (1.0 - ex) / g;
+      const double g = 2.0 * k * dt / p.mass, e = std::exp(-g);
+      const double v = v0 * e + (v1 - v0) * (1.0 - e) / g;
       const double dv = v - v1;
       p.ux[c.j] += 0.5 * dv * c.nx, p.uy[c.j] += 0.5 * dv * c.ny, p.uz[c.j] += 0.5 * dv * c.nz;
       p.ux[c.i] -= 0.5 * dv * c.nx, p.uy[c.i] -= 0.5 * dv * c.ny, p.uz[c.i] -= 0.5 * dv * c.nz;
     }
   }
-  mutable std::vector<double> decay_;  // scratch of the sweep, reused between calls
 };
 
 }  // namespace slurry
