@@ -71,6 +71,22 @@ inline void moments(const double f[Q], double& r0, double& jx, double& jy, doubl
        (((f[8] + f[9]) + (f[10] + f[11])) + ((f[12] + f[13]) + (f[14] + f[15]))) + ((f[16] + f[17]) + f[18]);
 }
 
+// c_q . v with only the non-zero terms of c_q (components -1, 0, 1), in x, y, z order: the same
+// value as cx v_x + cy v_y + cz v_z, without the multiplications by 0 that IEEE rules keep.
+inline double cdot(int q, double vx, double vy, double vz) {
+  const int c[3] = {cx[q], cy[q], cz[q]};
+  const double v[3] = {vx, vy, vz};
+  double s = 0.0;
+  bool any = false;
+  for (int a = 0; a < 3; ++a) {
+    if (c[a] == 0) continue;
+    const double t = c[a] > 0 ? v[a] : -v[a];
+    s = any ? s + t : t;
+    any = true;
+  }
+  return s;
+}
+
 struct Collision {
   double op, om, kp, km;  // TRT rates and the Guo half-step factors per mode
   double body[3];
@@ -119,24 +135,27 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
       const double dt = p - phic_prev[i];
       S = -(r0 / p) * (dt + ux * gx + uy * gy + uz * gz);
     }
-    const double rho = r0 + 0.5 * S;
+    const double rho = kPhi ? r0 + 0.5 * S : r0;
     const double usq = ux * ux + uy * uy + uz * uz;
     const double uF = ux * Fx + uy * Fy + uz * Fz;
     const double base = rho * (1.0 - 1.5 * usq);  // rho (1 - u^2 / (2 cs^2))
-    const double se0 = S - 3.0 * uF;              // even Guo part + source, without w_q and the c terms
+    const double se0 = kPhi ? S - 3.0 * uF : -(3.0 * uF);  // even Guo part + source, without w_q, c terms
     // rest population: no odd part
     A[wr[0] + x] = f[0] - op * (f[0] - w[0] * base) + kp * (w[0] * se0);
     // the 9 pairs (q, q + 1) = (q, opposite q): even and odd parts of f, f_eq and the sources
 #pragma GCC unroll 9
     for (int q = 1; q < Q; q += 2) {
-      const double cu = cx[q] * ux + cy[q] * uy + cz[q] * uz;
-      const double cF = cx[q] * Fx + cy[q] * Fy + cz[q] * Fz;
-      const double fp = 0.5 * (f[q] + f[q + 1]), fm = 0.5 * (f[q] - f[q + 1]);
+      const double cu = cdot(q, ux, uy, uz), cF = cdot(q, Fx, Fy, Fz);
+      const double fa = A[rd[q] + x], fb = A[rd[q + 1] + x];  // read again, not kept from above: fewer spills
+      const double fp = 0.5 * (fa + fb), fm = 0.5 * (fa - fb);
       const double ep = w[q] * (base + 4.5 * rho * cu * cu), em = w[q] * (3.0 * rho * cu);
-      const double src_even = w[q] * (se0 + 9.0 * cu * cF), src_odd = w[q] * (3.0 * cF + 3.0 * S * cu);
+      const double src_even = w[q] * (se0 + 9.0 * cu * cF);
+      double src_odd = 3.0 * cF;
+      if constexpr (kPhi) src_odd += 3.0 * S * cu;  // S = 0 without phi_c: skip the 0 * cu terms
+      src_odd *= w[q];
       const double even = kp * src_even - op * (fp - ep), odd = km * src_odd - om * (fm - em);
-      A[wr[q] + x] = f[q] + even + odd;
-      A[wr[q + 1] + x] = f[q + 1] + even - odd;
+      A[wr[q] + x] = fa + even + odd;
+      A[wr[q + 1] + x] = fb + even - odd;
     }
     rho_out[i] = rho;
     ux_out[i] = ux;
