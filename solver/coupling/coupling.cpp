@@ -33,9 +33,7 @@ void Coupling::size_stencils(const Particles& p) {
     for (int g = 0; g < groups; ++g)
       rank_of_group_[g] = groups < 2 || g >= paired ? g : g % 2 == 0 ? g / 2 : paired / 2 + g / 2;
   }
-  wx_.resize(N * W), wy_.resize(N * W), wz_.resize(N * W);
-  ix_.resize(N * W), iy_.resize(N * W), iz_.resize(N * W);
-  rank_of_.resize(N), plane_of_.resize(N * W);
+  w_.resize(3 * N * W), cell_.resize(3 * N * W), slab_.resize(2 * N);
   plane_count_.resize(std::size_t(omp_get_max_threads()) * count_stride());
 }
 
@@ -57,17 +55,18 @@ void Coupling::build_stencils_and_planes(const Particles& p) {
   std::fill(cnt, cnt + keys, 0);
   for (std::size_t k = k0; k < k1; ++k) {
     int sx, sy, sz;  // stencil start cells (unwrapped)
-    kernel_.weights(p.x[k], sx, &wx_[k * W]);
-    kernel_.weights(p.y[k], sy, &wy_[k * W]);
-    kernel_.weights(p.z[k], sz, &wz_[k * W]);
+    double* w = &w_[k * 3 * W];
+    kernel_.weights(p.x[k], sx, w);
+    kernel_.weights(p.y[k], sy, w + W);
+    kernel_.weights(p.z[k], sz, w + 2 * W);
     // wrapped cell indices, once per step (no modulo in the hot loops); one modulo per axis
     int x = wrap_start(sx, nx), y = wrap_start(sy, ny), z = wrap_start(sz, nz);
     const int rank = rank_of_group_[std::min(G - 1, z / std::max(1, W))];
-    rank_of_[k] = rank;
+    slab_[2 * k] = z, slab_[2 * k + 1] = rank;
+    std::int64_t* ix = &cell_[k * 3 * W];
     for (int a = 0; a < W; ++a) {
-      ix_[k * W + a] = x, iy_[k * W + a] = row * y, iz_[k * W + a] = plane * z;
-      plane_of_[k * W + a] = z;
-      if (wz_[k * W + a] != 0.0) ++cnt[z * G + rank];
+      ix[a] = x, ix[W + a] = row * y, ix[2 * W + a] = plane * z;
+      if (w[2 * W + a] != 0.0) ++cnt[z * G + rank];
       if (++x == nx) x = 0;
       if (++y == ny) y = 0;
       if (++z == nz) z = 0;
@@ -90,8 +89,8 @@ void Coupling::build_stencils_and_planes(const Particles& p) {
     plane_entries_.resize(run);
   }
   for (std::size_t k = k0; k < k1; ++k)
-    for (int c = 0; c < W; ++c)
-      if (wz_[k * W + c] != 0.0) plane_entries_[cnt[plane_of_[k * W + c] * G + rank_of_[k]]++] = {int(k), c};
+    for (int c = 0, z = slab_[2 * k]; c < W; ++c, z = z + 1 == nz ? 0 : z + 1)
+      if (w_[(3 * k + 2) * W + c] != 0.0) plane_entries_[cnt[z * G + slab_[2 * k + 1]]++] = {int(k), c};
 #pragma omp barrier
 }
 
@@ -258,11 +257,9 @@ std::size_t Coupling::cell_bytes() const {
 
 std::size_t Coupling::particle_bytes() const {
   std::size_t b = 0;
-  for (const auto* v : {&wx_, &wy_, &wz_, &u_seen_x, &u_seen_y, &u_seen_z, &phi_seen, &drag_x, &drag_y, &drag_z})
-    b += bytes_of(*v);
-  for (const auto* v : {&ix_, &iy_, &iz_}) b += bytes_of(*v);
-  b += bytes_of(plane_entries_);
-  for (const auto* v : {&rank_of_group_, &rank_of_, &plane_of_, &plane_count_, &plane_start_})
+  for (const auto* v : {&w_, &u_seen_x, &u_seen_y, &u_seen_z, &phi_seen, &drag_x, &drag_y, &drag_z}) b += bytes_of(*v);
+  b += bytes_of(cell_) + bytes_of(plane_entries_);
+  for (const auto* v : {&rank_of_group_, &slab_, &plane_count_, &plane_start_})
     b += bytes_of(*v);
   return b;
 }

@@ -73,13 +73,13 @@ class Coupling {
   // The part of particle k's stencil in its c-th z plane (same arithmetic and order as above).
   template <class F>
   void for_each_weight_in_plane(std::size_t k, int c, double scale, F&& f) const {
-    const double* __restrict wx = &wx_[k * W_];
-    const double* __restrict wy = &wy_[k * W_];
-    const std::int64_t* __restrict ix = &ix_[k * W_];
-    const std::int64_t* __restrict iy = &iy_[k * W_];
-    const double wzs = wz_[k * W_ + c] * scale;
+    const double* __restrict wx = &w_[k * 3 * W_];
+    const double* __restrict wy = wx + W_;
+    const std::int64_t* __restrict ix = &cell_[k * 3 * W_];
+    const std::int64_t* __restrict iy = ix + W_;
+    const double wzs = wx[2 * W_ + c] * scale;
     if (wzs == 0.0) return;
-    const std::int64_t zoff = iz_[k * W_ + c];
+    const std::int64_t zoff = ix[2 * W_ + c];
     for (int b = 0; b < W_; ++b) {
       const double wyz = wy[b] * wzs;
       if (wyz == 0.0) continue;
@@ -97,12 +97,13 @@ class Coupling {
   MappingKernel kernel_;
   int W_ = 0;
   double max_phi_;
-  std::vector<double> wx_, wy_, wz_;  // weights, W per particle
-  std::vector<std::int64_t> ix_, iy_, iz_;
+  // Per particle, contiguous (fewer cache lines to pass between the threads that write them and
+  // the plane owners that read them): W weights per axis (x, y, z), and the wrapped cell offsets.
+  std::vector<double> w_;
+  std::vector<std::int64_t> cell_;
   int groups_ = 0;                              // z slabs of the canonical summation order
   std::vector<int> rank_of_group_;              // position of each slab in the canonical order
-  std::vector<int> rank_of_;                    // per particle: the rank of its slab
-  std::vector<int> plane_of_;                   // wrapped z plane of (k, c), W per particle
+  std::vector<int> slab_;                       // per particle: wrapped z start plane, slab rank
   std::vector<int> plane_count_;                // per thread and (plane, rank): entries, then fill positions
   struct PlaneEntry { int k, c; };              // particle k's c-th z plane of its stencil
   std::vector<int> plane_start_;
