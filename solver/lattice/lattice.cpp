@@ -142,18 +142,28 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
     const double se0 = kPhi ? S - 3.0 * uF : -(3.0 * uF);  // even Guo part + source, without w_q, c terms
     // rest population: no odd part
     A[wr[0] + x] = f[0] - op * (f[0] - w[0] * base) + kp * (w[0] * se0);
-    // the 9 pairs (q, q + 1) = (q, opposite q): even and odd parts of f, f_eq and the sources
+    // The 9 pairs (q, q + 1) = (q, opposite q). With f^+- = (f_q +- f_qb)/2, per pair:
+    //   even = kp w (se0 + 9 cu cF) - op (f^+ - w (base + 4.5 rho cu^2))
+    //   odd  = km w (3 cF + 3 S cu) - om (f^- - 3 w rho cu)
+    // regrouped by powers of cu, with the per-cell factors of the two weight groups (1/18, 1/36)
+    // computed once: even = E + cu (a cF + b cu) - (op/2)(f_q + f_qb), odd = cc cF + d cu - (om/2)(f_q - f_qb).
+    // The same scheme; the rounding differs from the unregrouped form by a few ulps.
+    const double even0 = kp * se0 + op * base;
+    const double odd_u = kPhi ? km * S + om * rho : om * rho;
+    double E[2], a[2], b[2], cc[2], d[2];
+    for (int k = 0; k < 2; ++k) {
+      const double wk = w[k == 0 ? 1 : 7];
+      E[k] = wk * even0, a[k] = 9.0 * kp * wk, b[k] = (4.5 * op * wk) * rho;
+      cc[k] = 3.0 * km * wk, d[k] = (3.0 * wk) * odd_u;
+    }
+    const double hp = 0.5 * op, hm = 0.5 * om;
 #pragma GCC unroll 9
     for (int q = 1; q < Q; q += 2) {
+      const int k = q < 7 ? 0 : 1;
       const double cu = cdot(q, ux, uy, uz), cF = cdot(q, Fx, Fy, Fz);
       const double fa = A[rd[q] + x], fb = A[rd[q + 1] + x];  // read again, not kept from above: fewer spills
-      const double fp = 0.5 * (fa + fb), fm = 0.5 * (fa - fb);
-      const double ep = w[q] * (base + 4.5 * rho * cu * cu), em = w[q] * (3.0 * rho * cu);
-      const double src_even = w[q] * (se0 + 9.0 * cu * cF);
-      double src_odd = 3.0 * cF;
-      if constexpr (kPhi) src_odd += 3.0 * S * cu;  // S = 0 without phi_c: skip the 0 * cu terms
-      src_odd *= w[q];
-      const double even = kp * src_even - op * (fp - ep), odd = km * src_odd - om * (fm - em);
+      const double even = E[k] + cu * (a[k] * cF + b[k] * cu) - hp * (fa + fb);
+      const double odd = cc[k] * cF + d[k] * cu - hm * (fa - fb);
       A[wr[q] + x] = fa + even + odd;
       A[wr[q + 1] + x] = fb + even - odd;
     }
