@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -216,25 +215,12 @@ std::string memory_json() {
   scene.initialise();
   for (int s = 0; s < 3; ++s) scene.step();
   const double n = double(lu.n_cells), N = double(lu.n_particles);
-  auto bytes = [](const std::vector<double>& v) { return double(v.capacity() * sizeof(double)); };
-  const Lattice& lat = scene.lattice();
-  // Populations are private to the lattice, so counted from its code: the two-array pull step keeps
-  // 2 x 19 doubles per cell and hands out the current array by reference; the in-place AA step keeps
-  // one array of 19 and hands out a canonical copy. rho, u from the accessors.
-  constexpr bool kTwoArrays = std::is_reference_v<decltype(std::declval<const Lattice&>().populations())>;
-  constexpr double kPopulationDoublesPerCell = kTwoArrays ? 38 : 19;
-  const double lattice_cell = kPopulationDoublesPerCell * 8.0 + (bytes(lat.rho()) + bytes(lat.ux()) + bytes(lat.uy()) + bytes(lat.uz())) / n;
-  const double coupling_cell = double(scene.coupling().cell_bytes()) / n;
-  const double scene_cell = 3 * 8.0;  // the bare liquid velocity the coupling interpolates (u_bare_*)
-  const Particles& p = scene.particles();
-  double particles = 0;
-  for (const auto* v : {&p.x, &p.y, &p.z, &p.ux, &p.uy, &p.uz, &p.fx, &p.fy, &p.fz, &p.wx, &p.wy, &p.wz}) particles += bytes(*v);
-  Particles copy = p;
-  NeighbourSearch ns(1.1 * lu.d);  // the scene's search, rebuilt on the same particles
-  ns.find_pairs(copy);
-  const double pairs_per_particle = double(ns.pairs().size()) / N;
-  const double particle = particles / N + double(scene.coupling().particle_bytes()) / N + double(ns.bytes()) / N +
-                          3 * 8.0;  // + the start-of-step velocities of lubrication (u0*)
+  const PeriodicSettling::Memory m = scene.memory();
+  const double lattice_cell = m.lattice_per_cell, coupling_cell = m.coupling_per_cell, scene_cell = m.scene_per_cell;
+  const double particle = m.per_particle, pairs_per_particle = m.pairs_per_particle;
+  // populations per cell after rho and u (4 doubles): 19 for the in-place scheme plus the padding of
+  // the q-arrays (population_stride), which is up to 0.8 doubles per cell in the small base-case box
+  const double population_doubles_per_cell = lattice_cell / 8.0 - 4.0;
   const double cell = lattice_cell + coupling_cell + scene_cell;
   // the paper's lab-scale tank: about 37 million cells and 10 million particles (d = Delta, lambda = 1.5 d)
   const double tank = (37e6 * cell + 10e6 * particle) / double(1ull << 30);
@@ -242,10 +228,10 @@ std::string memory_json() {
                "({:.2f} pairs per particle); lab tank {:.2f} GiB", cell, lattice_cell, coupling_cell, scene_cell,
                particle, pairs_per_particle, tank);
   return fmt::format("\"memory\": {{\"bytes_per_cell\": {:.0f}, \"bytes_per_cell_by_module\": {{\"lattice\": {:.0f}, "
-                     "\"coupling\": {:.0f}, \"scene\": {:.0f}}}, \"population_doubles_per_cell\": {:.0f}, \"bytes_per_particle\": {:.0f}, \"pairs_per_particle\": {:.3f}, "
+                     "\"coupling\": {:.0f}, \"scene\": {:.0f}}}, \"population_doubles_per_cell\": {:.2f}, \"bytes_per_particle\": {:.0f}, \"pairs_per_particle\": {:.3f}, "
                      "\"base_case_bytes\": {:.0f}, \"lab_tank_cells\": 37e6, \"lab_tank_particles\": 10e6, \"lab_tank_gib\": {:.2f}, "
                      "\"lab_tank_fits_24_gib\": {}}}",
-                     cell, lattice_cell, coupling_cell, scene_cell, kPopulationDoublesPerCell, particle, pairs_per_particle, n * cell + N * particle, tank,
+                     cell, lattice_cell, coupling_cell, scene_cell, population_doubles_per_cell, particle, pairs_per_particle, n * cell + N * particle, tank,
                      tank <= 24.0 ? "true" : "false");
 }
 

@@ -63,6 +63,10 @@ class Lattice {
   // Steps since initialise*/set_populations modulo 2: 0 means the array holds the canonical
   // layout, 1 that it holds the streamed populations in the opposite slots (lattice.cpp).
   int parity() const { return parity_; }
+  // Bytes held: the population buffer (padded, see population_stride) and rho, u.
+  std::size_t bytes() const {
+    return f_.size() * sizeof(double) + (rho_.capacity() + ux_.capacity() + uy_.capacity() + uz_.capacity()) * sizeof(double);
+  }
   std::vector<double>& rho_mut() { return rho_; }
   std::vector<double>& ux_mut() { return ux_; }
   std::vector<double>& uy_mut() { return uy_; }

@@ -55,9 +55,22 @@ LatticeUnits derive_unchecked(const RunSpec& s) {
   lu.weight_overlap = (1.0 - lu.solids_fraction) * (lu.rho_s - 1.0) * lu.g * vp / lu.contact_stiffness / lu.d;
   // saturated lubrication (s <= d/100) relaxes a pair at 2 c / m per step
   lu.lubrication_damping = 2.0 * Lubrication{lu.nu}.coefficient(0.0, lu.d) / lu.particle_mass;
-  // populations (19, in place) + rho, u (4) + phi_c and previous (2) + force (3) doubles per cell
-  double per_cell = (19 + 4 + 2 + 3) * 8.0 + (s.rotation ? 24.0 : 0.0);
-  double per_particle = 13 * 8.0 + (s.rotation ? 48.0 : 0.0);
+  // Allocation estimate by module (`slurry bench` "memory" counts the real containers: 256 B per
+  // cell, 776 B per particle at the base case, where this gives 256 and 745). Per cell, doubles:
+  // populations (19, in place), rho and u (4), phi, phi_c and previous phi_c (3), force (3), the
+  // bare velocity the coupling interpolates (3); rotation: vorticity (3).
+  const double per_cell = (19 + 4 + 3 + 3 + 3) * 8.0 + (s.rotation ? 24.0 : 0.0);
+  // Per particle: state (9 doubles; rotation 3 more and 3 interpolated vorticities); coupling:
+  // interpolated u and phi, drag (7 doubles) and, with a local kernel of W = floor(2 lambda) + 2
+  // cells per side, 3W weights, 3W cell offsets, W plane entries (8 B) and the start slab (8 B);
+  // neighbour search: cell order and positions (4 words, 32 B) and about 6 phi pairs per particle
+  // within 1.1 d (2.05 at phi = 0.35), each kept in the pair list and a thread buffer (40 B each,
+  // 1.5 for vector growth) and twice in the incidence lists (4 B); lubrication: start velocities (3).
+  const double W = std::isinf(lu.lambda) ? 0.0 : std::floor(2.0 * lu.lambda) + 2.0;
+  const double pairs = 6.0 * lu.solids_fraction;
+  double per_particle = 9 * 8.0 + (s.rotation ? 48.0 : 0.0) + 7 * 8.0 + (W > 0 ? 56.0 * W + 8.0 : 0.0);
+  if (s.contacts || s.lubrication) per_particle += 32.0 + 4.0 + pairs * (2 * 40.0 * 1.5 + 2 * 4.0);
+  if (s.lubrication) per_particle += 3 * 8.0;
   lu.memory_bytes = per_cell * double(lu.n_cells) + per_particle * double(lu.n_particles);
   return lu;
 }

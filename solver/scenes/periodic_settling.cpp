@@ -178,6 +178,24 @@ void PeriodicSettling::step() {
   clock.lap(Module::diagnostics);
 }
 
+PeriodicSettling::Memory PeriodicSettling::memory() const {
+  auto bytes = [](const std::vector<double>& v) { return double(v.capacity() * sizeof(double)); };
+  const double n = double(lu_.n_cells), N = double(std::max<std::size_t>(1, p_.size()));
+  Memory m;
+  m.lattice_per_cell = double(lattice_.bytes()) / n;
+  m.coupling_per_cell = double(coupling_.cell_bytes()) / n;
+  m.scene_per_cell = (bytes(u_bare_x_) + bytes(u_bare_y_) + bytes(u_bare_z_) + bytes(vort_x_) + bytes(vort_y_) +
+                      bytes(vort_z_)) / n;
+  double particles = 0;
+  for (const auto* v : {&p_.x, &p_.y, &p_.z, &p_.ux, &p_.uy, &p_.uz, &p_.fx, &p_.fy, &p_.fz, &p_.wx, &p_.wy, &p_.wz})
+    particles += bytes(*v);
+  particles += double(coupling_.particle_bytes()) + bytes(u0x_) + bytes(u0y_) + bytes(u0z_);
+  if (neighbours_) particles += double(neighbours_->bytes());
+  m.per_particle = particles / N;
+  m.pairs_per_particle = neighbours_ ? double(neighbours_->pairs().size()) / N : 0.0;
+  return m;
+}
+
 std::string PeriodicSettling::timing_report() const {
   double total = 0;
   for (double t : timings_.seconds) total += t;

@@ -69,6 +69,15 @@ class PeriodicSettling {
   double total_momentum_x() const;  // lattice units, liquid + particles
   const ModuleTimings& timings() const { return timings_; }
   std::string timing_report() const;  // share of the step's wall time per module
+  // Bytes the scene holds, counted from its containers' capacities (`slurry bench` "memory"; the
+  // estimate of `slurry info` is checked against it in tests/unit_memory_estimate.cpp).
+  struct Memory {
+    double lattice_per_cell, coupling_per_cell, scene_per_cell, per_particle, pairs_per_particle;
+    double total(double cells, double particles) const {
+      return (lattice_per_cell + coupling_per_cell + scene_per_cell) * cells + per_particle * particles;
+    }
+  };
+  Memory memory() const;
 
  private:
   void measure_momentum(double out[3], double& liquid_mass) const;
