@@ -197,8 +197,9 @@ Manager::Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<E
 // mapping). The three rates are the 1-thread fit of `slurry bench --json --scaling --threads 1`
 // (JSON "scaling" -> "fit", in us and ns; the same numbers as CostModel in bench/bench_particles.hpp:
 // keep them equal), 2-core development machine, 2026-12-13, with the in-place (AA) lattice. kCostPerCell is all the per-cell work of a
-// step (lattice step, bare velocity, coupling fields, diagnostics): when the lattice kernel changes,
-// rerun the bench and copy the fit's us_per_cell here. kCostStartPerParticle: packing and set-up
+// step (lattice step, bare velocity, coupling fields, diagnostics). When a kernel changes, rerun the
+// bench and the quick.yaml check of pipeline/README.md and keep the rates that predict finished runs
+// (2026-12-16: the fit, 0.020 us / 0.319 us / 2.90 ns, predicts quick.yaml 24% low; these stay). kCostStartPerParticle: packing and set-up
 // (CPU time of a 0.02 d/u_inf base-case run / particles). Calibrated below against finished runs.
 namespace {
 constexpr double kCostPerCell = 0.035e-6;          // s per cell and step
