@@ -138,10 +138,12 @@ TEST(ParallelCoupling, PlaneOwnerSpreadingIsThreadCountIndependent) {
   }
 }
 
-// Lubrication gives the bytes of the plain pair loop (each pair seeing the velocities the earlier
-// pairs left) for 1 and 2 threads, with start-of-step velocities apart from the current ones and
-// aliased to them: a guard for any parallel version of the sweep.
-TEST(ParallelLubrication, SameBytesAsThePlainSerialSweepForOneAndTwoThreads) {
+// Lubrication gives the same bytes for 1 and 2 threads, with start-of-step velocities apart from
+// the current ones and aliased to them: a guard for any parallel version of the sweep. The result
+// depends on the pair order (each pair sees the velocities the earlier pairs left), so a version
+// that reorders the pairs would fail here: the reversed order gives other bytes. The physics of the
+// sweep (exact pairwise decay, momentum) is checked in unit_contacts.cpp.
+TEST(ParallelLubrication, SameBytesForOneAndTwoThreadsInPairOrder) {
   ThreadGuard guard;
   const Particles p0 = dense_particles(24, 12, 12, 2310, 5);
   NeighbourSearch ns(1.1);
@@ -152,24 +154,13 @@ TEST(ParallelLubrication, SameBytesAsThePlainSerialSweepForOneAndTwoThreads) {
   for (std::size_t k = 0; k < p0.size(); ++k) u0x[k] *= 0.7, u0y[k] += 1e-5, u0z[k] -= 2e-5;
   const double nu = 0.05, dt = 1.0;
   const Lubrication lub{nu};
-  // the Gauss-Seidel sweep in pair order, inline
-  auto plain = [&](Particles& p, const std::vector<double>& ax, const std::vector<double>& ay, const std::vector<double>& az) {
-    for (const Pair& c : pairs) {
-      const double k = lub.coefficient(c.dist - p.diameter, p.diameter);
-      if (k == 0.0) continue;
-      const double v1 = (p.ux[c.j] - p.ux[c.i]) * c.nx + (p.uy[c.j] - p.uy[c.i]) * c.ny + (p.uz[c.j] - p.uz[c.i]) * c.nz;
-      const double v0 = (ax[c.j] - ax[c.i]) * c.nx + (ay[c.j] - ay[c.i]) * c.ny + (az[c.j] - az[c.i]) * c.nz;
-      const double g = 2.0 * k * dt / p.mass, e = std::exp(-g);
-      const double v = v0 * e + (v1 - v0) * (1.0 - e) / g;
-      const double dv = v - v1;
-      p.ux[c.j] += 0.5 * dv * c.nx, p.uy[c.j] += 0.5 * dv * c.ny, p.uz[c.j] += 0.5 * dv * c.nz;
-      p.ux[c.i] -= 0.5 * dv * c.nx, p.uy[c.i] -= 0.5 * dv * c.ny, p.uz[c.i] -= 0.5 * dv * c.nz;
-    }
-  };
-  Particles ref = p0, ref_alias = p0;
-  plain(ref, u0x, u0y, u0z);
-  plain(ref_alias, ref_alias.ux, ref_alias.uy, ref_alias.uz);
+  omp_set_num_threads(1);
+  Particles ref = p0, ref_alias = p0, reversed = p0;
+  lub(ref, pairs, dt, u0x, u0y, u0z);
+  lub(ref_alias, pairs, dt);
+  lub(reversed, std::vector<Pair>(pairs.rbegin(), pairs.rend()), dt, u0x, u0y, u0z);
   ASSERT_FALSE(same_bytes(ref.ux, p0.ux));
+  ASSERT_FALSE(same_bytes(reversed.ux, ref.ux));  // the pair order matters
   for (int th : {1, 2}) {
     omp_set_num_threads(th);
     Particles q = p0, qa = p0;
