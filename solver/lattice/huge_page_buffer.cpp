@@ -18,7 +18,7 @@ HugePageBuffer::HugePageBuffer(std::size_t n) : n_(n) {
   const std::size_t bytes = (n * sizeof(double) + kHugePage - 1) / kHugePage * kHugePage;
   p_ = static_cast<double*>(std::aligned_alloc(kHugePage, bytes));
   if (!p_) throw std::bad_alloc();
-  madvise(p_, bytes, MADV_HUGEPAGE);  // advice only: without THP the buffer still works on 4 KiB pages  // advice only: without THP the buffer still works on 4 KiB pages
+  madvise(p_, bytes, MADV_HUGEPAGE);  // advice only: without THP the buffer still works on 4 KiB pages
   std::memset(p_, 0, bytes);          // first touch here, after the advice
 }
 

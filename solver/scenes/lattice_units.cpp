@@ -55,8 +55,8 @@ LatticeUnits derive_unchecked(const RunSpec& s) {
   lu.weight_overlap = (1.0 - lu.solids_fraction) * (lu.rho_s - 1.0) * lu.g * vp / lu.contact_stiffness / lu.d;
   // saturated lubrication (s <= d/100) relaxes a pair at 2 c / m per step
   lu.lubrication_damping = 2.0 * Lubrication{lu.nu}.coefficient(0.0, lu.d) / lu.particle_mass;
-  // Allocation estimate by module (`slurry bench` "memory" counts the real containers: 256 B per
-  // cell, 776 B per particle at the base case, where this gives 256 and 745). Per cell, doubles:
+  // Allocation estimate by module; PeriodicSettling::memory counts the real containers and
+  // tests/unit_memory_estimate.cpp keeps the two within 15%. Per cell, doubles:
   // populations (19, in place), rho and u (4), phi, phi_c and previous phi_c (3), force (3), the
   // bare velocity the coupling interpolates (3); rotation: vorticity (3).
   const double per_cell = (19 + 4 + 3 + 3 + 3) * 8.0 + (s.rotation ? 24.0 : 0.0);
