@@ -1,5 +1,7 @@
 #include "bench.hpp"
+#include "bench_cores.hpp"
 #include "bench_particles.hpp"
+#include "bench_stats.hpp"
 #include "particle_workload.hpp"
 
 #include <omp.h>
@@ -27,12 +29,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-struct Stats { double min, median, max; };
-Stats stats(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return {v.front(), v[v.size() / 2], v.back()};
-}
-std::string json(const Stats& s) { return fmt::format("{{\"min\": {:.4g}, \"median\": {:.4g}, \"max\": {:.4g}}}", s.min, s.median, s.max); }
 
 // Seconds per call of f, best-of style samples: each sample times `calls` calls.
 std::vector<double> time_calls(const std::function<void()>& f, int calls, int reps) {
@@ -101,13 +97,9 @@ LatticeResult lattice_bench(int size, int reps, int steps, RooflineProbe& roof) 
   LatticeGrid g{size, size, size};
   Lattice lat(g, 0.55, 0.1875);
   LatticeSources none;
-  // with the coupling fields the step really reads: phi_c, previous phi_c, a force field
   const auto n = g.n();
-  std::vector<double> phic(n), prev(n), fx(n, 1e-6), fy(n, 0.0), fz(n, 0.0);
-  for (std::int64_t i = 0; i < n; ++i) phic[i] = 0.65 + 0.05 * std::sin(0.1 * double(i)), prev[i] = phic[i];
-  LatticeSources s;
-  s.liquid_fraction = phic.data(), s.liquid_fraction_prev = prev.data();
-  s.force_x = fx.data(), s.force_y = fy.data(), s.force_z = fz.data();
+  const CoupledFields fields(n);
+  const LatticeSources s = fields.sources();
   steps += steps % 2;
   auto mlups = [&](const LatticeSources& src) {
     const auto t0 = Clock::now();
@@ -217,6 +209,7 @@ std::string run(const Options& o) {
     std::string particle_extra = particles_large_box_json(o.repetitions, o.quick);
     if (o.scaling) particle_extra += ",\n   " + scaling_json(o.repetitions, o.quick, th);
     if (ti == 0) particle_extra += ",\n   " + memory_json();
+    if (th > 1) particle_extra += ",\n   " + core_scaling_json(th, o.repetitions, o.quick, o.quick ? 16 : 64);
     std::string modules;
     double total = 0;
     for (double t : scene.timings().seconds) total += t;

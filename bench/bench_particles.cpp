@@ -1,4 +1,5 @@
 #include "bench_particles.hpp"
+#include "bench_stats.hpp"
 #include "particle_workload.hpp"
 
 #include <omp.h>
@@ -34,12 +35,6 @@ double cpu_now() {
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
-struct Stats { double min, median, max; };
-Stats stats(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return {v.front(), v[v.size() / 2], v.back()};
-}
-std::string json(const Stats& s) { return fmt::format("{{\"min\": {:.4g}, \"median\": {:.4g}, \"max\": {:.4g}}}", s.min, s.median, s.max); }
 std::vector<double> time_calls(const std::function<void()>& f, int calls, int reps) {
   f();  // warm up
   std::vector<double> t;

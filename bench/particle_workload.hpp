@@ -9,6 +9,7 @@
 #include "particles/contacts.hpp"
 #include "particles/neighbour_search.hpp"
 #include "particles/packing.hpp"
+#include "particles/spatial_order.hpp"
 #include "scenes/lattice_units.hpp"
 
 namespace slurry::bench {
@@ -20,6 +21,7 @@ struct ParticleWorkload {
     p.diameter = lu.d, p.mass = lu.particle_mass;
     p.box[0] = lu.nx, p.box[1] = lu.ny, p.box[2] = lu.nz;
     build_random_packing(p, lu.n_particles, 1);
+    SpatialOrder().sort(p);  // the storage order the scene keeps (particles barely move in a bench)
     for (std::size_t k = 0; k < p.size(); ++k) p.ux[k] = 1e-3 * std::sin(double(k)), p.fx[k] = -1e-4;
     ux.assign(grid.n(), 1e-3), uy.assign(grid.n(), 0.0), uz.assign(grid.n(), 0.0);
   }
@@ -30,9 +32,9 @@ struct ParticleWorkload {
     liquid_coupling.spread_drag();
   }
   void contacts() {
-    const auto& pairs = ns.find_pairs(p);
+    ns.find_pairs(p);
     contact(p, ns);
-    lub(p, pairs, 1.0);
+    lub(p, ns, 1.0, p.ux, p.uy, p.uz);  // start-of-step velocities = current ones
   }
 
   LatticeGrid grid;

@@ -39,6 +39,7 @@ fs::path newest_restart(const fs::path& dir) {
 void expect_same_state(const fs::path& a, const fs::path& b) {
   io::H5Reader ra(a.string(), "slurry-restart", 1), rb(b.string(), "slurry-restart", 1);
   EXPECT_EQ(ra.get_i64("step"), rb.get_i64("step"));
+  EXPECT_EQ(ra.get_i64("pid"), rb.get_i64("pid"));  // the spatial storage order
   for (const char* name : {"populations", "rho", "ux", "uy", "uz", "liquid_fraction_prev", "px", "py", "pz", "pux",
                            "puy", "puz", "correction", "accumulators", "remedy", "force_x"}) {
     const auto va = ra.get_f64(name), vb = rb.get_f64(name);

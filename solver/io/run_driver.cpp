@@ -189,8 +189,13 @@ struct Driver {
       return out;
     };
     const auto ux = scaled(L.ux(), lu.u_inf), uy = scaled(L.uy(), lu.u_inf), uz = scaled(L.uz(), lu.u_inf);
-    const auto pux = scaled(p.ux, lu.u_inf), puy = scaled(p.uy, lu.u_inf), puz = scaled(p.uz, lu.u_inf);
-    const auto px = scaled(p.x, lu.d), py = scaled(p.y, lu.d), pz = scaled(p.z, lu.d);
+    auto by_id = [&p](const std::vector<double>& v, double by) {  // snapshot row i is particle id i
+      std::vector<double> out(v.size());
+      for (std::size_t k = 0; k < v.size(); ++k) out[p.id[k]] = v[k] / by;
+      return out;
+    };
+    const auto pux = by_id(p.ux, lu.u_inf), puy = by_id(p.uy, lu.u_inf), puz = by_id(p.uz, lu.u_inf);
+    const auto px = by_id(p.x, lu.d), py = by_id(p.y, lu.d), pz = by_id(p.z, lu.d);
     io::SnapshotFields f{lu.nx, lu.ny, lu.nz, 1.0 / lu.d, ux.data(), uy.data(), uz.data(),
                          scene->coupling().solids_fraction().data(), p.size(), px.data(), py.data(), pz.data(),
                          pux.data(), puy.data(), puz.data(), 1.0};

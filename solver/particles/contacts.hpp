@@ -71,23 +71,52 @@ struct Lubrication {
     (*this)(p, pairs, dt, p.ux, p.uy, p.uz);
   }
   // u0*: particle velocities at the start of the step (before drag and contacts).
-  // Serial on purpose: pairs are applied one after the other (each sees the velocities the earlier
-  // pairs left, Gauss-Seidel), so the result depends on the pair order; a parallel version would need
-  // a dependency-ordered schedule to give the same bytes.
+  // Serial: pairs are applied one after the other (each sees the velocities the earlier pairs
+  // left, Gauss-Seidel), so the result depends on the pair order.
   void operator()(Particles& p, const std::vector<Pair>& pairs, double dt, const std::vector<double>& u0x,
                   const std::vector<double>& u0y, const std::vector<double>& u0z) const {
-    for (const Pair& c : pairs) {
-      const double k = coefficient(c.dist - p.diameter, p.diameter);
-      if (k == 0.0) continue;
-      const double v1 = (p.ux[c.j] - p.ux[c.i]) * c.nx + (p.uy[c.j] - p.uy[c.i]) * c.ny +
-                        (p.uz[c.j] - p.uz[c.i]) * c.nz;
-      const double v0 = (u0x[c.j] - u0x[c.i]) * c.nx + (u0y[c.j] - u0y[c.i]) * c.ny + (u0z[c.j] - u0z[c.i]) * c.nz;
-      const double g = 2.0 * k * dt / p.mass, e = std::exp(-g);
-      const double v = v0 * e + (v1 - v0) * (1.0 - e) / g;
-      const double dv = v - v1;
-      p.ux[c.j] += 0.5 * dv * c.nx, p.uy[c.j] += 0.5 * dv * c.ny, p.uz[c.j] += 0.5 * dv * c.nz;
-      p.ux[c.i] -= 0.5 * dv * c.nx, p.uy[c.i] -= 0.5 * dv * c.ny, p.uz[c.i] -= 0.5 * dv * c.nz;
+    for (const Pair& c : pairs) apply(p, c, dt, u0x, u0y, u0z);
+  }
+  // The search's pairs in a colour order that runs in parallel and gives the same bytes for any
+  // thread count: the z layers of the search's cells are grouped into S slabs (S even, at least 2
+  // layers each); a slab's pairs touch its own layers and the next slab's first one, so slabs 0, 2,
+  // 4, ... share no particle, nor do 1, 3, 5, ... All even slabs are swept (in parallel, each in
+  // pair order), then all odd ones. Boxes of fewer than 4 layers (or without the half shell): the
+  // plain pair order, serial.
+  void operator()(Particles& p, const NeighbourSearch& ns, double dt, const std::vector<double>& u0x,
+                  const std::vector<double>& u0y, const std::vector<double>& u0z) const {
+    const std::vector<Pair>& pairs = ns.pairs();
+    const std::vector<std::size_t>& layer = ns.layer_pair_start();
+    const int L = layer.empty() ? 0 : static_cast<int>(layer.size()) - 1;
+    const int S = 2 * (L / 4);
+    if (S < 4) {
+      (*this)(p, pairs, dt, u0x, u0y, u0z);
+      return;
     }
+#pragma omp parallel
+    for (int colour = 0; colour < 2; ++colour) {
+#pragma omp for schedule(static)  // the implicit barrier ends the colour
+      for (int m = 0; m < S / 2; ++m) {
+        const int s = 2 * m + colour;  // slab s: layers [s L / S, (s + 1) L / S)
+        const std::size_t e0 = layer[s * L / S], e1 = layer[(s + 1) * L / S];
+        for (std::size_t e = e0; e < e1; ++e) apply(p, pairs[e], dt, u0x, u0y, u0z);
+      }
+    }
+  }
+
+ private:
+  void apply(Particles& p, const Pair& c, double dt, const std::vector<double>& u0x, const std::vector<double>& u0y,
+             const std::vector<double>& u0z) const {
+    const double k = coefficient(c.dist - p.diameter, p.diameter);
+    if (k == 0.0) return;
+    const double v1 = (p.ux[c.j] - p.ux[c.i]) * c.nx + (p.uy[c.j] - p.uy[c.i]) * c.ny +
+                      (p.uz[c.j] - p.uz[c.i]) * c.nz;
+    const double v0 = (u0x[c.j] - u0x[c.i]) * c.nx + (u0y[c.j] - u0y[c.i]) * c.ny + (u0z[c.j] - u0z[c.i]) * c.nz;
+    const double g = 2.0 * k * dt / p.mass, e = std::exp(-g);
+    const double v = v0 * e + (v1 - v0) * (1.0 - e) / g;
+    const double dv = v - v1;
+    p.ux[c.j] += 0.5 * dv * c.nx, p.uy[c.j] += 0.5 * dv * c.ny, p.uz[c.j] += 0.5 * dv * c.nz;
+    p.ux[c.i] -= 0.5 * dv * c.nx, p.uy[c.i] -= 0.5 * dv * c.ny, p.uz[c.i] -= 0.5 * dv * c.nz;
   }
 };
 

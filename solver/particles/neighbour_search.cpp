@@ -52,6 +52,9 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
   const int T = omp_get_max_threads();
   if (int(buffers_.size()) < T) buffers_.resize(T);
   std::vector<Pair>* buffers = buffers_.data();
+  const int layer_cells = nc[0] * nc[1];
+  if (half_shell_) layer_pair_start_.resize(nc[2] + 1), layer_thread_.resize(nc[2]);
+  else layer_pair_start_.clear();
   // One parallel region: binning (serial, a counting sort keeps each cell in increasing index), then
   // the pair search over contiguous ranges of cells of about equal particle counts, each thread into
   // its own buffer, concatenated in range order: the list is the same for every thread count.
@@ -89,25 +92,35 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
     const double* __restrict ys = ys_.data();
     const double* __restrict zs = zs_.data();
     const int* __restrict cs = cell_start_.data();
-    auto check = [&](int a, int b) {
-      const double dx = min_image(xs[b] - xs[a], Lx), dy = min_image(ys[b] - ys[a], Ly);
-      const double dz = min_image(zs[b] - zs[a], Lz);
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= c2 || r2 == 0.0) return;
+    const double hx = 0.5 * Lx, hy = 0.5 * Ly, hz = 0.5 * Lz;
+    auto emit = [&](int a, int b, double dx, double dy, double dz, double r2) {
       const double r = std::sqrt(r2);
       const int i = srt[a], j = srt[b];
       if (i < j) out.push_back({i, j, dx / r, dy / r, dz / r, r});
       else out.push_back({j, i, -dx / r, -dy / r, -dz / r, r});
     };
+    // The candidates b of particle a in [b0, b1): minimum image by selects (the same values as
+    // min_image), so the only branch left is the hit.
     auto scan = [&](int a, int b0, int b1) {
-      for (int b = b0; b < b1; ++b) check(a, b);
+      const double xa = xs[a], ya = ys[a], za = zs[a];
+      for (int b = b0; b < b1; ++b) {
+        double dx = xs[b] - xa, dy = ys[b] - ya, dz = zs[b] - za;
+        dx = dx > hx ? dx - Lx : dx < -hx ? dx + Lx : dx;
+        dy = dy > hy ? dy - Ly : dy < -hy ? dy + Ly : dy;
+        dz = dz > hz ? dz - Lz : dz < -hz ? dz + Lz : dz;
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 < c2 && r2 != 0.0) emit(a, b, dx, dy, dz, r2);
+      }
     };
+    auto check = [&](int a, int b) { scan(a, b, b + 1); };
     if (half_shell_) {
       // each pair once: same cell with b > a, and the 13 forward neighbour cells, in the order of
       // neighbour_cells_: (0,0,+1), then rows (0,+1,-1..+1), (+1,-1,-1..+1), (+1,0,..), (+1,+1,..).
       // Cells adjacent in x are adjacent in the sorted array (unless the row wraps), so a row of
       // three cells is one contiguous range: the same b in the same order, fewer loop starts.
       for (int c = c0; c < c1; ++c) {
+        if (c % layer_cells == 0)  // local position for now; made global after the concatenation
+          layer_pair_start_[c / layer_cells] = out.size(), layer_thread_[c / layer_cells] = t;
         const int* nb = &neighbour_cells_[neighbour_start_[c]];
         for (int a = cs[c]; a < cs[c + 1]; ++a) {
           if (nb[0] == c + 1) scan(a, a + 1, cs[c + 2]);
@@ -135,6 +148,10 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
       offsets_.assign(nth + 1, 0);
       for (int u = 0; u < nth; ++u) offsets_[u + 1] = offsets_[u] + buffers[u].size();
       pairs_.resize(offsets_[nth]);
+      if (half_shell_) {
+        for (int L = 0; L < nc[2]; ++L) layer_pair_start_[L] += offsets_[layer_thread_[L]];
+        layer_pair_start_[nc[2]] = offsets_[nth];
+      }
     }
     std::copy(out.begin(), out.end(), pairs_.begin() + offsets_[t]);
   }
@@ -143,7 +160,9 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
 }
 
 std::size_t NeighbourSearch::bytes() const {
-  std::size_t b = pairs_.capacity() * sizeof(Pair) + offsets_.capacity() * sizeof(std::size_t);
+  std::size_t b = pairs_.capacity() * sizeof(Pair) +
+                  (offsets_.capacity() + layer_pair_start_.capacity()) * sizeof(std::size_t) +
+                  layer_thread_.capacity() * sizeof(int);
   for (const auto& v : buffers_) b += v.capacity() * sizeof(Pair);
   for (const auto* v : {&neighbour_start_, &neighbour_cells_, &cell_of_, &cell_start_, &sorted_, &fill_, &incident_start_, &incident_})
     b += v->capacity() * sizeof(int);

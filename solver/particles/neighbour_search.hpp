@@ -23,6 +23,10 @@ class NeighbourSearch {
   // parallel in exactly the serial order.
   const std::vector<int>& incident_start() const { return incident_start_; }
   const std::vector<int>& incident() const { return incident_; }
+  // With the half shell (at least 3 cells per side): the pairs found from the cells of z layer L
+  // (cells of equal cz) are pairs()[layer_pair_start()[L] .. layer_pair_start()[L + 1]), and each
+  // touches particles of layers L and L + 1 (wrapped) only. Empty otherwise.
+  const std::vector<std::size_t>& layer_pair_start() const { return layer_pair_start_; }
   // Bytes held (capacities): cell list, positions in cell order, pair list and thread buffers, incidence.
   std::size_t bytes() const;
 
@@ -37,6 +41,8 @@ class NeighbourSearch {
   std::vector<std::vector<Pair>> buffers_;  // one per thread, reused
   std::vector<std::size_t> offsets_;
   std::vector<int> incident_start_, incident_;
+  std::vector<std::size_t> layer_pair_start_;
+  std::vector<int> layer_thread_;  // thread whose cell range holds the layer's first cell
   void build_incidence(int N);
 };
 

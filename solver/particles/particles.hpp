@@ -1,6 +1,7 @@
 // Particle state, structure of arrays. Knows nothing of the lattice.
 #pragma once
 #include <cstdint>
+#include <numeric>
 #include <vector>
 
 namespace slurry {
@@ -12,11 +13,16 @@ struct Particles {
   std::vector<double> ux, uy, uz;   // linear velocities
   std::vector<double> fx, fy, fz;   // non-hydrodynamic force of this step (gravity, contacts)
   std::vector<double> wx, wy, wz;   // angular velocities; empty unless the scene has rotation
+  // Identity of each stored particle (its index in the initial packing): storage is re-sorted in
+  // space (particles/spatial_order.hpp), outputs are written in id order.
+  std::vector<std::int64_t> id;
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n, bool rotation) {
     for (auto* v : {&x, &y, &z, &ux, &uy, &uz, &fx, &fy, &fz}) v->assign(n, 0.0);
     if (rotation) for (auto* v : {&wx, &wy, &wz}) v->assign(n, 0.0);
+    id.resize(n);
+    std::iota(id.begin(), id.end(), 0);
   }
 };
 

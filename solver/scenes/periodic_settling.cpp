@@ -102,6 +102,8 @@ void PeriodicSettling::rotate() {
 void PeriodicSettling::step() {
   const std::size_t N = p_.size();
   ModuleClock clock(timings_);
+  if (SpatialOrder::due(step_)) order_.sort(p_);  // storage follows space: each thread's own particles
+  clock.lap(Module::spatial_sort);
   clipped_since_row_ += coupling_.map_solids_fraction(p_);                  // phi, phi_c (eq. 10)
   clock.lap(Module::map_volume);
   lattice_.bare_velocity(u_bare_x_, u_bare_y_, u_bare_z_);  // j/rho at the start of the step
@@ -111,7 +113,7 @@ void PeriodicSettling::step() {
   std::fill(p_.fx.begin(), p_.fx.end(), net_gravity_);
   std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
   std::fill(p_.fz.begin(), p_.fz.end(), 0.0);
-  const std::vector<Pair>* pairs = neighbours_ ? &neighbours_->find_pairs(p_) : nullptr;
+  if (neighbours_) neighbours_->find_pairs(p_);
   if (lubrication_) u0x_ = p_.ux, u0y_ = p_.uy, u0z_ = p_.uz;  // start-of-step velocities
   clock.lap(Module::neighbour_search);
   if (contacts_) max_overlap_since_row_ = std::max(max_overlap_since_row_, (*contacts_)(p_, *neighbours_));
@@ -119,7 +121,7 @@ void PeriodicSettling::step() {
   const double body[3] = {liquid_body_force_ + correction_[0], correction_[1], correction_[2]};
   coupling_.apply_drag(p_, drag_, 1.0, body);           // eq. 5 with F_h = F_D (eq. 8), implicit
   clock.lap(Module::drag);
-  if (lubrication_) (*lubrication_)(p_, *pairs, 1.0, u0x_, u0y_, u0z_);  // radial lubrication, exact per pair
+  if (lubrication_) (*lubrication_)(p_, *neighbours_, 1.0, u0x_, u0y_, u0z_);  // radial, exact per pair
   clock.lap(Module::lubrication);
   coupling_.spread_drag();                              // -F_D to the lattice (eq. 4)
   clock.lap(Module::spread_force);
@@ -136,6 +138,7 @@ void PeriodicSettling::step() {
   clock.lap(Module::lattice);
   if (spec_.rotation) rotate();
   clock.lap(Module::rotation);
+#pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < N; ++k) {  // eq. 7
     p_.x[k] = wrap(p_.x[k] + p_.ux[k], p_.box[0]);
     p_.y[k] = wrap(p_.y[k] + p_.uy[k], p_.box[1]);
@@ -190,6 +193,7 @@ PeriodicSettling::Memory PeriodicSettling::memory() const {
   for (const auto* v : {&p_.x, &p_.y, &p_.z, &p_.ux, &p_.uy, &p_.uz, &p_.fx, &p_.fy, &p_.fz, &p_.wx, &p_.wy, &p_.wz})
     particles += bytes(*v);
   particles += double(coupling_.particle_bytes()) + bytes(u0x_) + bytes(u0y_) + bytes(u0z_);
+  particles += double(p_.id.capacity() * sizeof(std::int64_t) + order_.bytes());
   if (neighbours_) particles += double(neighbours_->bytes());
   m.per_particle = particles / N;
   m.pairs_per_particle = neighbours_ ? double(neighbours_->pairs().size()) / N : 0.0;
@@ -271,6 +275,7 @@ void PeriodicSettling::save(io::H5Writer& w) const {
   w.put("remedy", {prev_momentum_[0], prev_momentum_[1], prev_momentum_[2], drift_[0], drift_[1], drift_[2],
                    last_liquid_volume_, have_drift_ ? 1.0 : 0.0, last_body_[0], last_body_[1], last_body_[2]});
   w.put_i64("clipped_since_row", {clipped_since_row_});
+  w.put_i64("pid", p_.id);  // storage order of the particle arrays above
 }
 
 void PeriodicSettling::load(const io::H5Reader& r) {
@@ -304,6 +309,17 @@ void PeriodicSettling::load(const io::H5Reader& r) {
     p_.wx = expect(r.get_f64("pwx"), N, "pwx"), p_.wy = expect(r.get_f64("pwy"), N, "pwy");
     p_.wz = expect(r.get_f64("pwz"), N, "pwz");
     vort_x_.assign(n, 0.0), vort_y_.assign(n, 0.0), vort_z_.assign(n, 0.0);
+  }
+  if (r.has("pid")) {  // files written before the spatial sort have none: storage order = id order
+    p_.id = r.get_i64("pid");
+    std::vector<bool> seen(N, false);
+    if (p_.id.size() != N)
+      throw io::CorruptFile(fmt::format("restart dataset 'pid' has {} values, the spec needs {}", p_.id.size(), N));
+    for (const std::int64_t i : p_.id) {
+      if (i < 0 || i >= static_cast<std::int64_t>(N) || seen[i])
+        throw io::CorruptFile(fmt::format("restart dataset 'pid' is not a permutation of 0..{} (value {})", N - 1, i));
+      seen[i] = true;
+    }
   }
   auto c = expect(r.get_f64("correction"), 3, "correction");
   std::copy(c.begin(), c.end(), correction_);

@@ -13,6 +13,7 @@
 #include "particles/contacts.hpp"
 #include "particles/neighbour_search.hpp"
 #include "particles/particles.hpp"
+#include "particles/spatial_order.hpp"
 #include "scenes/lattice_units.hpp"
 
 namespace slurry {
@@ -27,11 +28,11 @@ struct Sample {
 };
 
 // Wall time per module of the step (the scene's cost breakdown, printed at the end of a run).
-enum class Module { map_volume, lattice_moments, interpolate, neighbour_search, contacts, drag, lubrication,
+enum class Module { spatial_sort, map_volume, lattice_moments, interpolate, neighbour_search, contacts, drag, lubrication,
                     spread_force, lattice, rotation, integrate, diagnostics };
-inline constexpr int kModules = 12;
+inline constexpr int kModules = 13;
 inline constexpr const char* kModuleNames[kModules] = {
-    "map_volume", "lattice_moments", "interpolate", "neighbour_search", "contacts", "drag", "lubrication",
+    "spatial_sort", "map_volume", "lattice_moments", "interpolate", "neighbour_search", "contacts", "drag", "lubrication",
     "spread_force", "lattice", "rotation", "integrate", "diagnostics"};
 struct ModuleTimings { double seconds[kModules] = {}; };
 class ModuleClock {
@@ -87,6 +88,7 @@ class PeriodicSettling {
   LatticeUnits lu_;
   Lattice lattice_;
   Particles p_;
+  SpatialOrder order_;  // storage order of p_ (re-sorted every SpatialOrder::kInterval steps)
   Coupling coupling_;
   DragLaw drag_;
   std::optional<NeighbourSearch> neighbours_;

@@ -1,0 +1,123 @@
+#include "bench_cores.hpp"
+#include "bench_stats.hpp"
+#include "particle_workload.hpp"
+
+#include <omp.h>
+#include <sched.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <spdlog/spdlog.h>
+
+#include "io/spec.hpp"
+#include "lattice/lattice.hpp"
+#include "scenes/lattice_units.hpp"
+
+namespace slurry::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+
+// The calling thread's CPUs (the first `want` of them) and a way to pin it and to undo that.
+struct Affinity {
+  cpu_set_t all;
+  std::vector<int> cpus;
+  explicit Affinity(int want) {
+    CPU_ZERO(&all);
+    sched_getaffinity(0, sizeof all, &all);
+    for (int c = 0; c < CPU_SETSIZE && int(cpus.size()) < want; ++c)
+      if (CPU_ISSET(c, &all)) cpus.push_back(c);
+  }
+  static void pin(int cpu) {
+    cpu_set_t s;
+    CPU_ZERO(&s);
+    CPU_SET(cpu, &s);
+    sched_setaffinity(0, sizeof s, &s);
+  }
+  void release() const { sched_setaffinity(0, sizeof all, &all); }
+};
+
+struct Scaling { std::vector<Stats> per_core; Stats threads, speedup_over_mean_core, efficiency; };
+
+// rate(): one sample of the work's rate (units per second) with the current thread count.
+Scaling measure(const Affinity& aff, int threads, int reps, const std::function<double()>& rate) {
+  const std::size_t C = aff.cpus.size();
+  std::vector<std::vector<double>> core(C);
+  std::vector<double> all, speedup, efficiency;
+  for (int r = 0; r < reps; ++r) {
+    double sum = 0;
+    omp_set_num_threads(1);
+    for (std::size_t c = 0; c < C; ++c) {
+      Affinity::pin(aff.cpus[c]);
+      const double x = rate();
+      core[c].push_back(x), sum += x;
+    }
+    aff.release();
+    omp_set_num_threads(threads);
+    const double x = rate();
+    all.push_back(x), speedup.push_back(x / (sum / double(C))), efficiency.push_back(x / sum);
+  }
+  Scaling s;
+  for (auto& v : core) s.per_core.push_back(stats(v));
+  s.threads = stats(all), s.speedup_over_mean_core = stats(speedup), s.efficiency = stats(efficiency);
+  return s;
+}
+
+std::string scaling_json(const Affinity& aff, const Scaling& s, const char* unit) {
+  std::string cores;
+  for (std::size_t c = 0; c < s.per_core.size(); ++c)
+    cores += fmt::format("{}{{\"cpu\": {}, \"{}\": {}}}", c ? ", " : "", aff.cpus[c], unit, json(s.per_core[c]));
+  return fmt::format("{{\"one_thread_per_core\": [{}], \"threads_{}\": {}, \"speedup_over_mean_core\": {}, "
+                     "\"efficiency_over_sum_of_cores\": {}}}",
+                     cores, unit, json(s.threads), json(s.speedup_over_mean_core), json(s.efficiency));
+}
+
+}  // namespace
+
+std::string core_scaling_json(int threads, int reps, bool quick, int lattice_size) {
+  const Affinity aff(threads);
+  if (int(aff.cpus.size()) < threads) return "\"core_scaling\": null";  // fewer CPUs than threads
+  spdlog::info("bench: core scaling: 1 thread on each of CPUs {} and {} threads, particles and lattice {}^3",
+               fmt::join(aff.cpus, ", "), threads, lattice_size);
+  // particles: the base case's coupling and contacts, particle updates per second
+  const RunSpec spec = parse_run_spec("scene: periodic_settling\n", {"numerics.d_over_dx=1", "numerics.lambda_over_d=1.5"},
+                                      "bench");
+  ParticleWorkload w(derive_lattice_units(spec));
+  const int steps = quick ? 2 : 60;
+  auto particles = [&] {
+    w.coupling(), w.contacts();  // this thread count's first call (thread buffers, caches)
+    const auto t0 = Clock::now();
+    for (int s = 0; s < steps; ++s) w.coupling(), w.contacts();
+    return double(steps) * double(w.p.size()) / std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  const Scaling sp = measure(aff, threads, reps, particles);
+  // lattice: the coupled step (phi_c, previous phi_c, force field), MLUPS
+  LatticeGrid g{lattice_size, lattice_size, lattice_size};
+  Lattice lat(g, 0.55, 0.1875);
+  const auto n = g.n();
+  const CoupledFields fields(n);
+  const LatticeSources src = fields.sources();
+  const int lsteps = quick ? 2 : 6;  // even: both AA step kinds alike
+  auto lattice = [&] {
+    lat.step(src);
+    lat.step(src);
+    const auto t0 = Clock::now();
+    for (int s = 0; s < lsteps; ++s) lat.step(src);
+    return double(lsteps) * double(n) / std::chrono::duration<double>(Clock::now() - t0).count() * 1e-6;
+  };
+  const Scaling sl = measure(aff, threads, reps, lattice);
+  spdlog::info("bench: core scaling: particles {:.2f}x the mean core (efficiency {:.2f}), lattice {:.2f}x ({:.2f}), medians",
+               sp.speedup_over_mean_core.median, sp.efficiency.median, sl.speedup_over_mean_core.median,
+               sl.efficiency.median);
+  return fmt::format("\"core_scaling\": {{\"threads\": {}, \"particles\": {}, \"lattice_coupled\": {}}}", threads,
+                     scaling_json(aff, sp, "updates_per_s"), scaling_json(aff, sl, "mlups"));
+}
+
+}  // namespace slurry::bench

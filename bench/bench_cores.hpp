@@ -1,0 +1,16 @@
+// "core_scaling" of `slurry bench`: how T threads compare with one thread on each of the T cores.
+// On a shared VM the cores do not run at the same speed (here one ran up to 35% slower than the
+// other for minutes at a time), so "2 threads / 1 thread" depends on which core the 1-thread run
+// got. Each repetition times one thread pinned to each core in turn, then T threads, back to back;
+// the ratios are per repetition (same moment): speedup over the mean core and efficiency over the
+// sum of the cores' rates (0.9 on equal cores is a speedup of 1.8).
+#pragma once
+#include <string>
+
+namespace slurry::bench {
+
+// JSON member "core_scaling" for `threads` threads (> 1): particles (coupling + contacts at the base
+// case, d = Delta, lambda = 1.5 d) and the coupled lattice step at `lattice_size`^3.
+std::string core_scaling_json(int threads, int reps, bool quick, int lattice_size);
+
+}  // namespace slurry::bench
