@@ -50,7 +50,7 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
   xs_.resize(N), ys_.resize(N), zs_.resize(N);
   sorted_.resize(N);
   const int T = omp_get_max_threads();
-  if (int(buffers_.size()) < T) buffers_.resize(T);
+  if (int(buffers_.size()) < T) buffers_.resize(T), hits_.resize(T);
   std::vector<Pair>* buffers = buffers_.data();
   const int layer_cells = nc[0] * nc[1];
   if (half_shell_) layer_pair_start_.resize(nc[2] + 1), layer_thread_.resize(nc[2]);
@@ -93,26 +93,42 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
     const double* __restrict zs = zs_.data();
     const int* __restrict cs = cell_start_.data();
     const double hx = 0.5 * Lx, hy = 0.5 * Ly, hz = 0.5 * Lz;
-    auto emit = [&](int a, int b, double dx, double dy, double dz, double r2) {
-      const double r = std::sqrt(r2);
-      const int i = srt[a], j = srt[b];
-      if (i < j) out.push_back({i, j, dx / r, dy / r, dz / r, r});
-      else out.push_back({j, i, -dx / r, -dy / r, -dz / r, r});
+    // Candidates b of particle a in [b0, b1) within the cut-off are appended to hits, branch-free
+    // (minimum image by selects, the same values as min_image); emit() then writes the pairs of a in
+    // candidate order. Keeps the unpredictable hit test out of the candidate loop.
+    std::vector<int>& hits = hits_[t];
+    int n_hits = 0;
+    auto separation = [&](int a, int b, double& dx, double& dy, double& dz) {
+      dx = xs[b] - xs[a], dy = ys[b] - ys[a], dz = zs[b] - zs[a];
+      dx = dx > hx ? dx - Lx : dx < -hx ? dx + Lx : dx;
+      dy = dy > hy ? dy - Ly : dy < -hy ? dy + Ly : dy;
+      dz = dz > hz ? dz - Lz : dz < -hz ? dz + Lz : dz;
+      return dx * dx + dy * dy + dz * dz;
     };
-    // The candidates b of particle a in [b0, b1): minimum image by selects (the same values as
-    // min_image), so the only branch left is the hit.
     auto scan = [&](int a, int b0, int b1) {
-      const double xa = xs[a], ya = ys[a], za = zs[a];
+      if (std::size_t(n_hits + b1 - b0) > hits.size()) hits.resize(2 * std::size_t(n_hits + b1 - b0));
+      int* __restrict h = hits.data() + n_hits;
+      int m = 0;
       for (int b = b0; b < b1; ++b) {
-        double dx = xs[b] - xa, dy = ys[b] - ya, dz = zs[b] - za;
-        dx = dx > hx ? dx - Lx : dx < -hx ? dx + Lx : dx;
-        dy = dy > hy ? dy - Ly : dy < -hy ? dy + Ly : dy;
-        dz = dz > hz ? dz - Lz : dz < -hz ? dz + Lz : dz;
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 < c2 && r2 != 0.0) emit(a, b, dx, dy, dz, r2);
+        double dx, dy, dz;
+        const double r2 = separation(a, b, dx, dy, dz);
+        h[m] = b;
+        m += (r2 < c2) & (r2 != 0.0);
       }
+      n_hits += m;
     };
-    auto check = [&](int a, int b) { scan(a, b, b + 1); };
+    auto emit = [&](int a) {
+      for (int q = 0; q < n_hits; ++q) {
+        const int b = hits[q];
+        double dx, dy, dz;
+        const double r = std::sqrt(separation(a, b, dx, dy, dz));
+        const int i = srt[a], j = srt[b];
+        if (i < j) out.push_back({i, j, dx / r, dy / r, dz / r, r});
+        else out.push_back({j, i, -dx / r, -dy / r, -dz / r, r});
+      }
+      n_hits = 0;
+    };
+    auto check = [&](int a, int b) { scan(a, b, b + 1), emit(a); };
     if (half_shell_) {
       // each pair once: same cell with b > a, and the 13 forward neighbour cells, in the order of
       // neighbour_cells_: (0,0,+1), then rows (0,+1,-1..+1), (+1,-1,-1..+1), (+1,0,..), (+1,+1,..).
@@ -131,6 +147,7 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
             else
               for (int q = 1 + 3 * m; q <= 3 + 3 * m; ++q) scan(a, cs[nb[q]], cs[nb[q] + 1]);
           }
+          emit(a);
         }
       }
     } else {
@@ -164,6 +181,7 @@ std::size_t NeighbourSearch::bytes() const {
                   (offsets_.capacity() + layer_pair_start_.capacity()) * sizeof(std::size_t) +
                   layer_thread_.capacity() * sizeof(int);
   for (const auto& v : buffers_) b += v.capacity() * sizeof(Pair);
+  for (const auto& v : hits_) b += v.capacity() * sizeof(int);
   for (const auto* v : {&neighbour_start_, &neighbour_cells_, &cell_of_, &cell_start_, &sorted_, &fill_, &incident_start_, &incident_})
     b += v->capacity() * sizeof(int);
   for (const auto* v : {&xs_, &ys_, &zs_}) b += v->capacity() * sizeof(double);

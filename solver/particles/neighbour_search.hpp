@@ -39,6 +39,7 @@ class NeighbourSearch {
   bool half_shell_ = false;
   std::vector<Pair> pairs_;
   std::vector<std::vector<Pair>> buffers_;  // one per thread, reused
+  std::vector<std::vector<int>> hits_;      // per thread: candidates of one particle within the cut-off
   std::vector<std::size_t> offsets_;
   std::vector<int> incident_start_, incident_;
   std::vector<std::size_t> layer_pair_start_;
