@@ -14,7 +14,10 @@ void SpatialOrder::sort(Particles& p) {
   }
   const std::int64_t nx = std::max<std::int64_t>(1, std::int64_t(std::ceil(p.box[0])));
   const std::int64_t ny = std::max<std::int64_t>(1, std::int64_t(std::ceil(p.box[1])));
-  auto cell = [](double x, std::int64_t n) { return std::min(n - 1, std::max<std::int64_t>(0, std::int64_t(x))); };
+  auto cell = [](double x, std::int64_t n) -> std::int64_t {  // no float-to-int cast of NaN or of huge values
+    if (!(x >= 1.0)) return 0;
+    return x < double(n - 1) ? std::int64_t(x) : n - 1;
+  };
   keys_.resize(N);
   const std::int64_t nz = std::max<std::int64_t>(1, std::int64_t(std::ceil(p.box[2])));
 #pragma omp parallel for schedule(static)
