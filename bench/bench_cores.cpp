@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <vector>
 
 #include <fmt/format.h>
@@ -35,18 +36,19 @@ struct Affinity {
     for (int c = 0; c < CPU_SETSIZE && int(cpus.size()) < want; ++c)
       if (CPU_ISSET(c, &all)) cpus.push_back(c);
   }
-  static void pin(int cpu) {
+  static bool pin(int cpu) {
     cpu_set_t s;
     CPU_ZERO(&s);
     CPU_SET(cpu, &s);
-    sched_setaffinity(0, sizeof s, &s);
+    return sched_setaffinity(0, sizeof s, &s) == 0 && sched_getcpu() == cpu;
   }
-  void release() const { sched_setaffinity(0, sizeof all, &all); }
+  bool release() const { return sched_setaffinity(0, sizeof all, &all) == 0; }
 };
 
 struct Scaling { std::vector<Stats> per_core; Stats threads, speedup_over_mean_core, efficiency; };
 
-// rate(): one sample of the work's rate (units per second) with the current thread count.
+// rate(): one sample of the work's rate (units per second) with the current thread count. Throws
+// std::runtime_error if the calling thread cannot be pinned.
 Scaling measure(const Affinity& aff, int threads, int reps, const std::function<double()>& rate) {
   const std::size_t C = aff.cpus.size();
   std::vector<std::vector<double>> core(C);
@@ -55,11 +57,11 @@ Scaling measure(const Affinity& aff, int threads, int reps, const std::function<
     double sum = 0;
     omp_set_num_threads(1);
     for (std::size_t c = 0; c < C; ++c) {
-      Affinity::pin(aff.cpus[c]);
+      if (!Affinity::pin(aff.cpus[c])) throw std::runtime_error(fmt::format("cannot pin to CPU {}", aff.cpus[c]));
       const double x = rate();
       core[c].push_back(x), sum += x;
     }
-    aff.release();
+    if (!aff.release()) throw std::runtime_error("cannot restore the CPU affinity");
     omp_set_num_threads(threads);
     const double x = rate();
     all.push_back(x), speedup.push_back(x / (sum / double(C))), efficiency.push_back(x / sum);
@@ -84,6 +86,10 @@ std::string scaling_json(const Affinity& aff, const Scaling& s, const char* unit
 std::string core_scaling_json(int threads, int reps, bool quick, int lattice_size) {
   const Affinity aff(threads);
   if (int(aff.cpus.size()) < threads) return "\"core_scaling\": null";  // fewer CPUs than threads
+  // Worker threads inherit the affinity of the thread that creates them: create the team unpinned.
+  omp_set_num_threads(threads);
+#pragma omp parallel
+  { [[maybe_unused]] volatile int team = omp_get_thread_num(); }
   spdlog::info("bench: core scaling: 1 thread on each of CPUs {} and {} threads, particles and lattice {}^3",
                fmt::join(aff.cpus, ", "), threads, lattice_size);
   // particles: the base case's coupling and contacts, particle updates per second
@@ -97,7 +103,6 @@ std::string core_scaling_json(int threads, int reps, bool quick, int lattice_siz
     for (int s = 0; s < steps; ++s) w.coupling(), w.contacts();
     return double(steps) * double(w.p.size()) / std::chrono::duration<double>(Clock::now() - t0).count();
   };
-  const Scaling sp = measure(aff, threads, reps, particles);
   // lattice: the coupled step (phi_c, previous phi_c, force field), MLUPS
   LatticeGrid g{lattice_size, lattice_size, lattice_size};
   Lattice lat(g, 0.55, 0.1875);
@@ -112,7 +117,15 @@ std::string core_scaling_json(int threads, int reps, bool quick, int lattice_siz
     for (int s = 0; s < lsteps; ++s) lat.step(src);
     return double(lsteps) * double(n) / std::chrono::duration<double>(Clock::now() - t0).count() * 1e-6;
   };
-  const Scaling sl = measure(aff, threads, reps, lattice);
+  Scaling sp, sl;
+  try {
+    sp = measure(aff, threads, reps, particles);
+    sl = measure(aff, threads, reps, lattice);
+  } catch (const std::runtime_error& e) {
+    aff.release();
+    spdlog::warn("bench: core scaling left out: {}", e.what());
+    return "\"core_scaling\": null";
+  }
   spdlog::info("bench: core scaling: particles {:.2f}x the mean core (efficiency {:.2f}), lattice {:.2f}x ({:.2f}), medians",
                sp.speedup_over_mean_core.median, sp.efficiency.median, sl.speedup_over_mean_core.median,
                sl.efficiency.median);

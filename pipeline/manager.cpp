@@ -194,9 +194,8 @@ Manager::Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<E
 //   total_steps * (cells * kCostPerCell + particles * (kCostPerParticle + kCostPerStencilCell * W^3))
 //     + particles * kCostStartPerParticle
 // with W = floor(2 lambda) + 2 the stencil's cells per side (lambda in lattice units; none for uniform
-// mapping). The three rates are the 1-thread fit of `slurry bench --json --scaling --threads 1`
-// (JSON "scaling" -> "fit", in us and ns; the same numbers as CostModel in bench/bench_particles.hpp:
-// keep them equal), 2-core development machine, 2026-12-13, with the in-place (AA) lattice. kCostPerCell is all the per-cell work of a
+// mapping). The three rates (the same numbers as CostModel in bench/bench_particles.hpp: keep them
+// equal) are fitted to finished runs on the 2-core development machine. kCostPerCell is all the per-cell work of a
 // step (lattice step, bare velocity, coupling fields, diagnostics). When a kernel changes, rerun the
 // bench and the quick.yaml check of pipeline/README.md and keep the rates that predict finished runs
 // (2026-12-16, spatially sorted particles: refitted to the core-seconds of the 17 finished runs of

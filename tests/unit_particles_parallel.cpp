@@ -139,9 +139,9 @@ TEST(ParallelCoupling, PlaneOwnerSpreadingIsThreadCountIndependent) {
 }
 
 // Lubrication gives the same bytes for 1 and 2 threads, with start-of-step velocities apart from
-// the current ones and aliased to them: a guard for any parallel version of the sweep. The result
-// depends on the pair order (each pair sees the velocities the earlier pairs left), so a version
-// that reorders the pairs would fail here: the reversed order gives other bytes. The physics of the
+// the current ones and aliased to them (the serial overload, which sweeps in the given order). The
+// result depends on the pair order (each pair sees the velocities the earlier pairs left): the
+// reversed order gives other bytes. The scene's coloured sweep is another order, tested below. The physics of the
 // sweep (exact pairwise decay, momentum) is checked in unit_contacts.cpp.
 TEST(ParallelLubrication, SameBytesForOneAndTwoThreadsInPairOrder) {
   ThreadGuard guard;
@@ -169,6 +169,41 @@ TEST(ParallelLubrication, SameBytesForOneAndTwoThreadsInPairOrder) {
     EXPECT_TRUE(same_bytes(q.ux, ref.ux) && same_bytes(q.uy, ref.uy) && same_bytes(q.uz, ref.uz)) << th << " threads";
     EXPECT_TRUE(same_bytes(qa.ux, ref_alias.ux) && same_bytes(qa.uy, ref_alias.uy) && same_bytes(qa.uz, ref_alias.uz))
         << th << " threads, u0 = u";
+  }
+}
+
+// What the coloured sweep's disjointness rests on, checked from the positions (no threads, so no
+// race needs to show): the pairs of layer L's range have both particles in layers L or L + 1 (mod
+// the layer count), and the slabs of one colour touch disjoint sets of particles.
+TEST(ParallelLubrication, LayerRangesTouchTwoLayersAndSlabsOfAColourAreDisjoint) {
+  for (auto box : {std::vector<double>{24, 12, 12}, std::vector<double>{12, 12, 26}, std::vector<double>{10, 9, 9.5}}) {
+    const std::size_t n = static_cast<std::size_t>(0.3 * box[0] * box[1] * box[2] / (M_PI / 6.0));
+    Particles p = dense_particles(box[0], box[1], box[2], n, 9);
+    NeighbourSearch ns(1.1);
+    const std::vector<Pair>& pairs = ns.find_pairs(p);
+    const std::vector<std::size_t>& layer = ns.layer_pair_start();
+    const int L = int(std::floor(box[2] / 1.1)), S = 2 * (L / 4);
+    ASSERT_EQ(layer.size(), std::size_t(L + 1));
+    EXPECT_EQ(layer.front(), 0u);
+    EXPECT_EQ(layer.back(), pairs.size());
+    const double sz = L / box[2];  // the search's own expression for the layer
+    auto layer_of = [&](int k) { return std::min(L - 1, int(p.z[k] * sz)); };
+    for (int l = 0; l < L; ++l) {
+      ASSERT_LE(layer[l], layer[l + 1]);
+      for (std::size_t e = layer[l]; e < layer[l + 1]; ++e)
+        for (int k : {pairs[e].i, pairs[e].j})
+          EXPECT_TRUE(layer_of(k) == l || layer_of(k) == (l + 1) % L) << "pair " << e << " of layer " << l;
+    }
+    ASSERT_GE(S, 4) << "box z " << box[2];
+    for (int colour = 0; colour < 2; ++colour) {
+      std::vector<int> owner(p.size(), -1);
+      for (int s = colour; s < S; s += 2)
+        for (std::size_t e = layer[s * L / S]; e < layer[(s + 1) * L / S]; ++e)
+          for (int k : {pairs[e].i, pairs[e].j}) {
+            EXPECT_TRUE(owner[k] == -1 || owner[k] == s) << "particle " << k << " in slabs " << owner[k] << " and " << s;
+            owner[k] = s;
+          }
+    }
   }
 }
 

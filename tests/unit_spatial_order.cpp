@@ -7,9 +7,12 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <numeric>
+#include <unistd.h>
 #include <vector>
 
+#include "io/h5archive.hpp"
 #include "io/spec.hpp"
 #include "particles/packing.hpp"
 #include "particles/spatial_order.hpp"
@@ -88,6 +91,7 @@ TEST(SpatialOrder, SceneGivesTheSameBytesForOneAndTwoThreads) {
   const RunSpec spec = parse_run_spec("scene: periodic_settling\n", {"physics.rotation=true"}, "test");
   const LatticeUnits lu = derive_lattice_units(spec);
   ASSERT_EQ(lu.nz, 12);
+  ASSERT_GE(int(std::floor(lu.nz / (1.1 * lu.d))), 8);  // search-cell layers: the coloured lubrication runs
   std::vector<double> state[2];
   std::vector<std::int64_t> ids[2];
   for (int th : {1, 2}) {
@@ -108,4 +112,62 @@ TEST(SpatialOrder, SceneGivesTheSameBytesForOneAndTwoThreads) {
   EXPECT_NE(ids[0], iota);  // the storage order did change
   ASSERT_EQ(state[0].size(), state[1].size());
   EXPECT_EQ(0, std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)));
+}
+
+// Restart files: `pid` round-trips; a file without it (earlier versions) loads with storage order =
+// id order; a `pid` that is not a permutation of 0..N-1, or of the wrong length, is a corrupt file.
+TEST(SpatialOrder, RestartPidRoundTripsAndIsChecked) {
+  namespace fs = std::filesystem;
+  const RunSpec spec = parse_run_spec("scene: periodic_settling\n", {"suspension.d_over_nx=0.083333333333333333"}, "test");
+  const LatticeUnits lu = derive_lattice_units(spec);
+  PeriodicSettling a(spec, lu);
+  a.initialise();
+  for (int s = 0; s < 60; ++s) a.step();  // sorted at steps 0 and 50
+  const fs::path dir = fs::temp_directory_path() / ("slurry_pid_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string f1 = (dir / "a.h5").string();
+  {
+    io::H5Writer w(f1, "slurry-restart", 1);
+    a.save(w);
+    w.commit();
+  }
+  const io::H5Reader r1(f1, "slurry-restart", 1);
+  PeriodicSettling b(spec, lu);
+  b.load(r1);
+  EXPECT_EQ(b.particles().id, a.particles().id);
+  EXPECT_EQ(b.particles().x, a.particles().x);
+  // the same file with `pid` left out or replaced
+  auto copy = [&](const std::string& name, const std::vector<std::int64_t>* pid) {
+    const std::string path = (dir / name).string();
+    io::H5Writer w(path, "slurry-restart", 1);
+    for (const std::string& ds : r1.names()) {
+      if (ds == "pid") {
+        if (pid) w.put_i64("pid", *pid);
+      } else if (ds == "step" || ds == "clipped_since_row") {
+        w.put_i64(ds, r1.get_i64(ds));
+      } else {
+        w.put(ds, r1.get_f64(ds));
+      }
+    }
+    w.commit();
+    return path;
+  };
+  PeriodicSettling c(spec, lu);
+  c.load(io::H5Reader(copy("no_pid.h5", nullptr), "slurry-restart", 1));
+  std::vector<std::int64_t> iota(a.particles().size());
+  std::iota(iota.begin(), iota.end(), 0);
+  EXPECT_EQ(c.particles().id, iota);
+  EXPECT_EQ(c.particles().x, a.particles().x);  // the stored order, taken as id order
+  std::vector<std::int64_t> twice = a.particles().id;
+  twice[1] = twice[0];
+  std::vector<std::int64_t> out_of_range = a.particles().id;
+  out_of_range[0] = std::int64_t(out_of_range.size());
+  std::vector<std::int64_t> short_list(a.particles().id.begin(), a.particles().id.end() - 1);
+  int k = 0;
+  for (const auto* bad : {&twice, &out_of_range, &short_list}) {
+    PeriodicSettling d(spec, lu);
+    const io::H5Reader r(copy("bad" + std::to_string(k++) + ".h5", bad), "slurry-restart", 1);
+    EXPECT_THROW(d.load(r), io::CorruptFile) << "bad pid " << k;
+  }
+  fs::remove_all(dir);
 }

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <thread>
 
+#include <hdf5.h>
+
 #include "io/h5archive.hpp"
 #include "io/run_driver.hpp"
 
@@ -127,5 +129,55 @@ TEST(Restart, EmptyScalarDatasetFallsBackToThePreviousFile) {
   ASSERT_EQ(kFinished, run_resume((base / "split").string(), {"run.duration=8"}));
   EXPECT_EQ(slurp(base / "straight" / "series.csv"), slurp(base / "split" / "series.csv"));
   expect_same_state(newest_restart(base / "straight"), newest_restart(base / "split"));
+  fs::remove_all(base);
+}
+
+// The base-case box with 2 threads: the coloured parallel lubrication (10 layers of search cells)
+// and the spatial sort (every 50 steps; the split lands on step 100, a sort step) through a resume.
+// The final snapshot lists particle id i in row i: it equals the restart file's arrays put in id
+// order by their `pid` (d = Delta here, so snapshot lengths / d are the lattice positions).
+TEST(Restart, BaseBoxTwoThreadsResumeAndSnapshotInIdOrder) {
+  const fs::path base = fresh_dir("base2");
+  fs::create_directories(base);
+  std::ofstream(base / "spec.yaml") << "scene: periodic_settling\nrun:\n  duration: 3\n  snapshot_every: 1\n"
+                                       "  restart_every: 1\n  progress_every: 1000\n  threads: 2\n";
+  const std::string spec = (base / "spec.yaml").string();
+  ASSERT_EQ(kFinished, run_new(spec, (base / "straight").string(), {}));
+  ASSERT_EQ(kFinished, run_new(spec, (base / "split").string(), {"run.duration=2"}));
+  ASSERT_EQ(kFinished, run_resume((base / "split").string(), {"run.duration=3"}));
+  EXPECT_EQ(slurp(base / "straight" / "series.csv"), slurp(base / "split" / "series.csv"));
+  const fs::path restart = newest_restart(base / "straight");
+  expect_same_state(restart, newest_restart(base / "split"));
+  io::H5Reader r(restart.string(), "slurry-restart", 1);
+  const std::int64_t step = r.get_i64("step").at(0);
+  const std::vector<std::int64_t> pid = r.get_i64("pid");
+  const auto px = r.get_f64("px"), puy = r.get_f64("puy");
+  ASSERT_EQ(pid.size(), px.size());
+  std::vector<double> x_by_id(px.size()), uy_by_id(px.size());
+  bool reordered = false;
+  for (std::size_t k = 0; k < pid.size(); ++k) {
+    x_by_id[pid[k]] = px[k], uy_by_id[pid[k]] = puy[k];
+    reordered |= pid[k] != std::int64_t(k);
+  }
+  EXPECT_TRUE(reordered) << "the storage order never changed";
+  char name[64];
+  std::snprintf(name, sizeof name, "snap_%08lld.h5", static_cast<long long>(step));
+  const fs::path snap = base / "straight" / "snapshots" / name;
+  ASSERT_TRUE(fs::exists(snap)) << snap;
+  const hid_t f = H5Fopen(snap.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  auto read = [&](const char* ds_name) {
+    const hid_t ds = H5Dopen2(f, ds_name, H5P_DEFAULT);
+    const hid_t sp = H5Dget_space(ds);
+    std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(sp)));
+    H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    H5Sclose(sp), H5Dclose(ds);
+    return v;
+  };
+  const auto sx = read("particles/x"), suy = read("particles/uy");
+  H5Fclose(f);
+  EXPECT_EQ(sx, x_by_id);
+  ASSERT_EQ(suy.size(), uy_by_id.size());
+  for (std::size_t i = 0; i < suy.size(); ++i) EXPECT_NEAR(suy[i] * 0.02, uy_by_id[i], 1e-15) << "particle " << i;
   fs::remove_all(base);
 }

@@ -81,8 +81,8 @@ struct Lubrication {
   // thread count: the z layers of the search's cells are grouped into S slabs (S even, at least 2
   // layers each); a slab's pairs touch its own layers and the next slab's first one, so slabs 0, 2,
   // 4, ... share no particle, nor do 1, 3, 5, ... All even slabs are swept (in parallel, each in
-  // pair order), then all odd ones. Boxes of fewer than 4 layers (or without the half shell): the
-  // plain pair order, serial.
+  // pair order), then all odd ones. Boxes of fewer than 8 layers (S < 4) or without the half shell:
+  // the plain pair order, serial.
   void operator()(Particles& p, const NeighbourSearch& ns, double dt, const std::vector<double>& u0x,
                   const std::vector<double>& u0y, const std::vector<double>& u0z) const {
     const std::vector<Pair>& pairs = ns.pairs();
