@@ -2,6 +2,8 @@
 // coupling = map volume, interpolate u and phi, drag, spread force; contacts = neighbour search,
 // soft sphere, lubrication. Shared by the particle section of bench.cpp and bench_particles.cpp.
 #pragma once
+#include <omp.h>
+
 #include <cmath>
 #include <vector>
 
@@ -10,6 +12,7 @@
 #include "particles/neighbour_search.hpp"
 #include "particles/packing.hpp"
 #include "particles/spatial_order.hpp"
+#include "parallel/work_split.hpp"
 #include "scenes/lattice_units.hpp"
 
 namespace slurry::bench {
@@ -26,6 +29,7 @@ struct ParticleWorkload {
     ux.assign(grid.n(), 1e-3), uy.assign(grid.n(), 0.0), uz.assign(grid.n(), 0.0);
   }
   void coupling() {
+    WorkSplit::instance().adapt(omp_get_max_threads());  // as the scene does once per step
     liquid_coupling.map_solids_fraction(p);
     liquid_coupling.interpolate(p, ux, uy, uz);
     liquid_coupling.apply_drag(p, law, 1.0, accel);

@@ -6,6 +6,8 @@
 
 #include <omp.h>
 
+#include "parallel/work_split.hpp"
+
 namespace slurry {
 
 Coupling::Coupling(LatticeGrid grid, double lambda, double max_phi)
@@ -46,7 +48,8 @@ void Coupling::size_stencils(const Particles& p) {
 // positions (keys in order, threads in order within a key), then every thread fills its entries.
 void Coupling::build_stencils_and_planes(const Particles& p) {
   const int T = omp_get_num_threads(), t = omp_get_thread_num();
-  const std::size_t N = p.size(), k0 = N * t / T, k1 = N * (t + 1) / T;
+  const WorkSplit& split = WorkSplit::instance();  // contiguous particle ranges in index order
+  const std::size_t N = p.size(), k0 = split.begin(t, T, N), k1 = split.begin(t + 1, T, N);
   const int W = W_, nx = grid_.nx, ny = grid_.ny, nz = grid_.nz, G = groups_, keys = nz * G;
   auto wrap_start = [](int s, int n) { return ((s % n) + n) % n; };
   const std::int64_t row = nx, plane = std::int64_t(nx) * ny;
@@ -99,7 +102,7 @@ void Coupling::plane_range(int t, int T, int& z0, int& z1) const {
   auto first = [&](int u) {
     if (u <= 0) return 0;
     if (u >= T) return nz;
-    const int target = int(std::int64_t(plane_start_[nz]) * u / T);
+    const int target = int(WorkSplit::instance().begin(u, T, plane_start_[nz]));  // the thread's share of entries
     const int z = int(std::lower_bound(plane_start_.begin(), plane_start_.end() - 1, target) - plane_start_.begin());
     return z > 0 && target - plane_start_[z - 1] < plane_start_[z] - target ? z - 1 : z;  // the nearer boundary
   };
@@ -157,13 +160,20 @@ void Coupling::interpolate(const Particles& p, const std::vector<double>& ux, co
     std::fill(phi_seen.begin(), phi_seen.end(), global_phi_);
     return;
   }
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < N; ++k) {
-    double sx = 0, sy = 0, sz = 0, sp = 0;
-    for_each_weight(k, 1.0, [&](std::int64_t i, double w) {
-      sx += w * ux[i], sy += w * uy[i], sz += w * uz[i], sp += w * phi_[i];
-    });
-    u_seen_x[k] = sx, u_seen_y[k] = sy, u_seen_z[k] = sz, phi_seen[k] = sp;
+  // the loop that measures each thread's speed for WorkSplit (per-particle work, any split)
+#pragma omp parallel
+  {
+    const double t0 = omp_get_wtime();
+    std::int64_t k0, k1;
+    my_range(std::int64_t(N), k0, k1);
+    for (std::int64_t k = k0; k < k1; ++k) {
+      double sx = 0, sy = 0, sz = 0, sp = 0;
+      for_each_weight(std::size_t(k), 1.0, [&](std::int64_t i, double w) {
+        sx += w * ux[i], sy += w * uy[i], sz += w * uz[i], sp += w * phi_[i];
+      });
+      u_seen_x[k] = sx, u_seen_y[k] = sy, u_seen_z[k] = sz, phi_seen[k] = sp;
+    }
+    WorkSplit::instance().record(omp_get_thread_num(), omp_get_wtime() - t0);
   }
 }
 
@@ -183,8 +193,11 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
   const std::size_t N = p.size();
   drag_x.resize(N), drag_y.resize(N), drag_z.resize(N);
   const double m = p.mass, vp = M_PI * p.diameter * p.diameter * p.diameter / 6.0;
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < N; ++k) {
+#pragma omp parallel
+  {
+  std::int64_t k0, k1;
+  my_range(std::int64_t(N), k0, k1);
+  for (std::int64_t k = k0; k < k1; ++k) {
     // Two-body exact integration of the linear drag: particle (mass m) and the liquid it drags
     // along, of effective mass M = V_p rho phi_c / phi (each particle's share of the liquid: exact
     // for the collective mode, which is what an explicit liquid side makes unstable at low Re).
@@ -206,6 +219,7 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
     p.ux[k] += (drag_x[k] + p.fx[k]) * dt / m;
     p.uy[k] += (drag_y[k] + p.fy[k]) * dt / m;
     p.uz[k] += (drag_z[k] + p.fz[k]) * dt / m;
+  }
   }
 }
 

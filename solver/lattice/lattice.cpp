@@ -1,4 +1,5 @@
 #include "lattice/lattice.hpp"
+#include "parallel/work_split.hpp"
 
 #include <stdexcept>
 #include <utility>
@@ -262,8 +263,11 @@ void Lattice::bare_velocity(std::vector<double>& vx, std::vector<double>& vy, st
   vx.resize(n), vy.resize(n), vz.resize(n);
   const double* A = pop();
   const int p = parity_;
-#pragma omp parallel for schedule(static)
-  for (int z = 0; z < nz; ++z)
+#pragma omp parallel
+  {
+  std::int64_t z0, z1;
+  my_range(nz, z0, z1);  // the thread's planes (WorkSplit): where its particles are
+  for (int z = int(z0); z < int(z1); ++z)
     for (int y = 0; y < ny; ++y) {
       std::int64_t rd[Q], wr[Q], erd[Q], ewr[Q];
       const std::int64_t row = grid_.index(0, y, z);
@@ -275,6 +279,7 @@ void Lattice::bare_velocity(std::vector<double>& vx, std::vector<double>& vy, st
         if (nx == 1) break;
       }
     }
+  }
 }
 
 void Lattice::step(const LatticeSources& s) {
@@ -292,8 +297,11 @@ void Lattice::step(const LatticeSources& s) {
   double* A = pop();
   const int p = parity_;
 
-#pragma omp parallel for schedule(static)
-  for (int z = 0; z < nz; ++z)
+#pragma omp parallel
+  {
+  std::int64_t z0, z1;
+  my_range(nz, z0, z1);  // the thread's planes (WorkSplit): where its particles are
+  for (int z = int(z0); z < int(z1); ++z)
     for (int y = 0; y < ny; ++y) {
       std::int64_t rd[Q], wr[Q], erd[Q], ewr[Q];
       const std::int64_t row = grid_.index(0, y, z);
@@ -311,6 +319,7 @@ void Lattice::step(const LatticeSources& s) {
         if (nx == 1) break;
       }
     }
+  }
   parity_ = 1 - parity_;
 }
 

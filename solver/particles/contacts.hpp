@@ -5,6 +5,7 @@
 
 #include "particles/neighbour_search.hpp"
 #include "particles/particles.hpp"
+#include "parallel/work_split.hpp"
 
 namespace slurry {
 
@@ -33,8 +34,11 @@ struct SoftSphereContact {
     const int N = static_cast<int>(p.size());
     const double d = p.diameter, k = stiffness;
     double max_overlap = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : max_overlap)
-    for (int i = 0; i < N; ++i) {
+#pragma omp parallel reduction(max : max_overlap)
+    {
+    std::int64_t i0, i1;
+    my_range(N, i0, i1);  // the thread's own particles (WorkSplit)
+    for (int i = int(i0); i < int(i1); ++i) {
       double fx = p.fx[i], fy = p.fy[i], fz = p.fz[i];
       for (int e = start[i]; e < start[i + 1]; ++e) {
         const Pair& c = pairs[inc[e]];
@@ -46,6 +50,7 @@ struct SoftSphereContact {
         else fx -= F * c.nx, fy -= F * c.ny, fz -= F * c.nz;
       }
       p.fx[i] = fx, p.fy[i] = fy, p.fz[i] = fz;
+    }
     }
     return max_overlap / p.diameter;
   }

@@ -6,6 +6,8 @@
 
 #include <omp.h>
 
+#include "parallel/work_split.hpp"
+
 namespace slurry {
 
 // Cell list by counting sort (particles of a cell contiguous, in increasing index), and per cell
@@ -78,10 +80,10 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
 #pragma omp for schedule(static)
     for (int a = 0; a < N; ++a) xs_[a] = p.x[sorted_[a]], ys_[a] = p.y[sorted_[a]], zs_[a] = p.z[sorted_[a]];
     const int nth = omp_get_num_threads(), t = omp_get_thread_num();
-    // cells [c0, c1): the first cells holding particle t N / nth and (t + 1) N / nth
+    // cells [c0, c1): from the cell holding the first particle of this thread's share (WorkSplit) to the next one's
     auto first_cell = [&](int t) {
       if (t >= nth) return ncell;
-      const int target = int(std::int64_t(t) * N / nth);
+      const int target = int(WorkSplit::instance().begin(t, nth, N));  // the thread's share of particles
       return int(std::upper_bound(cell_start_.begin(), cell_start_.end(), target) - cell_start_.begin()) - 1;
     };
     const int c0 = t == 0 ? 0 : first_cell(t), c1 = first_cell(t + 1);

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include <fmt/format.h>
 
 #include "io/h5archive.hpp"
+#include "parallel/work_split.hpp"
 #include "particles/packing.hpp"
 
 namespace slurry {
@@ -102,6 +105,7 @@ void PeriodicSettling::rotate() {
 void PeriodicSettling::step() {
   const std::size_t N = p_.size();
   ModuleClock clock(timings_);
+  WorkSplit::instance().adapt(omp_get_max_threads());  // from the last step's interpolation times
   if (SpatialOrder::due(step_)) order_.sort(p_);  // storage follows space: each thread's own particles
   clock.lap(Module::spatial_sort);
   clipped_since_row_ += coupling_.map_solids_fraction(p_);                  // phi, phi_c (eq. 10)
@@ -138,11 +142,15 @@ void PeriodicSettling::step() {
   clock.lap(Module::lattice);
   if (spec_.rotation) rotate();
   clock.lap(Module::rotation);
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < N; ++k) {  // eq. 7
-    p_.x[k] = wrap(p_.x[k] + p_.ux[k], p_.box[0]);
-    p_.y[k] = wrap(p_.y[k] + p_.uy[k], p_.box[1]);
-    p_.z[k] = wrap(p_.z[k] + p_.uz[k], p_.box[2]);
+#pragma omp parallel
+  {
+    std::int64_t k0, k1;
+    my_range(std::int64_t(N), k0, k1);  // the thread's own particles (WorkSplit)
+    for (std::int64_t k = k0; k < k1; ++k) {  // eq. 7
+      p_.x[k] = wrap(p_.x[k] + p_.ux[k], p_.box[0]);
+      p_.y[k] = wrap(p_.y[k] + p_.uy[k], p_.box[1]);
+      p_.z[k] = wrap(p_.z[k] + p_.uz[k], p_.box[2]);
+    }
   }
   coupling_.end_step();
   ++step_;
