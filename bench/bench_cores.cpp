@@ -18,7 +18,9 @@
 
 #include "io/spec.hpp"
 #include "lattice/lattice.hpp"
+#include "parallel/work_split.hpp"
 #include "scenes/lattice_units.hpp"
+#include "scenes/periodic_settling.hpp"
 
 namespace slurry::bench {
 namespace {
@@ -131,6 +133,37 @@ std::string core_scaling_json(int threads, int reps, bool quick, int lattice_siz
                sl.efficiency.median);
   return fmt::format("\"core_scaling\": {{\"threads\": {}, \"particles\": {}, \"lattice_coupled\": {}}}", threads,
                      scaling_json(aff, sp, "updates_per_s"), scaling_json(aff, sl, "mlups"));
+}
+
+std::string work_split_json(int threads, int reps, bool quick) {
+  const RunSpec spec = parse_run_spec("scene: periodic_settling\n", {}, "bench");
+  const LatticeUnits lu = derive_lattice_units(spec);
+  omp_set_num_threads(threads);
+  PeriodicSettling scene(spec, lu);
+  scene.initialise();
+  const int block = quick ? 20 : 200;
+  for (int s = 0; s < block; ++s) scene.step();  // leave the start
+  WorkSplit& split = WorkSplit::instance();
+  std::vector<double> equal_cum(threads + 1);
+  for (int t = 0; t <= threads; ++t) equal_cum[t] = double(t) / threads;
+  std::vector<double> adapting, equal, ratio, share0;
+  for (int r = 0; r < reps; ++r) {
+    double sec[2];
+    for (int frozen = 0; frozen < 2; ++frozen) {  // adapting first, then equal shares
+      split.set_shares(frozen ? equal_cum : std::vector<double>{}, frozen == 1);
+      double sum0 = 0;
+      const auto t0 = Clock::now();
+      for (int s = 0; s < block; ++s) scene.step(), sum0 += split.share(0);
+      sec[frozen] = std::chrono::duration<double>(Clock::now() - t0).count() / block;
+      if (!frozen) share0.push_back(sum0 / block);
+    }
+    adapting.push_back(sec[0]), equal.push_back(sec[1]), ratio.push_back(sec[0] / sec[1]);
+  }
+  split.set_shares({}, false);  // adapt() starts equal again
+  spdlog::info("bench: work split: adapting / equal shares {:.3f} (median of {} block pairs)", stats(ratio).median, reps);
+  return fmt::format("\"work_split\": {{\"threads\": {}, \"block_steps\": {}, \"seconds_per_step_adapting\": {}, "
+                     "\"seconds_per_step_equal\": {}, \"adapting_over_equal\": {}, \"thread0_share_adapting\": {}}}",
+                     threads, block, json(stats(adapting)), json(stats(equal)), json(stats(ratio)), json(stats(share0)));
 }
 
 }  // namespace slurry::bench

@@ -13,4 +13,9 @@ namespace slurry::bench {
 // case, d = Delta, lambda = 1.5 d) and the coupled lattice step at `lattice_size`^3.
 std::string core_scaling_json(int threads, int reps, bool quick, int lattice_size);
 
+// JSON member "work_split": the base-case scene with `threads` threads in interleaved blocks of
+// steps, shares adapting (WorkSplit) against equal shares held fixed, in one process: seconds per
+// step of each block and the ratio adapting / equal per pair of blocks (min/median/max).
+std::string work_split_json(int threads, int reps, bool quick);
+
 }  // namespace slurry::bench
