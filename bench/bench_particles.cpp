@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <functional>
 #include <utility>
 #include <vector>
 
@@ -34,16 +33,6 @@ double cpu_now() {
   timespec t;
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-std::vector<double> time_calls(const std::function<void()>& f, int calls, int reps) {
-  f();  // warm up
-  std::vector<double> t;
-  for (int r = 0; r < reps; ++r) {
-    const auto t0 = Clock::now();
-    for (int c = 0; c < calls; ++c) f();
-    t.push_back(std::chrono::duration<double>(Clock::now() - t0).count() / calls);
-  }
-  return t;
 }
 RunSpec spec_with(const std::vector<std::string>& sets) { return parse_run_spec("scene: periodic_settling\n", sets, "bench"); }
 std::string num(double x) { return std::isfinite(x) ? fmt::format("{:.4g}", x) : "null"; }  // a quick run cannot fit

@@ -44,12 +44,13 @@ void Coupling::size_stencils(const Particles& p) {
 // therefore sums the same terms in the same order whatever the thread count (1 and 2 threads give
 // the same bytes), and the planes of any box, even one or two stencils thick, run in parallel.
 // The plane lists hold (k, c) sorted by (plane, slab rank, k, c): thread t counts the entries of
-// its particles [t N / T, (t + 1) N / T) per (plane, rank), one thread turns the counts into fill
+// its particles (a contiguous index range, WorkSplit) per (plane, rank), one thread turns the counts into fill
 // positions (keys in order, threads in order within a key), then every thread fills its entries.
 void Coupling::build_stencils_and_planes(const Particles& p) {
   const int T = omp_get_num_threads(), t = omp_get_thread_num();
-  const WorkSplit& split = WorkSplit::instance();  // contiguous particle ranges in index order
-  const std::size_t N = p.size(), k0 = split.begin(t, T, N), k1 = split.begin(t + 1, T, N);
+  std::int64_t first, end;
+  my_range(std::int64_t(p.size()), first, end);  // the thread's particles, contiguous in index order
+  const std::size_t k0 = std::size_t(first), k1 = std::size_t(end);
   const int W = W_, nx = grid_.nx, ny = grid_.ny, nz = grid_.nz, G = groups_, keys = nz * G;
   auto wrap_start = [](int s, int n) { return ((s % n) + n) % n; };
   const std::int64_t row = nx, plane = std::int64_t(nx) * ny;

@@ -33,8 +33,9 @@ class WorkSplit {
     if (t < static_cast<int>(busy_.size()) / kPad) busy_[t * kPad] += seconds;
   }
   // Outside parallel regions, once per step: every kWindow calls, move the shares half way toward
-  // equal finishing times over the busy times summed since (each share at least 1 / (4 T); changes
-  // under 1% are left alone, they are noise). A change of thread count starts equal again.
+  // equal finishing times over the busy times summed since (each share floored at 1 / (4 T) before
+  // normalising, so a stalled thread keeps about that much; changes under 1% are left alone, they
+  // are noise). A change of thread count starts equal again.
   void adapt(int T) {
     if (frozen_ && static_cast<int>(cum_.size()) == T + 1) return;
     if (static_cast<int>(cum_.size()) != T + 1) {

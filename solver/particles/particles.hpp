@@ -1,5 +1,6 @@
 // Particle state, structure of arrays. Knows nothing of the lattice.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <numeric>
 #include <vector>
@@ -18,6 +19,12 @@ struct Particles {
   std::vector<std::int64_t> id;
 
   std::size_t size() const { return x.size(); }
+  // Every per-particle double array (those of modules that are off are empty): the one list that
+  // whatever carries or counts particle state (the spatial sort, the memory count) goes through.
+  std::array<std::vector<double>*, 12> arrays() { return {&x, &y, &z, &ux, &uy, &uz, &fx, &fy, &fz, &wx, &wy, &wz}; }
+  std::array<const std::vector<double>*, 12> arrays() const {
+    return {&x, &y, &z, &ux, &uy, &uz, &fx, &fy, &fz, &wx, &wy, &wz};
+  }
   void resize(std::size_t n, bool rotation) {
     for (auto* v : {&x, &y, &z, &ux, &uy, &uz, &fx, &fy, &fz}) v->assign(n, 0.0);
     if (rotation) for (auto* v : {&wx, &wy, &wz}) v->assign(n, 0.0);

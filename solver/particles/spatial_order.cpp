@@ -12,14 +12,13 @@ void SpatialOrder::sort(Particles& p) {
     p.id.resize(N);
     std::iota(p.id.begin(), p.id.end(), 0);
   }
-  const std::int64_t nx = std::max<std::int64_t>(1, std::int64_t(std::ceil(p.box[0])));
-  const std::int64_t ny = std::max<std::int64_t>(1, std::int64_t(std::ceil(p.box[1])));
+  auto cells = [&](int a) { return std::max<std::int64_t>(1, std::int64_t(std::ceil(p.box[a]))); };  // unit cells per side
+  const std::int64_t nx = cells(0), ny = cells(1), nz = cells(2);
   auto cell = [](double x, std::int64_t n) -> std::int64_t {  // no float-to-int cast of NaN or of huge values
     if (!(x >= 1.0)) return 0;
     return x < double(n - 1) ? std::int64_t(x) : n - 1;
   };
   keys_.resize(N);
-  const std::int64_t nz = std::max<std::int64_t>(1, std::int64_t(std::ceil(p.box[2])));
 #pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < N; ++k)
     keys_[k] = {(cell(p.z[k], nz) * ny + cell(p.y[k], ny)) * nx + cell(p.x[k], nx), k};
@@ -31,7 +30,7 @@ void SpatialOrder::sort(Particles& p) {
     for (std::int64_t k = 0; k < N; ++k) scratch_[k] = v[keys_[k].second];
     v.swap(scratch_);
   };
-  for (auto* v : {&p.x, &p.y, &p.z, &p.ux, &p.uy, &p.uz, &p.fx, &p.fy, &p.fz, &p.wx, &p.wy, &p.wz}) gather(*v);
+  for (auto* v : p.arrays()) gather(*v);
   scratch_id_.resize(N);
   for (std::int64_t k = 0; k < N; ++k) scratch_id_[k] = p.id[keys_[k].second];
   p.id.swap(scratch_id_);

@@ -198,8 +198,7 @@ PeriodicSettling::Memory PeriodicSettling::memory() const {
   m.scene_per_cell = (bytes(u_bare_x_) + bytes(u_bare_y_) + bytes(u_bare_z_) + bytes(vort_x_) + bytes(vort_y_) +
                       bytes(vort_z_)) / n;
   double particles = 0;
-  for (const auto* v : {&p_.x, &p_.y, &p_.z, &p_.ux, &p_.uy, &p_.uz, &p_.fx, &p_.fy, &p_.fz, &p_.wx, &p_.wy, &p_.wz})
-    particles += bytes(*v);
+  for (const auto* v : p_.arrays()) particles += bytes(*v);
   particles += double(coupling_.particle_bytes()) + bytes(u0x_) + bytes(u0y_) + bytes(u0z_);
   particles += double(p_.id.capacity() * sizeof(std::int64_t) + order_.bytes());
   if (neighbours_) particles += double(neighbours_->bytes());
