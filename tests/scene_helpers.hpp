@@ -1,6 +1,9 @@
 // Shared helpers for scene-level tests: build a spec from overrides, solve eq. A3.
 #pragma once
+#include <omp.h>
+
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include <fmt/format.h>
@@ -14,6 +17,29 @@ namespace slurry::test {
 
 inline RunSpec spec_with(const std::vector<std::string>& overrides) {
   return parse_run_spec("scene: periodic_settling\n", overrides, "test");
+}
+
+// The scene after `steps` steps on `threads` threads: every particle array and the liquid's rho
+// and u, concatenated (bytes to compare between runs), and the particles' storage order.
+struct SceneState {
+  std::vector<double> values;
+  std::vector<std::int64_t> ids;
+  std::string failure;
+};
+inline SceneState run_scene(const RunSpec& spec, int threads, int steps) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  const LatticeUnits lu = derive_lattice_units(spec);
+  PeriodicSettling scene(spec, lu);
+  scene.initialise();
+  for (int s = 0; s < steps; ++s) scene.step();
+  omp_set_num_threads(saved);
+  SceneState out;
+  const Lattice& lat = scene.lattice();
+  for (const auto* v : scene.particles().arrays()) out.values.insert(out.values.end(), v->begin(), v->end());
+  for (const auto* v : {&lat.rho(), &lat.ux(), &lat.uy(), &lat.uz()}) out.values.insert(out.values.end(), v->begin(), v->end());
+  out.ids = scene.particles().id, out.failure = scene.failure();
+  return out;
 }
 
 // Root of eq. A3 for us/u_inf: x = (1 - phi)^(beta + 2) (1 + 0.15 Re_inf^0.687) / (1 + 0.15 Re_d^0.687),

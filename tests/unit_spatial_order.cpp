@@ -13,11 +13,9 @@
 #include <vector>
 
 #include "io/h5archive.hpp"
-#include "io/spec.hpp"
 #include "particles/packing.hpp"
 #include "particles/spatial_order.hpp"
-#include "scenes/lattice_units.hpp"
-#include "scenes/periodic_settling.hpp"
+#include "scene_helpers.hpp"
 
 using namespace slurry;
 
@@ -87,38 +85,25 @@ TEST(SpatialOrder, ParticlesFilledByHandGetIdsAndModulesThatAreOffStayEmpty) {
 // the coloured lubrication sweep runs in parallel), 160 steps: 3 sorts after the first. 1 and 2
 // threads must give the same bytes: the storage order, the state, and the liquid.
 TEST(SpatialOrder, SceneGivesTheSameBytesForOneAndTwoThreads) {
-  const int saved = omp_get_max_threads();
-  const RunSpec spec = parse_run_spec("scene: periodic_settling\n", {"physics.rotation=true"}, "test");
+  const RunSpec spec = test::spec_with({"physics.rotation=true"});
   const LatticeUnits lu = derive_lattice_units(spec);
   ASSERT_EQ(lu.nz, 12);
   ASSERT_GE(int(std::floor(lu.nz / (1.1 * lu.d))), 8);  // search-cell layers: the coloured lubrication runs
-  std::vector<double> state[2];
-  std::vector<std::int64_t> ids[2];
-  for (int th : {1, 2}) {
-    omp_set_num_threads(th);
-    PeriodicSettling scene(spec, lu);
-    scene.initialise();
-    for (int s = 0; s < 160; ++s) scene.step();
-    ASSERT_TRUE(scene.failure().empty()) << scene.failure();
-    const Particles& p = scene.particles();
-    for (const auto* v : {&p.x, &p.y, &p.z, &p.ux, &p.uy, &p.uz, &p.wx, &p.wy, &p.wz, &scene.lattice().ux()})
-      state[th - 1].insert(state[th - 1].end(), v->begin(), v->end());
-    ids[th - 1] = p.id;
-  }
-  omp_set_num_threads(saved);
-  EXPECT_EQ(ids[0], ids[1]);
-  std::vector<std::int64_t> iota(ids[0].size());
+  const test::SceneState one = test::run_scene(spec, 1, 160), two = test::run_scene(spec, 2, 160);
+  ASSERT_TRUE(one.failure.empty()) << one.failure;
+  EXPECT_EQ(one.ids, two.ids);
+  std::vector<std::int64_t> iota(one.ids.size());
   std::iota(iota.begin(), iota.end(), 0);
-  EXPECT_NE(ids[0], iota);  // the storage order did change
-  ASSERT_EQ(state[0].size(), state[1].size());
-  EXPECT_EQ(0, std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)));
+  EXPECT_NE(one.ids, iota);  // the storage order did change
+  ASSERT_EQ(one.values.size(), two.values.size());
+  EXPECT_EQ(0, std::memcmp(one.values.data(), two.values.data(), one.values.size() * sizeof(double)));
 }
 
 // Restart files: `pid` round-trips; a file without it (earlier versions) loads with storage order =
 // id order; a `pid` that is not a permutation of 0..N-1, or of the wrong length, is a corrupt file.
 TEST(SpatialOrder, RestartPidRoundTripsAndIsChecked) {
   namespace fs = std::filesystem;
-  const RunSpec spec = parse_run_spec("scene: periodic_settling\n", {"suspension.d_over_nx=0.083333333333333333"}, "test");
+  const RunSpec spec = test::spec_with({"suspension.d_over_nx=0.083333333333333333"});
   const LatticeUnits lu = derive_lattice_units(spec);
   PeriodicSettling a(spec, lu);
   a.initialise();
