@@ -209,7 +209,7 @@ std::string run(const Options& o) {
     std::string particle_extra = particles_large_box_json(o.repetitions, o.quick);
     if (o.scaling) particle_extra += ",\n   " + scaling_json(o.repetitions, o.quick, th);
     if (ti == 0) particle_extra += ",\n   " + memory_json();
-    if (th > 1) particle_extra += ",\n   " + core_scaling_json(th, o.repetitions, o.quick, o.quick ? 16 : 64);
+    if (th > 1) particle_extra += ",\n   " + core_scaling_json(th, o.repetitions, o.quick, o.sizes);
     if (th > 1) particle_extra += ",\n   " + work_split_json(th, o.repetitions, o.quick);
     std::string modules;
     double total = 0;

@@ -85,7 +85,7 @@ std::string scaling_json(const Affinity& aff, const Scaling& s, const char* unit
 
 }  // namespace
 
-std::string core_scaling_json(int threads, int reps, bool quick, int lattice_size) {
+std::string core_scaling_json(int threads, int reps, bool quick, const std::vector<int>& lattice_sizes) {
   const Affinity aff(threads);
   if (int(aff.cpus.size()) < threads) return "\"core_scaling\": null";  // fewer CPUs than threads
   // Worker threads inherit the affinity of the thread that creates them: create the team unpinned.
@@ -93,7 +93,7 @@ std::string core_scaling_json(int threads, int reps, bool quick, int lattice_siz
 #pragma omp parallel
   { [[maybe_unused]] volatile int team = omp_get_thread_num(); }
   spdlog::info("bench: core scaling: 1 thread on each of CPUs {} and {} threads, particles and lattice {}^3",
-               fmt::join(aff.cpus, ", "), threads, lattice_size);
+               fmt::join(aff.cpus, ", "), threads, fmt::join(lattice_sizes, "^3, "));
   // particles: the base case's coupling and contacts, particle updates per second
   const RunSpec spec = parse_run_spec("scene: periodic_settling\n", {"numerics.d_over_dx=1", "numerics.lambda_over_d=1.5"},
                                       "bench");
@@ -105,34 +105,48 @@ std::string core_scaling_json(int threads, int reps, bool quick, int lattice_siz
     for (int s = 0; s < steps; ++s) w.coupling(), w.contacts();
     return double(steps) * double(w.p.size()) / std::chrono::duration<double>(Clock::now() - t0).count();
   };
-  // lattice: the coupled step (phi_c, previous phi_c, force field), MLUPS
-  LatticeGrid g{lattice_size, lattice_size, lattice_size};
-  Lattice lat(g, 0.55, 0.1875);
-  const auto n = g.n();
-  const CoupledFields fields(n);
-  const LatticeSources src = fields.sources();
-  const int lsteps = quick ? 2 : 6;  // even: both AA step kinds alike
-  auto lattice = [&] {
-    lat.step(src);
-    lat.step(src);
-    const auto t0 = Clock::now();
-    for (int s = 0; s < lsteps; ++s) lat.step(src);
-    return double(lsteps) * double(n) / std::chrono::duration<double>(Clock::now() - t0).count() * 1e-6;
-  };
-  Scaling sp, sl;
+  struct LatticeScaling { int size; Scaling single, coupled; };
+  Scaling sp;
+  std::vector<LatticeScaling> sl;
   try {
     sp = measure(aff, threads, reps, particles);
-    sl = measure(aff, threads, reps, lattice);
+    // lattice: single phase and the coupled step (phi_c, previous phi_c, force field), MLUPS
+    for (int size : lattice_sizes) {
+      spdlog::info("bench: core scaling: lattice {}^3", size);
+      LatticeGrid g{size, size, size};
+      Lattice lat(g, 0.55, 0.1875);
+      const auto n = g.n();
+      const CoupledFields fields(n);
+      const LatticeSources coupled = fields.sources(), none;
+      const int lsteps = quick ? 2 : size >= 192 ? 4 : 6;  // even: both AA step kinds alike
+      auto lattice = [&](const LatticeSources& src) {
+        return [&, src] {
+          lat.step(src);
+          lat.step(src);
+          const auto t0 = Clock::now();
+          for (int s = 0; s < lsteps; ++s) lat.step(src);
+          return double(lsteps) * double(n) / std::chrono::duration<double>(Clock::now() - t0).count() * 1e-6;
+        };
+      };
+      sl.push_back({size, measure(aff, threads, reps, lattice(none)), measure(aff, threads, reps, lattice(coupled))});
+    }
   } catch (const std::runtime_error& e) {
     aff.release();
     spdlog::warn("bench: core scaling left out: {}", e.what());
     return "\"core_scaling\": null";
   }
-  spdlog::info("bench: core scaling: particles {:.2f}x the mean core (efficiency {:.2f}), lattice {:.2f}x ({:.2f}), medians",
-               sp.speedup_over_mean_core.median, sp.efficiency.median, sl.speedup_over_mean_core.median,
-               sl.efficiency.median);
-  return fmt::format("\"core_scaling\": {{\"threads\": {}, \"particles\": {}, \"lattice_coupled\": {}}}", threads,
-                     scaling_json(aff, sp, "updates_per_s"), scaling_json(aff, sl, "mlups"));
+  std::string lattice_json;
+  for (const auto& l : sl) {
+    spdlog::info("bench: core scaling: lattice {}^3 {:.2f}x the mean core single phase, {:.2f}x coupled (medians)", l.size,
+                 l.single.speedup_over_mean_core.median, l.coupled.speedup_over_mean_core.median);
+    lattice_json += fmt::format("{}\n     {{\"cells_per_side\": {}, \"single_phase\": {},\n      \"coupled\": {}}}",
+                                lattice_json.empty() ? "" : ",", l.size, scaling_json(aff, l.single, "mlups"),
+                                scaling_json(aff, l.coupled, "mlups"));
+  }
+  spdlog::info("bench: core scaling: particles {:.2f}x the mean core (efficiency {:.2f}), median",
+               sp.speedup_over_mean_core.median, sp.efficiency.median);
+  return fmt::format("\"core_scaling\": {{\"threads\": {}, \"particles\": {},\n    \"lattice\": [{}]}}", threads,
+                     scaling_json(aff, sp, "updates_per_s"), lattice_json);
 }
 
 std::string work_split_json(int threads, int reps, bool quick) {

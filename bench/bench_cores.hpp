@@ -6,12 +6,16 @@
 // sum of the cores' rates (0.9 on equal cores is a speedup of 1.8).
 #pragma once
 #include <string>
+#include <vector>
 
 namespace slurry::bench {
 
 // JSON member "core_scaling" for `threads` threads (> 1): particles (coupling + contacts at the base
-// case, d = Delta, lambda = 1.5 d) and the coupled lattice step at `lattice_size`^3.
-std::string core_scaling_json(int threads, int reps, bool quick, int lattice_size);
+// case, d = Delta, lambda = 1.5 d) and, for each of `lattice_sizes` (cells per side), the lattice
+// step single phase and coupled (phi_c, previous phi_c, force field). These are the figures for
+// "T threads against 1 thread": same-moment ratios, unlike the ratio of the per-thread-count
+// medians, which are measured minutes apart while the machine's bandwidth drifts.
+std::string core_scaling_json(int threads, int reps, bool quick, const std::vector<int>& lattice_sizes);
 
 // JSON member "work_split": the base-case scene with `threads` threads in interleaved blocks of
 // steps, shares adapting (WorkSplit) against equal shares held fixed, in one process: seconds per

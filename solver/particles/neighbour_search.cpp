@@ -52,8 +52,8 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
   xs_.resize(N), ys_.resize(N), zs_.resize(N);
   sorted_.resize(N);
   const int T = omp_get_max_threads();
-  if (int(buffers_.size()) < T) buffers_.resize(T), hits_.resize(T);
-  std::vector<Pair>* buffers = buffers_.data();
+  if (int(buffers_.size()) < T) buffers_.resize(T);
+  ThreadBuffers* buffers = buffers_.data();
   const int layer_cells = nc[0] * nc[1];
   if (half_shell_) layer_pair_start_.resize(nc[2] + 1), layer_thread_.resize(nc[2]);
   else layer_pair_start_.clear();
@@ -87,7 +87,7 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
       return int(std::upper_bound(cell_start_.begin(), cell_start_.end(), target) - cell_start_.begin()) - 1;
     };
     const int c0 = t == 0 ? 0 : first_cell(t), c1 = first_cell(t + 1);
-    std::vector<Pair>& out = buffers[t];
+    std::vector<Pair>& out = buffers[t].pairs;
     out.clear();
     const int* __restrict srt = sorted_.data();
     const double* __restrict xs = xs_.data();
@@ -98,7 +98,7 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
     // Candidates b of particle a in [b0, b1) within the cut-off are appended to hits, branch-free
     // (minimum image by selects, the same values as min_image); emit() then writes the pairs of a in
     // candidate order. Keeps the unpredictable hit test out of the candidate loop.
-    std::vector<int>& hits = hits_[t];
+    std::vector<int>& hits = buffers[t].hits;
     int n_hits = 0;
     auto separation = [&](int a, int b, double& dx, double& dy, double& dz) {
       dx = xs[b] - xs[a], dy = ys[b] - ys[a], dz = zs[b] - zs[a];
@@ -165,7 +165,7 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
 #pragma omp single
     {
       offsets_.assign(nth + 1, 0);
-      for (int u = 0; u < nth; ++u) offsets_[u + 1] = offsets_[u] + buffers[u].size();
+      for (int u = 0; u < nth; ++u) offsets_[u + 1] = offsets_[u] + buffers[u].pairs.size();
       pairs_.resize(offsets_[nth]);
       if (half_shell_) {
         for (int L = 0; L < nc[2]; ++L) layer_pair_start_[L] += offsets_[layer_thread_[L]];
@@ -182,8 +182,7 @@ std::size_t NeighbourSearch::bytes() const {
   std::size_t b = pairs_.capacity() * sizeof(Pair) +
                   (offsets_.capacity() + layer_pair_start_.capacity()) * sizeof(std::size_t) +
                   layer_thread_.capacity() * sizeof(int);
-  for (const auto& v : buffers_) b += v.capacity() * sizeof(Pair);
-  for (const auto& v : hits_) b += v.capacity() * sizeof(int);
+  for (const auto& v : buffers_) b += v.pairs.capacity() * sizeof(Pair) + v.hits.capacity() * sizeof(int);
   for (const auto* v : {&neighbour_start_, &neighbour_cells_, &cell_of_, &cell_start_, &sorted_, &fill_, &incident_start_, &incident_})
     b += v->capacity() * sizeof(int);
   for (const auto* v : {&xs_, &ys_, &zs_}) b += v->capacity() * sizeof(double);

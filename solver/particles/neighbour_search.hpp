@@ -38,8 +38,14 @@ class NeighbourSearch {
   std::vector<double> xs_, ys_, zs_;  // positions in cell order
   bool half_shell_ = false;
   std::vector<Pair> pairs_;
-  std::vector<std::vector<Pair>> buffers_;  // one per thread, reused
-  std::vector<std::vector<int>> hits_;      // per thread: candidates of one particle within the cut-off
+  // Per thread, reused: its pairs, and the candidates of one particle within the cut-off. One cache
+  // line each: the vector headers are written on every pair (push_back), and two threads writing one
+  // line pass it between the cores for every pair (~250 ns a pass on the 2-core development VM).
+  struct alignas(64) ThreadBuffers {
+    std::vector<Pair> pairs;
+    std::vector<int> hits;
+  };
+  std::vector<ThreadBuffers> buffers_;
   std::vector<std::size_t> offsets_;
   std::vector<int> incident_start_, incident_;
   std::vector<std::size_t> layer_pair_start_;
