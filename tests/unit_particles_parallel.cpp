@@ -14,6 +14,7 @@
 #include "coupling/coupling.hpp"
 #include "particles/contacts.hpp"
 #include "particles/neighbour_search.hpp"
+#include "parallel/work_split.hpp"
 #include "particles/packing.hpp"
 
 using namespace slurry;
@@ -51,14 +52,21 @@ TEST(ParallelNeighbourSearch, SamePairListForOneAndTwoThreadsAndBruteForce) {
   for (auto box : {std::vector<double>{24, 12, 12}, std::vector<double>{9, 7, 5}, std::vector<double>{2.5, 12, 12}}) {
     const std::size_t n = static_cast<std::size_t>(0.3 * box[0] * box[1] * box[2] / (M_PI / 6.0));
     Particles p = dense_particles(box[0], box[1], box[2], n, 7);
-    std::vector<Pair> lists[2];
-    std::vector<int> incidence[2];
-    for (int th : {1, 2}) {
-      omp_set_num_threads(th);
+    std::vector<Pair> lists[3];
+    std::vector<int> incidence[3];
+    // 1 thread, 2 threads with equal shares, 2 threads with shares 0.2 / 0.8 (WorkSplit): the
+    // incidence lists are built per thread's particle range
+    for (int run : {0, 1, 2}) {
+      omp_set_num_threads(run == 0 ? 1 : 2);
+      WorkSplit::instance().set_shares(run == 2 ? std::vector<double>{0.0, 0.2, 1.0} : std::vector<double>{}, run == 2);
       NeighbourSearch ns(1.1);
-      lists[th - 1] = ns.find_pairs(p);
-      incidence[th - 1] = ns.incident();
-      // incidence: every pair listed under both particles, in increasing pair order
+      lists[run] = ns.find_pairs(p);
+      incidence[run] = ns.incident();
+      WorkSplit::instance().set_shares({}, false);
+      // incidence: every pair listed under both particles (2 entries per pair, none twice under one
+      // particle, each naming that particle), in increasing pair order
+      ASSERT_EQ(ns.incident().size(), 2 * ns.pairs().size());
+      ASSERT_EQ(std::size_t(ns.incident_start()[p.size()]), ns.incident().size());
       for (std::size_t i = 0; i < p.size(); ++i)
         for (int e = ns.incident_start()[i]; e < ns.incident_start()[i + 1]; ++e) {
           const Pair& c = ns.pairs()[ns.incident()[e]];
@@ -66,10 +74,12 @@ TEST(ParallelNeighbourSearch, SamePairListForOneAndTwoThreadsAndBruteForce) {
           if (e > ns.incident_start()[i]) EXPECT_LT(ns.incident()[e - 1], ns.incident()[e]);
         }
     }
-    ASSERT_EQ(lists[0].size(), lists[1].size());
     ASSERT_GT(lists[0].size(), 0u);
-    EXPECT_EQ(std::memcmp(lists[0].data(), lists[1].data(), lists[0].size() * sizeof(Pair)), 0);
-    EXPECT_EQ(incidence[0], incidence[1]);
+    for (int run : {1, 2}) {
+      ASSERT_EQ(lists[0].size(), lists[run].size());
+      EXPECT_EQ(std::memcmp(lists[0].data(), lists[run].data(), lists[0].size() * sizeof(Pair)), 0);
+      EXPECT_EQ(incidence[0], incidence[run]);
+    }
     std::size_t brute = 0;  // the same number of pairs as the O(N^2) search
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::size_t j = i + 1; j < p.size(); ++j) {

@@ -173,8 +173,8 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
       }
     }
     std::copy(out.begin(), out.end(), pairs_.begin() + offsets_[t]);
+    build_incidence(N, out);
   }
-  build_incidence(N);
   return pairs_;
 }
 
@@ -183,23 +183,60 @@ std::size_t NeighbourSearch::bytes() const {
                   (offsets_.capacity() + layer_pair_start_.capacity()) * sizeof(std::size_t) +
                   layer_thread_.capacity() * sizeof(int);
   for (const auto& v : buffers_) b += v.pairs.capacity() * sizeof(Pair) + v.hits.capacity() * sizeof(int);
-  for (const auto* v : {&neighbour_start_, &neighbour_cells_, &cell_of_, &cell_start_, &sorted_, &fill_, &incident_start_, &incident_})
+  for (const auto* v : {&neighbour_start_, &neighbour_cells_, &cell_of_, &cell_start_, &sorted_, &fill_, &incident_start_,
+                         &incident_, &incident_count_, &range_total_})
     b += v->capacity() * sizeof(int);
   for (const auto* v : {&xs_, &ys_, &zs_}) b += v->capacity() * sizeof(double);
   return b;
 }
 
-// Per particle, the pairs it belongs to, in pair order (a counting sort over the pair list).
-void NeighbourSearch::build_incidence(int N) {
-  incident_start_.assign(N + 1, 0);
-  for (const Pair& c : pairs_) ++incident_start_[c.i + 1], ++incident_start_[c.j + 1];
-  for (int i = 0; i < N; ++i) incident_start_[i + 1] += incident_start_[i];
-  incident_.resize(incident_start_[N]);
-  fill_.assign(incident_start_.begin(), incident_start_.end() - 1);
-  for (int e = 0; e < static_cast<int>(pairs_.size()); ++e) {
-    incident_[fill_[pairs_[e].i]++] = e;
-    incident_[fill_[pairs_[e].j]++] = e;
+// Per particle, the pairs it belongs to, in pair order: a counting sort over the pair list, by every
+// thread of the search's parallel region. Thread u counts the ends of its own pairs (own: its
+// buffer, pairs()[offsets_[u] ..)) per particle; the thread that owns a particle (WorkSplit range,
+// as in the contact sum) turns the counts into start positions, per particle the threads in order;
+// then each thread writes the indices of its own pairs. Particle i's pairs from thread u come after
+// those from threads before u and keep their order: pair order, as a serial sort gives. The lists of
+// a thread's particles are written and later read (contacts) by that thread, mostly.
+void NeighbourSearch::build_incidence(int N, const std::vector<Pair>& own) {
+  const int T = omp_get_num_threads(), t = omp_get_thread_num();
+  const std::size_t row = (std::size_t(N) + 15) / 16 * 16;  // ints per thread's row, whole cache lines
+#pragma omp single
+  {
+    incident_count_.resize(T * row + 16);
+    const auto misalign = reinterpret_cast<std::uintptr_t>(incident_count_.data()) % 64;
+    count_offset_ = misalign == 0 ? 0 : (64 - misalign) / sizeof(int);
+    range_total_.assign(std::size_t(T + 1) * 16, 0);
+    incident_start_.resize(N + 1);
   }
+  int* cnt = incident_count_.data() + count_offset_ + t * row;
+  std::fill(cnt, cnt + N, 0);
+  for (const Pair& c : own) ++cnt[c.i], ++cnt[c.j];
+#pragma omp barrier
+  std::int64_t i0, i1;
+  my_range(N, i0, i1);
+  int total = 0;
+  for (int i = int(i0); i < int(i1); ++i)
+    for (int u = 0; u < T; ++u) total += incident_count_[count_offset_ + u * row + i];
+  range_total_[16 * (t + 1)] = total;  // one cache line per thread
+#pragma omp barrier
+#pragma omp single
+  {
+    for (int u = 0; u < T; ++u) range_total_[16 * (u + 1)] += range_total_[16 * u];
+    incident_start_[N] = range_total_[16 * T];
+    incident_.resize(range_total_[16 * T]);
+  }
+  int run = range_total_[16 * t];
+  for (int i = int(i0); i < int(i1); ++i) {
+    incident_start_[i] = run;
+    for (int u = 0; u < T; ++u) {
+      int& c = incident_count_[count_offset_ + u * row + i];
+      const int n = c;
+      c = run, run += n;
+    }
+  }
+#pragma omp barrier
+  int e = static_cast<int>(offsets_[t]);
+  for (const Pair& c : own) incident_[cnt[c.i]++] = e, incident_[cnt[c.j]++] = e, ++e;
 }
 
 }  // namespace slurry
