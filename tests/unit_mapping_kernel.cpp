@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "coupling/coupling.hpp"
@@ -258,4 +260,16 @@ TEST(MappingKernelCoupling, WideKernelApproachesUniformWeights) {
   for (std::int64_t i = 0; i < g.n(); ++i)
     EXPECT_NEAR(c.solids_fraction()[i] / (vp / 64.0), 1.0, tol + 1e-12) << "cell " << i;
   EXPECT_LT(tol, 1e-3);
+}
+
+// Stencil cell offsets are 32-bit: a grid of more than 2^31 - 1 cells is refused with a message
+// naming the count, before anything is allocated.
+TEST(Coupling, RefusesGridsBeyondThirtyTwoBitCellOffsets) {
+  const LatticeGrid too_big{2048, 1024, 1025};  // 2 149 580 800 cells
+  try {
+    Coupling c(too_big, 1.5, 0.9);
+    FAIL() << "no error for " << too_big.n() << " cells";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("2149580800 cells"), std::string::npos) << e.what();
+  }
 }

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include <omp.h>
 
@@ -13,6 +17,10 @@ namespace slurry {
 Coupling::Coupling(LatticeGrid grid, double lambda, double max_phi)
     : grid_(grid), uniform_(std::isinf(lambda)), kernel_(uniform_ ? 1.0 : lambda), max_phi_(max_phi) {
   const auto n = grid_.n();
+  // stencil cell offsets are stored as 32-bit ints (cell_, half the bytes per particle of 64-bit ones)
+  if (n > std::numeric_limits<std::int32_t>::max())
+    throw std::invalid_argument(fmt::format("Coupling: {} cells; at most {} are supported", n,
+                                            std::numeric_limits<std::int32_t>::max()));
   phi_.assign(n, 0.0);
   phic_.assign(n, 1.0);
   phic_prev_.assign(n, 1.0);
@@ -36,7 +44,11 @@ void Coupling::size_stencils(const Particles& p) {
       rank_of_group_[g] = groups < 2 || g >= paired ? g : g % 2 == 0 ? g / 2 : paired / 2 + g / 2;
   }
   w_.resize(3 * N * W), cell_.resize(3 * N * W), slab_.resize(2 * N);
-  plane_count_.resize(std::size_t(omp_get_max_threads()) * count_stride());
+  // each thread's row of counts starts on a cache line of its own: the rows are incremented in the
+  // stencil loop, and two threads writing one line pass it between the cores on every increment
+  plane_count_.resize(std::size_t(omp_get_max_threads()) * count_stride() + 16);
+  const auto misalign = reinterpret_cast<std::uintptr_t>(plane_count_.data()) % 64;
+  count_offset_ = misalign == 0 ? 0 : (64 - misalign) / sizeof(int);
 }
 
 // Race-free spreading without atomics: each z plane of the grid is owned by one thread, which adds
@@ -54,8 +66,7 @@ void Coupling::build_stencils_and_planes(const Particles& p) {
   const int W = W_, nx = grid_.nx, ny = grid_.ny, nz = grid_.nz, G = groups_, keys = nz * G;
   auto wrap_start = [](int s, int n) { return ((s % n) + n) % n; };
   const std::int64_t row = nx, plane = std::int64_t(nx) * ny;
-  const std::size_t stride = count_stride();
-  int* cnt = &plane_count_[t * stride];
+  int* cnt = plane_counts(t);
   std::fill(cnt, cnt + keys, 0);
   for (std::size_t k = k0; k < k1; ++k) {
     int sx, sy, sz;  // stencil start cells (unwrapped)
@@ -67,9 +78,9 @@ void Coupling::build_stencils_and_planes(const Particles& p) {
     int x = wrap_start(sx, nx), y = wrap_start(sy, ny), z = wrap_start(sz, nz);
     const int rank = rank_of_group_[std::min(G - 1, z / std::max(1, W))];
     slab_[2 * k] = z, slab_[2 * k + 1] = rank;
-    std::int64_t* ix = &cell_[k * 3 * W];
+    std::int32_t* ix = &cell_[k * 3 * W];
     for (int a = 0; a < W; ++a) {
-      ix[a] = x, ix[W + a] = row * y, ix[2 * W + a] = plane * z;
+      ix[a] = x, ix[W + a] = std::int32_t(row * y), ix[2 * W + a] = std::int32_t(plane * z);
       if (w[2 * W + a] != 0.0) ++cnt[z * G + rank];
       if (++x == nx) x = 0;
       if (++y == ny) y = 0;
@@ -84,7 +95,7 @@ void Coupling::build_stencils_and_planes(const Particles& p) {
     for (int key = 0; key < keys; ++key) {
       if (key % G == 0) plane_start_[key / G] = run;
       for (int u = 0; u < T; ++u) {
-        int& c = plane_count_[u * stride + key];
+        int& c = plane_counts(u)[key];
         const int n = c;
         c = run, run += n;
       }

@@ -65,6 +65,7 @@ class Coupling {
   void plane_range(int t, int T, int& z0, int& z1) const;
   // Ints per thread in plane_count_: the (plane, rank) keys, padded to whole cache lines.
   std::size_t count_stride() const { return (std::size_t(grid_.nz) * groups_ + 15) / 16 * 16; }
+  int* plane_counts(int t) { return plane_count_.data() + count_offset_ + std::size_t(t) * count_stride(); }
   // Visits the cells of particle k's stencil with weight scale * eta_ijk (eq. 10), skipping zero rows.
   template <class F>
   void for_each_weight(std::size_t k, double scale, F&& f) const {
@@ -75,8 +76,8 @@ class Coupling {
   void for_each_weight_in_plane(std::size_t k, int c, double scale, F&& f) const {
     const double* __restrict wx = &w_[k * 3 * W_];
     const double* __restrict wy = wx + W_;
-    const std::int64_t* __restrict ix = &cell_[k * 3 * W_];
-    const std::int64_t* __restrict iy = ix + W_;
+    const std::int32_t* __restrict ix = &cell_[k * 3 * W_];
+    const std::int32_t* __restrict iy = ix + W_;
     const double wzs = wx[2 * W_ + c] * scale;
     if (wzs == 0.0) return;
     const std::int64_t zoff = ix[2 * W_ + c];
@@ -98,13 +99,15 @@ class Coupling {
   int W_ = 0;
   double max_phi_;
   // Per particle, contiguous (fewer cache lines to pass between the threads that write them and
-  // the plane owners that read them): W weights per axis (x, y, z), and the wrapped cell offsets.
+  // the plane owners that read them): W weights per axis (x, y, z), and the wrapped cell offsets
+  // (32-bit: the constructor refuses grids of more cells).
   std::vector<double> w_;
-  std::vector<std::int64_t> cell_;
+  std::vector<std::int32_t> cell_;
   int groups_ = 0;                              // z slabs of the canonical summation order
   std::vector<int> rank_of_group_;              // position of each slab in the canonical order
   std::vector<int> slab_;                       // per particle: wrapped z start plane, slab rank
   std::vector<int> plane_count_;                // per thread and (plane, rank): entries, then fill positions
+  std::size_t count_offset_ = 0;                // ints from plane_count_.data() to a cache-line boundary
   struct PlaneEntry { int k, c; };              // particle k's c-th z plane of its stencil
   std::vector<int> plane_start_;
   std::vector<PlaneEntry> plane_entries_;       // per z plane, in the canonical order
