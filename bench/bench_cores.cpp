@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -94,22 +95,31 @@ std::string core_scaling_json(int threads, int reps, bool quick, const std::vect
   { [[maybe_unused]] volatile int team = omp_get_thread_num(); }
   spdlog::info("bench: core scaling: 1 thread on each of CPUs {} and {} threads, particles and lattice {}^3",
                fmt::join(aff.cpus, ", "), threads, fmt::join(lattice_sizes, "^3, "));
-  // particles: the base case's coupling and contacts, particle updates per second
-  const RunSpec spec = parse_run_spec("scene: periodic_settling\n", {"numerics.d_over_dx=1", "numerics.lambda_over_d=1.5"},
-                                      "bench");
-  ParticleWorkload w(derive_lattice_units(spec));
-  const int steps = quick ? 2 : 60;
-  auto particles = [&] {
-    w.coupling(), w.contacts();  // this thread count's first call (thread buffers, caches)
-    const auto t0 = Clock::now();
-    for (int s = 0; s < steps; ++s) w.coupling(), w.contacts();
-    return double(steps) * double(w.p.size()) / std::chrono::duration<double>(Clock::now() - t0).count();
+  // particles: coupling and contacts at d = Delta, lambda = 1.5 d, particle updates per second, in
+  // the base-case box (24 x 12 x 12 cells, 2310 particles) and in one twice as large per side
+  auto particle_rate = [&](int factor) {
+    const RunSpec spec = parse_run_spec("scene: periodic_settling\n",
+                                        {"numerics.d_over_dx=1", "numerics.lambda_over_d=1.5",
+                                         fmt::format("suspension.d_over_nx={}", 1.0 / (24.0 * factor))},
+                                        "bench");
+    auto w = std::make_shared<ParticleWorkload>(derive_lattice_units(spec));
+    const int steps = quick ? 2 : 60 / (factor * factor * factor) + 2;
+    return [w, steps] {
+      w->coupling(), w->contacts();  // this thread count's first call (thread buffers, caches)
+      const auto t0 = Clock::now();
+      for (int s = 0; s < steps; ++s) w->coupling(), w->contacts();
+      return double(steps) * double(w->p.size()) / std::chrono::duration<double>(Clock::now() - t0).count();
+    };
   };
   struct LatticeScaling { int size; Scaling single, coupled; };
-  Scaling sp;
+  Scaling sp, sp_large;
   std::vector<LatticeScaling> sl;
   try {
-    sp = measure(aff, threads, reps, particles);
+    sp = measure(aff, threads, reps, particle_rate(1));
+    if (!quick) {
+      spdlog::info("bench: core scaling: particles, box x2 per side");
+      sp_large = measure(aff, threads, reps, particle_rate(2));
+    }
     // lattice: single phase and the coupled step (phi_c, previous phi_c, force field), MLUPS
     for (int size : lattice_sizes) {
       spdlog::info("bench: core scaling: lattice {}^3", size);
@@ -145,8 +155,15 @@ std::string core_scaling_json(int threads, int reps, bool quick, const std::vect
   }
   spdlog::info("bench: core scaling: particles {:.2f}x the mean core (efficiency {:.2f}), median",
                sp.speedup_over_mean_core.median, sp.efficiency.median);
-  return fmt::format("\"core_scaling\": {{\"threads\": {}, \"particles\": {},\n    \"lattice\": [{}]}}", threads,
-                     scaling_json(aff, sp, "updates_per_s"), lattice_json);
+  std::string large = "null";
+  if (!quick) {
+    spdlog::info("bench: core scaling: particles, box x2: {:.2f}x the mean core (efficiency {:.2f}), median",
+                 sp_large.speedup_over_mean_core.median, sp_large.efficiency.median);
+    large = scaling_json(aff, sp_large, "updates_per_s");
+  }
+  return fmt::format("\"core_scaling\": {{\"threads\": {}, \"particles\": {},\n    \"particles_box_x2\": {},\n    "
+                     "\"lattice\": [{}]}}",
+                     threads, scaling_json(aff, sp, "updates_per_s"), large, lattice_json);
 }
 
 std::string work_split_json(int threads, int reps, bool quick) {
