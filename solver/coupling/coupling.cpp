@@ -17,8 +17,9 @@ namespace slurry {
 Coupling::Coupling(LatticeGrid grid, double lambda, double max_phi)
     : grid_(grid), uniform_(std::isinf(lambda)), kernel_(uniform_ ? 1.0 : lambda), max_phi_(max_phi) {
   const auto n = grid_.n();
-  // stencil cell offsets are stored as 32-bit ints (cell_, half the bytes per particle of 64-bit ones)
-  if (n > std::numeric_limits<std::int32_t>::max())
+  // stencil cell offsets are stored as 32-bit ints (cell_, half the bytes per particle of 64-bit ones);
+  // unreachable from a run spec (its limits give at most 400 x 200 x 200 cells), a guard for other callers
+  if (!uniform_ && n > std::numeric_limits<std::int32_t>::max())
     throw std::invalid_argument(fmt::format("Coupling: {} cells; at most {} are supported", n,
                                             std::numeric_limits<std::int32_t>::max()));
   phi_.assign(n, 0.0);
