@@ -45,11 +45,7 @@ void Coupling::size_stencils(const Particles& p) {
       rank_of_group_[g] = groups < 2 || g >= paired ? g : g % 2 == 0 ? g / 2 : paired / 2 + g / 2;
   }
   w_.resize(3 * N * W), cell_.resize(3 * N * W), slab_.resize(2 * N);
-  // each thread's row of counts starts on a cache line of its own: the rows are incremented in the
-  // stencil loop, and two threads writing one line pass it between the cores on every increment
-  plane_count_.resize(std::size_t(omp_get_max_threads()) * count_stride() + 16);
-  const auto misalign = reinterpret_cast<std::uintptr_t>(plane_count_.data()) % 64;
-  count_offset_ = misalign == 0 ? 0 : (64 - misalign) / sizeof(int);
+  plane_count_.resize(omp_get_max_threads(), std::size_t(grid_.nz) * groups_);  // incremented in the stencil loop
 }
 
 // Race-free spreading without atomics: each z plane of the grid is owned by one thread, which adds
@@ -67,7 +63,7 @@ void Coupling::build_stencils_and_planes(const Particles& p) {
   const int W = W_, nx = grid_.nx, ny = grid_.ny, nz = grid_.nz, G = groups_, keys = nz * G;
   auto wrap_start = [](int s, int n) { return ((s % n) + n) % n; };
   const std::int64_t row = nx, plane = std::int64_t(nx) * ny;
-  int* cnt = plane_counts(t);
+  int* cnt = plane_count_.row(t);
   std::fill(cnt, cnt + keys, 0);
   for (std::size_t k = k0; k < k1; ++k) {
     int sx, sy, sz;  // stencil start cells (unwrapped)
@@ -96,7 +92,7 @@ void Coupling::build_stencils_and_planes(const Particles& p) {
     for (int key = 0; key < keys; ++key) {
       if (key % G == 0) plane_start_[key / G] = run;
       for (int u = 0; u < T; ++u) {
-        int& c = plane_counts(u)[key];
+        int& c = plane_count_.row(u)[key];
         const int n = c;
         c = run, run += n;
       }
@@ -286,9 +282,9 @@ std::size_t Coupling::particle_bytes() const {
   std::size_t b = 0;
   for (const auto* v : {&w_, &u_seen_x, &u_seen_y, &u_seen_z, &phi_seen, &drag_x, &drag_y, &drag_z}) b += bytes_of(*v);
   b += bytes_of(cell_) + bytes_of(plane_entries_);
-  for (const auto* v : {&rank_of_group_, &slab_, &plane_count_, &plane_start_})
+  for (const auto* v : {&rank_of_group_, &slab_, &plane_start_})
     b += bytes_of(*v);
-  return b;
+  return b + plane_count_.bytes();
 }
 
 }  // namespace slurry

@@ -8,6 +8,7 @@
 #include "coupling/drag.hpp"
 #include "coupling/mapping_kernel.hpp"
 #include "lattice/lattice.hpp"
+#include "parallel/thread_rows.hpp"
 #include "particles/particles.hpp"
 
 namespace slurry {
@@ -63,9 +64,6 @@ class Coupling {
   void build_stencils_and_planes(const Particles& p);
   // Planes [z0, z1) of thread t of T: contiguous ranges of about equal numbers of plane entries.
   void plane_range(int t, int T, int& z0, int& z1) const;
-  // Ints per thread in plane_count_: the (plane, rank) keys, padded to whole cache lines.
-  std::size_t count_stride() const { return (std::size_t(grid_.nz) * groups_ + 15) / 16 * 16; }
-  int* plane_counts(int t) { return plane_count_.data() + count_offset_ + std::size_t(t) * count_stride(); }
   // Visits the cells of particle k's stencil with weight scale * eta_ijk (eq. 10), skipping zero rows.
   template <class F>
   void for_each_weight(std::size_t k, double scale, F&& f) const {
@@ -106,8 +104,7 @@ class Coupling {
   int groups_ = 0;                              // z slabs of the canonical summation order
   std::vector<int> rank_of_group_;              // position of each slab in the canonical order
   std::vector<int> slab_;                       // per particle: wrapped z start plane, slab rank
-  std::vector<int> plane_count_;                // per thread and (plane, rank): entries, then fill positions
-  std::size_t count_offset_ = 0;                // ints from plane_count_.data() to a cache-line boundary
+  ThreadRows plane_count_;                      // per thread and (plane, rank): entries, then fill positions
   struct PlaneEntry { int k, c; };              // particle k's c-th z plane of its stencil
   std::vector<int> plane_start_;
   std::vector<PlaneEntry> plane_entries_;       // per z plane, in the canonical order

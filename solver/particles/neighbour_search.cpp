@@ -184,8 +184,9 @@ std::size_t NeighbourSearch::bytes() const {
                   layer_thread_.capacity() * sizeof(int);
   for (const auto& v : buffers_) b += v.pairs.capacity() * sizeof(Pair) + v.hits.capacity() * sizeof(int);
   for (const auto* v : {&neighbour_start_, &neighbour_cells_, &cell_of_, &cell_start_, &sorted_, &fill_, &incident_start_,
-                         &incident_, &incident_count_, &range_total_})
+                         &incident_})
     b += v->capacity() * sizeof(int);
+  b += incident_count_.bytes() + range_total_.bytes();
   for (const auto* v : {&xs_, &ys_, &zs_}) b += v->capacity() * sizeof(double);
   return b;
 }
@@ -199,16 +200,14 @@ std::size_t NeighbourSearch::bytes() const {
 // a thread's particles are written and later read (contacts) by that thread, mostly.
 void NeighbourSearch::build_incidence(int N, const std::vector<Pair>& own) {
   const int T = omp_get_num_threads(), t = omp_get_thread_num();
-  const std::size_t row = (std::size_t(N) + 15) / 16 * 16;  // ints per thread's row, whole cache lines
 #pragma omp single
   {
-    incident_count_.resize(T * row + 16);
-    const auto misalign = reinterpret_cast<std::uintptr_t>(incident_count_.data()) % 64;
-    count_offset_ = misalign == 0 ? 0 : (64 - misalign) / sizeof(int);
-    range_total_.assign(std::size_t(T + 1) * 16, 0);
+    incident_count_.resize(T, std::size_t(N));
+    range_total_.resize(T + 1, 1);  // row u + 1: incidences of thread u's particles, then their prefix sum
+    range_total_.row(0)[0] = 0;
     incident_start_.resize(N + 1);
   }
-  int* cnt = incident_count_.data() + count_offset_ + t * row;
+  int* cnt = incident_count_.row(t);
   std::fill(cnt, cnt + N, 0);
   for (const Pair& c : own) ++cnt[c.i], ++cnt[c.j];
 #pragma omp barrier
@@ -216,20 +215,20 @@ void NeighbourSearch::build_incidence(int N, const std::vector<Pair>& own) {
   my_range(N, i0, i1);
   int total = 0;
   for (int i = int(i0); i < int(i1); ++i)
-    for (int u = 0; u < T; ++u) total += incident_count_[count_offset_ + u * row + i];
-  range_total_[16 * (t + 1)] = total;  // one cache line per thread
+    for (int u = 0; u < T; ++u) total += incident_count_.row(u)[i];
+  range_total_.row(t + 1)[0] = total;
 #pragma omp barrier
 #pragma omp single
   {
-    for (int u = 0; u < T; ++u) range_total_[16 * (u + 1)] += range_total_[16 * u];
-    incident_start_[N] = range_total_[16 * T];
-    incident_.resize(range_total_[16 * T]);
+    for (int u = 0; u < T; ++u) range_total_.row(u + 1)[0] += range_total_.row(u)[0];
+    incident_start_[N] = range_total_.row(T)[0];
+    incident_.resize(incident_start_[N]);
   }
-  int run = range_total_[16 * t];
+  int run = range_total_.row(t)[0];
   for (int i = int(i0); i < int(i1); ++i) {
     incident_start_[i] = run;
     for (int u = 0; u < T; ++u) {
-      int& c = incident_count_[count_offset_ + u * row + i];
+      int& c = incident_count_.row(u)[i];
       const int n = c;
       c = run, run += n;
     }

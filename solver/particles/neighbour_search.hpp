@@ -2,6 +2,7 @@
 #pragma once
 #include <vector>
 
+#include "parallel/thread_rows.hpp"
 #include "particles/particles.hpp"
 
 namespace slurry {
@@ -48,9 +49,8 @@ class NeighbourSearch {
   std::vector<ThreadBuffers> buffers_;
   std::vector<std::size_t> offsets_;
   std::vector<int> incident_start_, incident_;
-  std::vector<int> incident_count_;  // per thread, a row of N: ends of its pairs, then fill positions
-  std::size_t count_offset_ = 0;     // ints from incident_count_.data() to a cache-line boundary
-  std::vector<int> range_total_;     // per thread (one cache line each): incidences of its particles
+  ThreadRows incident_count_;  // per thread, a row of N: ends of its pairs, then fill positions
+  ThreadRows range_total_;     // per thread: incidences of its particles (row t + 1; row 0 is 0)
   std::vector<std::size_t> layer_pair_start_;
   std::vector<int> layer_thread_;  // thread whose cell range holds the layer's first cell
   // Called by every thread of the search's parallel region, with its own pairs (see .cpp).
