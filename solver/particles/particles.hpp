@@ -21,13 +21,17 @@ struct Particles {
   std::size_t size() const { return x.size(); }
   // Every per-particle double array (those of modules that are off are empty): the one list that
   // whatever carries or counts particle state (the spatial sort, the memory count) goes through.
-  std::array<std::vector<double>*, 12> arrays() { return {&x, &y, &z, &ux, &uy, &uz, &fx, &fy, &fz, &wx, &wy, &wz}; }
-  std::array<const std::vector<double>*, 12> arrays() const {
-    return {&x, &y, &z, &ux, &uy, &uz, &fx, &fy, &fz, &wx, &wy, &wz};
+  // The last 3 (angular velocities) exist only with rotation.
+  template <class Self>  // Particles or const Particles
+  static auto arrays_of(Self& p) {
+    return std::array{&p.x, &p.y, &p.z, &p.ux, &p.uy, &p.uz, &p.fx, &p.fy, &p.fz, &p.wx, &p.wy, &p.wz};
   }
+  auto arrays() { return arrays_of(*this); }
+  auto arrays() const { return arrays_of(*this); }
   void resize(std::size_t n, bool rotation) {
-    for (auto* v : {&x, &y, &z, &ux, &uy, &uz, &fx, &fy, &fz}) v->assign(n, 0.0);
-    if (rotation) for (auto* v : {&wx, &wy, &wz}) v->assign(n, 0.0);
+    const auto all = arrays();
+    for (std::size_t a = 0; a < all.size(); ++a)
+      if (rotation || a < all.size() - 3) all[a]->assign(n, 0.0);
     id.resize(n);
     std::iota(id.begin(), id.end(), 0);
   }
