@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -265,11 +267,12 @@ TEST(MappingKernelCoupling, WideKernelApproachesUniformWeights) {
 // Stencil cell offsets are 32-bit: a grid of more than 2^31 - 1 cells is refused with a message
 // naming the count, before anything is allocated.
 TEST(Coupling, RefusesGridsBeyondThirtyTwoBitCellOffsets) {
-  const LatticeGrid too_big{2048, 1024, 1025};  // 2 149 580 800 cells
+  const LatticeGrid too_big{2048, 1024, 1025};
+  ASSERT_GT(too_big.n(), std::numeric_limits<std::int32_t>::max());
   try {
     Coupling c(too_big, 1.5, 0.9);
     FAIL() << "no error for " << too_big.n() << " cells";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("2149580800 cells"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(std::to_string(too_big.n()) + " cells"), std::string::npos) << e.what();
   }
 }
