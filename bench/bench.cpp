@@ -80,13 +80,13 @@ Stats roofline_mlups(std::int64_t n, int reps) {
   return stats(t);
 }
 
-// Bytes per cell update of the in-place (AA) lattice step: the 19 populations read and written
-// back in place, plus rho, u written every step (the scene reads them every step: momentum
-// remedy, diagnostics). Coupled: + phi_c, previous phi_c and the 3 force components read (the
-// phi_c neighbours of the gradient come from cache). Write-allocate traffic of the rho, u stores
-// is not counted, as the roofline probe has none.
-constexpr double kLatticeBytes = 19 * 8 * 2 + 4 * 8;         // 336
-constexpr double kLatticeBytesCoupled = kLatticeBytes + 5 * 8;  // 376
+// Bytes per cell update of the in-place (AA) lattice step as the scene runs it between samples:
+// the 19 populations read and written back in place, no rho, u fields (Lattice::step with
+// write_fields = false: the scene writes them only on the steps it samples, 1 in 5 at the default
+// run.sample_every). Coupled: + phi_c, previous phi_c and the 3 force components read (the phi_c
+// neighbours of the gradient come from cache).
+constexpr double kLatticeBytes = 19 * 8 * 2;                    // 304
+constexpr double kLatticeBytesCoupled = kLatticeBytes + 5 * 8;  // 344
 
 struct LatticeResult { int size; Stats mlups, coupled_mlups, fraction, coupled_fraction; };
 
@@ -103,10 +103,10 @@ LatticeResult lattice_bench(int size, int reps, int steps, RooflineProbe& roof) 
   steps += steps % 2;
   auto mlups = [&](const LatticeSources& src) {
     const auto t0 = Clock::now();
-    for (int c = 0; c < steps; ++c) lat.step(src);
+    for (int c = 0; c < steps; ++c) lat.step(src, false);
     return double(steps) * double(n) / std::chrono::duration<double>(Clock::now() - t0).count() * 1e-6;
   };
-  lat.step(none), lat.step(s);  // warm up (page faults, caches)
+  lat.step(none, false), lat.step(s, false);  // warm up (page faults, caches)
   std::vector<double> m, mc, fr, frc;
   for (int r = 0; r < reps; ++r) {
     const double R = roof.sample(), a = mlups(none), b = mlups(s);
@@ -181,7 +181,7 @@ std::string run(const Options& o) {
     const auto t0 = Clock::now();
     for (int s = 0; s < base_steps; ++s) scene.step();
     const double per_step = std::chrono::duration<double>(Clock::now() - t0).count() / base_steps;
-    const double bytes = kLatticeBytes;                 // in place (AA): 19 read + 19 written + rho, u
+    const double bytes = kLatticeBytes;                 // in place (AA): 19 read + 19 written
     const double bytes_coupled = kLatticeBytesCoupled;  // + phi_c, previous phi_c, 3 force components
     const auto& mid = lat[std::min<std::size_t>(1, lat.size() - 1)];
     std::string lat_json, part_json;

@@ -131,10 +131,10 @@ std::string core_scaling_json(int threads, int reps, bool quick, const std::vect
       const int lsteps = quick ? 2 : size >= 192 ? 4 : 6;  // even: both AA step kinds alike
       auto lattice = [&](const LatticeSources& src) {
         return [&, src] {
-          lat.step(src);
-          lat.step(src);
+          lat.step(src, false);  // as the scene steps between samples: no rho, u fields
+          lat.step(src, false);
           const auto t0 = Clock::now();
-          for (int s = 0; s < lsteps; ++s) lat.step(src);
+          for (int s = 0; s < lsteps; ++s) lat.step(src, false);
           return double(lsteps) * double(n) / std::chrono::duration<double>(Clock::now() - t0).count() * 1e-6;
         };
       };

@@ -201,8 +201,7 @@ TEST(LatticeInPlace, PopulationsAreCanonicalAndRestartOfOddStepIsExact) {
     // what a restart file holds, read into a fresh lattice (which starts at parity 0)
     Lattice resumed(g, 0.6, kMagic);
     resumed.set_populations(straight.populations());
-    resumed.rho_mut() = straight.rho(), resumed.ux_mut() = straight.ux();
-    resumed.uy_mut() = straight.uy(), resumed.uz_mut() = straight.uz();
+    EXPECT_FALSE(resumed.fields_current());  // restart files hold no rho, u: the next step writes them
     EXPECT_EQ(resumed.parity(), 0);
     EXPECT_TRUE(same_bytes(resumed.populations(), straight.populations()));
     std::vector<double> ax, ay, az, bx, by, bz;

@@ -1,5 +1,7 @@
 // Test 6: N steps straight equal N/2 + resume + N/2, byte for byte; the same after SIGTERM.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -42,7 +44,7 @@ void expect_same_state(const fs::path& a, const fs::path& b) {
   io::H5Reader ra(a.string(), "slurry-restart", 1), rb(b.string(), "slurry-restart", 1);
   EXPECT_EQ(ra.get_i64("step"), rb.get_i64("step"));
   EXPECT_EQ(ra.get_i64("pid"), rb.get_i64("pid"));  // the spatial storage order
-  for (const char* name : {"populations", "rho", "ux", "uy", "uz", "liquid_fraction_prev", "px", "py", "pz", "pux",
+  for (const char* name : {"populations", "liquid_fraction_prev", "px", "py", "pz", "pux",
                            "puy", "puz", "correction", "accumulators", "remedy", "force_x"}) {
     const auto va = ra.get_f64(name), vb = rb.get_f64(name);
     ASSERT_EQ(va.size(), vb.size()) << name;
@@ -66,6 +68,25 @@ TEST(Restart, HalfPlusResumeEqualsStraight) {
   ASSERT_EQ(kFinished, run_new(spec.string(), (base / "split").string(), {"run.duration=4"}));
   ASSERT_EQ(kFinished, run_resume((base / "split").string(), {"run.duration=8"}));
   EXPECT_EQ(slurp(base / "straight" / "series.csv"), slurp(base / "split" / "series.csv"));
+  expect_same_state(newest_restart(base / "straight"), newest_restart(base / "split"));
+  fs::remove_all(base);
+}
+
+// Without rotation the steps between the rows of the series write no rho, u fields (the driver asks
+// for them on sample steps only), and restart files hold none: a split run still matches, and every
+// row's liquid statistics are numbers.
+TEST(Restart, HalfPlusResumeEqualsStraightWithoutFieldsBetweenRows) {
+  const fs::path base = fresh_dir("half_nofields");
+  const fs::path spec = write_spec(base);
+  const std::vector<std::string> off = {"physics.rotation=false", "run.sample_every=0.3"};  // 15 steps a row
+  auto with = [&](std::vector<std::string> v, const std::string& extra) { v.push_back(extra); return v; };
+  ASSERT_EQ(kFinished, run_new(spec.string(), (base / "straight").string(), off));
+  ASSERT_EQ(kFinished, run_new(spec.string(), (base / "split").string(), with(off, "run.duration=4.1")));
+  ASSERT_EQ(kFinished, run_resume((base / "split").string(), {"run.duration=8"}));
+  const std::string series = slurp(base / "straight" / "series.csv");
+  EXPECT_EQ(series, slurp(base / "split" / "series.csv"));
+  EXPECT_EQ(series.find("nan"), std::string::npos) << series.substr(0, 400);
+  EXPECT_GT(std::count(series.begin(), series.end(), '\n'), 20);
   expect_same_state(newest_restart(base / "straight"), newest_restart(base / "split"));
   fs::remove_all(base);
 }

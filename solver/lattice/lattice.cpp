@@ -1,10 +1,13 @@
 #include "lattice/lattice.hpp"
 #include "parallel/work_split.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
 #include "lattice/d3q19.hpp"
+
+#include <omp.h>
 
 // In-place streaming, AA pattern (Bailey et al. 2009): one population array A, two kinds of step.
 // The canonical layout is the one a two-array pull scheme stores: P[q][x] = f*_q(x), the
@@ -93,7 +96,7 @@ struct Collision {
   double body[3];
   const double *fx, *fy, *fz;        // per-cell force, or null
   const double *phic, *phic_prev;    // phi_c now and before, or null
-  double *rho, *ux, *uy, *uz;        // macroscopic fields of the collision
+  double *rho, *ux, *uy, *uz;        // macroscopic fields of the collision, from the row's start
 };
 
 // Collides cells x0 <= x < x1 of the row starting at cell index `row`. Offsets of the phi_c
@@ -168,11 +171,58 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
       A[wr[q] + x] = fa + even + odd;
       A[wr[q + 1] + x] = fb + even - odd;
     }
-    rho_out[i] = rho;
-    ux_out[i] = ux;
-    uy_out[i] = uy;
-    uz_out[i] = uz;
+    rho_out[x] = rho;
+    ux_out[x] = ux;
+    uy_out[x] = uy;
+    uz_out[x] = uz;
   }
+}
+
+// Adds the nx cells of one row to the plane's sums (LatticeSums): rho, u from the row's start, the
+// weights phi_c and field forces from the row's cell index. A SIMD reduction: its order is fixed by
+// the build, the same for every row and thread count.
+template <bool kWeights, bool kForce>
+void add_row_cells(LatticeSums& s, int nx, const double* __restrict rho, const double* __restrict ux,
+                   const double* __restrict uy, const double* __restrict uz, const double* __restrict phic,
+                   const double* __restrict fx, const double* __restrict fy, const double* __restrict fz,
+                   const double b[3]) {
+  const double bx = b[0], by = b[1], bz = b[2];
+  double m = 0, mx = 0, my = 0, mz = 0, u2 = 0;
+#pragma omp simd reduction(+ : m, mx, my, mz) reduction(max : u2)
+  for (int x = 0; x < nx; ++x) {
+    const double p = kWeights ? phic[x] : 1.0, w = p * rho[x];
+    const double Fx = kForce ? bx + fx[x] : bx, Fy = kForce ? by + fy[x] : by, Fz = kForce ? bz + fz[x] : bz;
+    m += w;
+    mx += w * ux[x] + 0.5 * p * Fx;
+    my += w * uy[x] + 0.5 * p * Fy;
+    mz += w * uz[x] + 0.5 * p * Fz;
+    const double q = ux[x] * ux[x] + uy[x] * uy[x] + uz[x] * uz[x];
+    u2 = u2 > q ? u2 : q;
+  }
+  s.mass += m, s.momentum[0] += mx, s.momentum[1] += my, s.momentum[2] += mz;
+  s.max_speed_sq = std::max(s.max_speed_sq, u2);
+}
+
+void add_row(LatticeSums& s, int nx, std::int64_t row, const double* rho, const double* ux, const double* uy,
+             const double* uz, const LatticeSources& src) {
+  const double* phic = src.liquid_fraction ? src.liquid_fraction + row : nullptr;
+  const bool force = src.force_x != nullptr;
+  const double *fx = force ? src.force_x + row : nullptr, *fy = force ? src.force_y + row : nullptr;
+  const double* fz = force ? src.force_z + row : nullptr;
+  if (phic && force) add_row_cells<true, true>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, src.body_force);
+  else if (phic) add_row_cells<true, false>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, src.body_force);
+  else if (force) add_row_cells<false, true>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, src.body_force);
+  else add_row_cells<false, false>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, src.body_force);
+}
+
+LatticeSums combine(const std::vector<LatticeSums>& planes) {
+  LatticeSums t;
+  for (const auto& s : planes) {
+    t.mass += s.mass;
+    for (int a = 0; a < 3; ++a) t.momentum[a] += s.momentum[a];
+    t.max_speed_sq = std::max(t.max_speed_sq, s.max_speed_sq);
+  }
+  return t;
 }
 
 // j/rho of the populations cells x0 <= x < x1 would read.
@@ -223,6 +273,7 @@ void Lattice::initialise_fields(const std::vector<double>& rho, const std::vecto
                                 const std::vector<double>& uy, const std::vector<double>& uz) {
   const auto n = grid_.n();
   rho_ = rho, ux_ = ux, uy_ = uy, uz_ = uz;
+  fields_current_ = true;
   for (std::int64_t i = 0; i < n; ++i) {
     const double usq = ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i];
     for (int q = 0; q < Q; ++q) pop()[q * stride_ + i] = equilibrium(q, rho[i], ux[i], uy[i], uz[i], usq);
@@ -255,6 +306,18 @@ void Lattice::set_populations(std::vector<double> f) {
   for (int q = 0; q < Q; ++q)
     for (std::int64_t i = 0; i < n; ++i) pop()[q * stride_ + i] = f[q * n + i];
   parity_ = 0;
+  fields_current_ = false;
+}
+
+LatticeSums Lattice::field_sums(const LatticeSources& src) const {
+  const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
+  std::vector<LatticeSums> planes(nz);
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y) {
+      const std::int64_t row = grid_.index(0, y, z);
+      add_row(planes[z], nx, row, &rho_[row], &ux_[row], &uy_[row], &uz_[row], src);
+    }
+  return combine(planes);
 }
 
 void Lattice::bare_velocity(std::vector<double>& vx, std::vector<double>& vy, std::vector<double>& vz) const {
@@ -282,7 +345,7 @@ void Lattice::bare_velocity(std::vector<double>& vx, std::vector<double>& vy, st
   }
 }
 
-void Lattice::step(const LatticeSources& s) {
+void Lattice::step(const LatticeSources& s, bool write_fields) {
   const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
   Collision c;
   c.op = omega_plus_, c.om = omega_minus_;
@@ -290,36 +353,50 @@ void Lattice::step(const LatticeSources& s) {
   for (int a = 0; a < 3; ++a) c.body[a] = s.body_force[a];
   c.fx = s.force_x, c.fy = s.force_y, c.fz = s.force_z;
   c.phic = s.liquid_fraction, c.phic_prev = s.liquid_fraction_prev;
-  c.rho = rho_.data(), c.ux = ux_.data(), c.uy = uy_.data(), c.uz = uz_.data();
-  const bool field_force = s.force_x != nullptr, phi = s.liquid_fraction != nullptr;
+  c.rho = rho_.data(), c.ux = ux_.data(), c.uy = uy_.data(), c.uz = uz_.data();  // + row per row
+  const bool field_force = s.force_x != nullptr, phi = s.liquid_fraction != nullptr && s.mass_source;
   auto run = field_force ? (phi ? &collide<true, true> : &collide<true, false>)
                          : (phi ? &collide<false, true> : &collide<false, false>);
   double* A = pop();
   const int p = parity_;
+  plane_sums_.resize(nz);
+  // Without the fields, a row's rho, u go to a per-thread buffer that stays in L1 for add_row.
+  const std::int64_t buffer_stride = (4 * std::int64_t(nx) + 7) / 8 * 8;  // doubles, whole cache lines
+  if (!write_fields) row_buffer_.resize(std::max(row_buffer_.size(), std::size_t(omp_get_max_threads() * buffer_stride)));
 
 #pragma omp parallel
   {
+  double* buffer = write_fields ? nullptr : row_buffer_.data() + omp_get_thread_num() * buffer_stride;
   std::int64_t z0, z1;
   my_range(nz, z0, z1);  // the thread's planes (WorkSplit): where its particles are
-  for (int z = int(z0); z < int(z1); ++z)
+  for (int z = int(z0); z < int(z1); ++z) {
+    LatticeSums plane;
     for (int y = 0; y < ny; ++y) {
       std::int64_t rd[Q], wr[Q], erd[Q], ewr[Q];
       const std::int64_t row = grid_.index(0, y, z);
+      Collision cr = c;  // the row's outputs: the fields, or the buffer
+      if (buffer) cr.rho = buffer, cr.ux = buffer + nx, cr.uy = buffer + 2 * nx, cr.uz = buffer + 3 * nx;
+      else cr.rho += row, cr.ux += row, cr.uy += row, cr.uz += row;
       const std::int64_t rym = grid_.index(0, wrap(y - 1, ny), z), ryp = grid_.index(0, wrap(y + 1, ny), z);
       const std::int64_t rzm = grid_.index(0, y, wrap(z - 1, nz)), rzp = grid_.index(0, y, wrap(z + 1, nz));
       row_offsets(grid_, stride_, p, y, z, rd, wr);
       // The same split into interior and end cells for both parities and in bare_velocity, so that
       // a cell takes the same code path (SIMD body or scalar) whatever the parity: a run resumed
       // from a canonical restart file stays bit-identical to the straight run.
-      if (nx > 2) run(A, c, rd, wr, row, row - 1, row + 1, rym, ryp, rzm, rzp, 1, nx - 1);
+      if (nx > 2) run(A, cr, rd, wr, row, row - 1, row + 1, rym, ryp, rzm, rzp, 1, nx - 1);
       // the two end cells of the row, with the periodic wrap in x
       for (int x = 0; x < nx; x += nx - 1) {
         end_offsets(grid_, p, x, rd, wr, erd, ewr);
-        run(A, c, erd, ewr, row, row + wrap(x - 1, nx) - x, row + wrap(x + 1, nx) - x, rym, ryp, rzm, rzp, x, x + 1);
+        run(A, cr, erd, ewr, row, row + wrap(x - 1, nx) - x, row + wrap(x + 1, nx) - x, rym, ryp, rzm, rzp, x, x + 1);
         if (nx == 1) break;
       }
+      add_row(plane, nx, row, cr.rho, cr.ux, cr.uy, cr.uz, s);
     }
+    plane_sums_[z] = plane;
   }
+  }
+  sums_ = combine(plane_sums_);
+  fields_current_ = write_fields;
   parity_ = 1 - parity_;
 }
 

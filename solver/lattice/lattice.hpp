@@ -20,8 +20,17 @@ struct LatticeSources {
   const double* force_x = nullptr;      // per-cell force density, added to body_force
   const double* force_y = nullptr;
   const double* force_z = nullptr;
-  const double* liquid_fraction = nullptr;       // phi_c at this step
+  const double* liquid_fraction = nullptr;       // phi_c at this step (weights of LatticeSums; 1 if null)
   const double* liquid_fraction_prev = nullptr;  // phi_c at the previous step (backward Euler d phi_c/dt)
+  bool mass_source = true;  // false: phi_c only weighs the sums (uniform mapping: d phi_c/dt = 0 exactly)
+};
+
+// Liquid totals at the end of a step, from the rho, u of its collision: mass sum phi_c rho, momentum
+// sum phi_c (rho u + F/2) (the other half of the step's Guo force, F = body + field force), and the
+// largest |u|^2 (unweighted). Summed per z plane in x, y order, then over the planes in z order: the
+// same bytes for any thread count.
+struct LatticeSums {
+  double mass = 0, momentum[3] = {0, 0, 0}, max_speed_sq = 0;
 };
 
 // Doubles from one q-array of the population array to the next for n cells: n padded so that the
@@ -34,9 +43,18 @@ class Lattice {
   const LatticeGrid& grid() const { return grid_; }
   double tau() const { return tau_plus_; }
 
-  // One fused stream + collide step, in place (AA pattern: one population array). Updates rho/u to
-  // the values used in this collision. The result is the same scheme as a two-array pull step.
-  void step(const LatticeSources& src);
+  // One fused stream + collide step, in place (AA pattern: one population array). The result is the
+  // same scheme as a two-array pull step. Always sets sums(); writes the rho/u fields of the
+  // collision only when write_fields (32 B a cell less to write, plus their write-allocate, on the
+  // steps where nothing reads the fields: the populations and sums are the same either way).
+  void step(const LatticeSources& src, bool write_fields = true);
+  const LatticeSums& sums() const { return sums_; }
+  // The sums of the rho/u fields as they stand (after initialise*), by the same code and order as
+  // step's: equal to sums() bit for bit after a step that wrote the fields.
+  LatticeSums field_sums(const LatticeSources& src) const;
+  // True while rho(), ux() ... hold the last collision's values (false after a step that did not
+  // write them, or after set_populations).
+  bool fields_current() const { return fields_current_; }
 
   // Bare velocity j/rho of the streamed populations, at the start of the coming step, before any
   // force of the step. The coupling interpolates this, not the previous step's velocity: a lagged
@@ -63,14 +81,11 @@ class Lattice {
   // Steps since initialise*/set_populations modulo 2: 0 means the array holds the canonical
   // layout, 1 that it holds the streamed populations in the opposite slots (lattice.cpp).
   int parity() const { return parity_; }
-  // Bytes held: the population buffer (padded, see population_stride) and rho, u.
+  // Bytes held: the population buffer (padded, see population_stride), rho, u and the per-plane sums.
   std::size_t bytes() const {
-    return f_.size() * sizeof(double) + (rho_.capacity() + ux_.capacity() + uy_.capacity() + uz_.capacity()) * sizeof(double);
+    return f_.size() * sizeof(double) + (rho_.capacity() + ux_.capacity() + uy_.capacity() + uz_.capacity()) * sizeof(double) +
+           plane_sums_.capacity() * sizeof(LatticeSums) + row_buffer_.capacity() * sizeof(double);
   }
-  std::vector<double>& rho_mut() { return rho_; }
-  std::vector<double>& ux_mut() { return ux_; }
-  std::vector<double>& uy_mut() { return uy_; }
-  std::vector<double>& uz_mut() { return uz_; }
 
  private:
   LatticeGrid grid_;
@@ -84,6 +99,10 @@ class Lattice {
   const double* pop() const { return f_.data() + kLead; }
   int parity_ = 0;
   std::vector<double> rho_, ux_, uy_, uz_;
+  bool fields_current_ = true;
+  LatticeSums sums_;
+  std::vector<LatticeSums> plane_sums_;  // per z plane, combined in z order
+  std::vector<double> row_buffer_;       // per thread: rho, u of one row when the fields are not written
 };
 
 }  // namespace slurry

@@ -38,38 +38,32 @@ void PeriodicSettling::initialise() {
   lattice_.initialise(1.0, 0, 0, 0);
   coupling_.set_has_previous(false);
   coupling_.map_solids_fraction(p_);
-  measure_momentum(momentum_, liquid_mass0_);
+  const LatticeSums sums = lattice_.field_sums(lattice_sources(last_body_));
+  measure_momentum(sums, momentum_, liquid_mass0_);
   liquid_mass_ = liquid_mass0_;
-  max_speed_ = max_speed();
+  max_speed_ = max_speed(sums);
   total_mass_ = liquid_mass0_ + p_.mass * double(p_.size());
   step_ = 0;
 }
 
-void PeriodicSettling::measure_momentum(double out[3], double& liquid_mass) const {
-  // Liquid momentum at the end of the step, like the particles': the lattice velocity of the
-  // collision carries half the step's force (Guo), so the other half is added here.
-  const auto& phic = coupling_.liquid_fraction();
-  const auto &r = lattice_.rho(), &ux = lattice_.ux(), &uy = lattice_.uy(), &uz = lattice_.uz();
-  const double *fx = coupling_.force_x(), *fy = coupling_.force_y(), *fz = coupling_.force_z();
-  double mx = 0, my = 0, mz = 0, m = 0;
-  const std::int64_t n = lu_.n_cells;
-  for (std::int64_t i = 0; i < n; ++i) {  // serial: a fixed summation order keeps runs bit-reproducible
-    const double w = phic[i] * r[i];
-    m += w;
-    mx += w * ux[i] + 0.5 * phic[i] * (last_body_[0] + fx[i]);
-    my += w * uy[i] + 0.5 * phic[i] * (last_body_[1] + fy[i]);
-    mz += w * uz[i] + 0.5 * phic[i] * (last_body_[2] + fz[i]);
-  }
-  double px = 0, py = 0, pz = 0;
-  for (std::size_t k = 0; k < p_.size(); ++k) px += p_.ux[k], py += p_.uy[k], pz += p_.uz[k];
-  out[0] = mx + p_.mass * px, out[1] = my + p_.mass * py, out[2] = mz + p_.mass * pz;
-  liquid_mass = m;
+LatticeSources PeriodicSettling::lattice_sources(const double body[3]) const {
+  LatticeSources src;
+  for (int a = 0; a < 3; ++a) src.body_force[a] = body[a];
+  src.force_x = coupling_.force_x(), src.force_y = coupling_.force_y(), src.force_z = coupling_.force_z();
+  src.liquid_fraction = coupling_.liquid_fraction().data();  // weighs the liquid sums
+  src.mass_source = !coupling_.uniform();  // uniform mapping: phi_c constant, the mass source vanishes exactly
+  if (src.mass_source) src.liquid_fraction_prev = coupling_.liquid_fraction_prev().data();
+  return src;
 }
 
-double PeriodicSettling::total_momentum_x() const {
-  double m[3], lm;
-  measure_momentum(m, lm);
-  return m[0];
+void PeriodicSettling::measure_momentum(const LatticeSums& liquid, double out[3], double& liquid_mass) const {
+  // Liquid momentum at the end of the step, like the particles': the lattice sums add the half of
+  // the step's force that the collision's velocity (Guo) does not carry.
+  double px = 0, py = 0, pz = 0;
+  for (std::size_t k = 0; k < p_.size(); ++k) px += p_.ux[k], py += p_.uy[k], pz += p_.uz[k];
+  out[0] = liquid.momentum[0] + p_.mass * px, out[1] = liquid.momentum[1] + p_.mass * py;
+  out[2] = liquid.momentum[2] + p_.mass * pz;
+  liquid_mass = liquid.mass;
 }
 
 void PeriodicSettling::rotate() {
@@ -102,7 +96,7 @@ void PeriodicSettling::rotate() {
   }
 }
 
-void PeriodicSettling::step() {
+void PeriodicSettling::step(bool keep_fields) {
   const std::size_t N = p_.size();
   ModuleClock clock(timings_);
   WorkSplit::instance().adapt(omp_get_max_threads());  // from the last step's interpolation times
@@ -130,14 +124,7 @@ void PeriodicSettling::step() {
   coupling_.spread_drag();                              // -F_D to the lattice (eq. 4)
   clock.lap(Module::spread_force);
 
-  LatticeSources src;
-  for (int a = 0; a < 3; ++a) src.body_force[a] = body[a];
-  src.force_x = coupling_.force_x(), src.force_y = coupling_.force_y(), src.force_z = coupling_.force_z();
-  if (!coupling_.uniform()) {  // uniform mapping: phi_c constant, the mass source vanishes exactly
-    src.liquid_fraction = coupling_.liquid_fraction().data();
-    src.liquid_fraction_prev = coupling_.liquid_fraction_prev().data();
-  }
-  lattice_.step(src);
+  lattice_.step(lattice_sources(body), keep_fields || spec_.rotation);  // rotation reads u
   for (int a = 0; a < 3; ++a) last_body_[a] = body[a];
   clock.lap(Module::lattice);
   if (spec_.rotation) rotate();
@@ -157,7 +144,7 @@ void PeriodicSettling::step() {
   clock.lap(Module::integrate);
 
   double mom[3], lm;
-  measure_momentum(mom, lm);
+  measure_momentum(lattice_.sums(), mom, lm);
   if (spec_.momentum_remedy) {
     // The liquid body force is whatever keeps the box momentum at zero (PHYSICS.md Sec. 5): the
     // impulse c of the coming step cancels the momentum now and the drift expected over the step,
@@ -179,7 +166,7 @@ void PeriodicSettling::step() {
   for (int a = 0; a < 3; ++a) momentum_[a] = mom[a];
   liquid_mass_ = lm;
   // guards: NaN anywhere, or a speed beyond the incompressibility limit
-  max_speed_ = max_speed();
+  max_speed_ = max_speed(lattice_.sums());
   const double umax2 = max_speed_ * max_speed_;
   if (!std::isfinite(umax2) || !std::isfinite(lm) || !std::isfinite(mom[0]))
     failure_ = fmt::format("NaN in the liquid or particle velocities at step {}", step_);
@@ -218,12 +205,8 @@ std::string PeriodicSettling::timing_report() const {
   return out;
 }
 
-double PeriodicSettling::max_speed() const {
-  double umax2 = 0;
-  const auto &ux = lattice_.ux(), &uy = lattice_.uy(), &uz = lattice_.uz();
-  const std::int64_t n = lu_.n_cells;
-#pragma omp parallel for reduction(max : umax2) schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) umax2 = std::max(umax2, ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i]);
+double PeriodicSettling::max_speed(const LatticeSums& liquid) const {
+  double umax2 = liquid.max_speed_sq;
   for (std::size_t k = 0; k < p_.size(); ++k)
     umax2 = std::max(umax2, p_.ux[k] * p_.ux[k] + p_.uy[k] * p_.uy[k] + p_.uz[k] * p_.uz[k]);
   return std::sqrt(umax2);  // a NaN velocity may slip past std::max: the caller checks the momentum sum
@@ -236,7 +219,10 @@ Sample PeriodicSettling::sample() {
   const auto& phic = coupling_.liquid_fraction();
   const auto &ux = lattice_.ux(), &uy = lattice_.uy(), &uz = lattice_.uz();
   double w = 0, sx = 0, sxx = 0, syy = 0, szz = 0;
-  for (std::int64_t i = 0; i < lu_.n_cells; ++i) {  // liquid averages weighted by phi_c
+  // The liquid statistics need the fields of the last collision: the driver keeps them on the steps
+  // it samples. A row taken after any other step (the last row of a diverged run) has NaN there.
+  if (!lattice_.fields_current()) w = sx = sxx = syy = szz = NAN;
+  else for (std::int64_t i = 0; i < lu_.n_cells; ++i) {  // liquid averages weighted by phi_c
     w += phic[i], sx += phic[i] * ux[i];
     sxx += phic[i] * ux[i] * ux[i], syy += phic[i] * uy[i] * uy[i], szz += phic[i] * uz[i] * uz[i];
   }
@@ -270,7 +256,7 @@ Sample PeriodicSettling::sample() {
 void PeriodicSettling::save(io::H5Writer& w) const {
   w.put_i64("step", {step_});
   w.put("populations", lattice_.populations());
-  w.put("rho", lattice_.rho()), w.put("ux", lattice_.ux()), w.put("uy", lattice_.uy()), w.put("uz", lattice_.uz());
+  // no rho, u: the next step computes them from the populations (files that have them still load)
   w.put("liquid_fraction_prev", coupling_.liquid_fraction_prev());
   w.put("force_x", coupling_.force_x(), lu_.n_cells), w.put("force_y", coupling_.force_y(), lu_.n_cells);
   w.put("force_z", coupling_.force_z(), lu_.n_cells);
@@ -300,10 +286,6 @@ void PeriodicSettling::load(const io::H5Reader& r) {
   const std::size_t n = lu_.n_cells, N = lu_.n_particles;
   step_ = scalar_i64("step");
   lattice_.set_populations(expect(r.get_f64("populations"), 19 * n, "populations"));
-  lattice_.rho_mut() = expect(r.get_f64("rho"), n, "rho");
-  lattice_.ux_mut() = expect(r.get_f64("ux"), n, "ux");
-  lattice_.uy_mut() = expect(r.get_f64("uy"), n, "uy");
-  lattice_.uz_mut() = expect(r.get_f64("uz"), n, "uz");
   coupling_.liquid_fraction_prev_mut() = expect(r.get_f64("liquid_fraction_prev"), n, "liquid_fraction_prev");
   coupling_.set_has_previous(true);
   coupling_.set_force(expect(r.get_f64("force_x"), n, "force_x"), expect(r.get_f64("force_y"), n, "force_y"),

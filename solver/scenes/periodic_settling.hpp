@@ -53,7 +53,9 @@ class PeriodicSettling {
   PeriodicSettling(const RunSpec& spec, const LatticeUnits& lu);
   // Builds the initial packing (seeded) and puts liquid and particles at rest.
   void initialise();
-  void step();
+  // keep_fields: also write the liquid's rho, u fields (sample(), snapshots); without it the step
+  // moves 32 B a cell less. The populations, particles and sums are the same either way.
+  void step(bool keep_fields = true);
   Sample sample();  // also resets the "since the previous row" accumulators
 
   std::int64_t steps_done() const { return step_; }
@@ -67,7 +69,6 @@ class PeriodicSettling {
   const Lattice& lattice() const { return lattice_; }
   const Coupling& coupling() const { return coupling_; }
   const LatticeUnits& units() const { return lu_; }
-  double total_momentum_x() const;  // lattice units, liquid + particles
   const ModuleTimings& timings() const { return timings_; }
   std::string timing_report() const;  // share of the step's wall time per module
   // Bytes the scene holds, counted from its containers' capacities (`slurry bench` "memory"; the
@@ -81,8 +82,10 @@ class PeriodicSettling {
   Memory memory() const;
 
  private:
-  void measure_momentum(double out[3], double& liquid_mass) const;
-  double max_speed() const;  // largest liquid or particle speed, lattice units
+  LatticeSources lattice_sources(const double body[3]) const;  // the coupling's fields for the lattice
+  // Liquid (from the lattice sums) plus particle momentum, and the liquid mass.
+  void measure_momentum(const LatticeSums& liquid, double out[3], double& liquid_mass) const;
+  double max_speed(const LatticeSums& liquid) const;  // largest liquid or particle speed, lattice units
   void rotate();
   RunSpec spec_;
   LatticeUnits lu_;

@@ -1,0 +1,137 @@
+// The liquid sums the lattice step computes (LatticeSums: mass, momentum with the half force, largest
+// |u|^2) and the steps that do not write the rho, u fields: the populations and the sums are the
+// same bytes with and without the fields, the sums agree with a plain sum over the fields, and they
+// do not depend on the thread count.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "lattice/lattice.hpp"
+
+using namespace slurry;
+
+namespace {
+constexpr double kMagic = 0.1875;
+
+bool same_bytes(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+bool same_sums(const LatticeSums& a, const LatticeSums& b) { return std::memcmp(&a, &b, sizeof(LatticeSums)) == 0; }
+
+// A liquid in motion with a non-uniform phi_c, a changing phi_c and a field force: every term of the
+// sums and of the kernel is exercised.
+struct Case {
+  LatticeGrid g;
+  std::vector<double> rho, ux, uy, uz, phic, prev, fx, fy, fz;
+  explicit Case(LatticeGrid grid) : g(grid) {
+    const auto n = g.n();
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (std::int64_t i = 0; i < n; ++i) {
+      rho.push_back(1.0 + 0.01 * u(rng)), ux.push_back(0.02 * u(rng)), uy.push_back(0.02 * u(rng));
+      uz.push_back(0.02 * u(rng)), phic.push_back(0.7 + 0.2 * u(rng)), prev.push_back(phic.back() + 1e-3 * u(rng));
+      fx.push_back(1e-5 * u(rng)), fy.push_back(1e-5 * u(rng)), fz.push_back(1e-5 * u(rng));
+    }
+  }
+  LatticeSources sources() const {
+    LatticeSources s;
+    s.body_force[0] = 2e-6, s.body_force[1] = -1e-6, s.body_force[2] = 5e-7;
+    s.force_x = fx.data(), s.force_y = fy.data(), s.force_z = fz.data();
+    s.liquid_fraction = phic.data(), s.liquid_fraction_prev = prev.data();
+    return s;
+  }
+};
+
+// The sums of LatticeSums written out plainly, in cell index order.
+LatticeSums flat_sums(const Lattice& lat, const LatticeSources& s, LatticeSums& magnitude) {
+  LatticeSums t;
+  magnitude = LatticeSums{};
+  for (std::size_t i = 0; i < lat.rho().size(); ++i) {
+    const double p = s.liquid_fraction[i], r = lat.rho()[i];
+    const double u[3] = {lat.ux()[i], lat.uy()[i], lat.uz()[i]};
+    const double F[3] = {s.body_force[0] + s.force_x[i], s.body_force[1] + s.force_y[i], s.body_force[2] + s.force_z[i]};
+    t.mass += p * r;
+    magnitude.mass += std::abs(p * r);
+    for (int a = 0; a < 3; ++a) {
+      t.momentum[a] += p * r * u[a] + 0.5 * p * F[a];
+      magnitude.momentum[a] += std::abs(p * r * u[a]) + std::abs(0.5 * p * F[a]);
+    }
+    t.max_speed_sq = std::fmax(t.max_speed_sq, u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  }
+  return t;
+}
+}  // namespace
+
+TEST(LatticeSums, AgreeWithAPlainSumOverTheFields) {
+  const Case c({10, 7, 6});
+  const LatticeSources s = c.sources();
+  Lattice lat(c.g, 0.6, kMagic);
+  lat.initialise_fields(c.rho, c.ux, c.uy, c.uz);
+  for (int t = 0; t < 5; ++t) lat.step(s);
+  LatticeSums mag;
+  const LatticeSums ref = flat_sums(lat, s, mag);
+  // Only the summation order differs (per plane, then over planes): 420 terms, so the difference
+  // is bounded by ~420 eps times the sum of magnitudes; 1e-13 of it is ~1000 eps with margin.
+  EXPECT_NEAR(lat.sums().mass, ref.mass, 1e-13 * mag.mass);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(lat.sums().momentum[a], ref.momentum[a], 1e-13 * mag.momentum[a]) << a;
+  EXPECT_EQ(lat.sums().max_speed_sq, ref.max_speed_sq);  // a max is exact
+  EXPECT_GT(lat.sums().max_speed_sq, 0.0);
+  // and field_sums, the same code over the fields, gives the step's sums bit for bit
+  EXPECT_TRUE(same_sums(lat.field_sums(s), lat.sums()));
+}
+
+TEST(LatticeSums, StepsWithoutTheFieldsGiveTheSameBytes) {
+  const Case c({12, 6, 5});
+  const LatticeSources s = c.sources();
+  Lattice with(c.g, 0.6, kMagic), without(c.g, 0.6, kMagic);
+  with.initialise_fields(c.rho, c.ux, c.uy, c.uz);
+  without.initialise_fields(c.rho, c.ux, c.uy, c.uz);
+  for (int t = 0; t < 7; ++t) {  // both AA step kinds
+    with.step(s, true), without.step(s, t == 6);  // the last step writes the fields
+    EXPECT_TRUE(same_sums(with.sums(), without.sums())) << "step " << t;
+    EXPECT_TRUE(same_bytes(with.populations(), without.populations())) << "step " << t;
+    EXPECT_EQ(without.fields_current(), t == 6);
+    EXPECT_TRUE(with.fields_current());
+  }
+  EXPECT_TRUE(same_bytes(with.rho(), without.rho()) && same_bytes(with.ux(), without.ux()) &&
+              same_bytes(with.uz(), without.uz()));
+}
+
+TEST(LatticeSums, WeightsWithoutMassSource) {
+  // mass_source = false: phi_c weighs the sums but the kernel runs without the source, as with no phi_c
+  const Case c({8, 6, 6});
+  LatticeSources weighted = c.sources(), plain = c.sources();
+  weighted.mass_source = false, weighted.liquid_fraction_prev = nullptr;
+  plain.liquid_fraction = plain.liquid_fraction_prev = nullptr;
+  Lattice a(c.g, 0.6, kMagic), b(c.g, 0.6, kMagic);
+  a.initialise_fields(c.rho, c.ux, c.uy, c.uz);
+  b.initialise_fields(c.rho, c.ux, c.uy, c.uz);
+  for (int t = 0; t < 3; ++t) a.step(weighted), b.step(plain);
+  EXPECT_TRUE(same_bytes(a.populations(), b.populations()));
+  LatticeSums mag;
+  const LatticeSums ref = flat_sums(a, weighted, mag);
+  EXPECT_NEAR(a.sums().mass, ref.mass, 1e-13 * mag.mass);
+  EXPECT_GT(std::abs(a.sums().mass - b.sums().mass), 0.05 * b.sums().mass);  // phi_c ~ 0.7 weighs it
+}
+
+TEST(LatticeSums, OneAndTwoThreadsGiveTheSameBytes) {
+  const Case c({9, 8, 11});
+  const LatticeSources s = c.sources();
+  LatticeSums sums[2];
+  std::vector<double> f[2];
+  const int threads = omp_get_max_threads();
+  for (int th : {1, 2}) {
+    omp_set_num_threads(th);
+    Lattice lat(c.g, 0.6, kMagic);
+    lat.initialise_fields(c.rho, c.ux, c.uy, c.uz);
+    for (int t = 0; t < 5; ++t) lat.step(s, t % 2 == 0);
+    sums[th - 1] = lat.sums(), f[th - 1] = lat.populations();
+  }
+  omp_set_num_threads(threads);
+  EXPECT_TRUE(same_sums(sums[0], sums[1]));
+  EXPECT_TRUE(same_bytes(f[0], f[1]));
+}
