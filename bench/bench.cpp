@@ -179,7 +179,7 @@ std::string run(const Options& o) {
     scene.initialise();
     const int base_steps = o.quick ? 20 : 500;
     const auto t0 = Clock::now();
-    for (int s = 0; s < base_steps; ++s) scene.step();
+    for (int s = 0; s < base_steps; ++s) scene.step_as_scheduled();
     const double per_step = std::chrono::duration<double>(Clock::now() - t0).count() / base_steps;
     const double bytes = kLatticeBytes;                 // in place (AA): 19 read + 19 written
     const double bytes_coupled = kLatticeBytesCoupled;  // + phi_c, previous phi_c, 3 force components

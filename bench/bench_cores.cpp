@@ -173,7 +173,7 @@ std::string work_split_json(int threads, int reps, bool quick) {
   PeriodicSettling scene(spec, lu);
   scene.initialise();
   const int block = quick ? 20 : 200;
-  for (int s = 0; s < block; ++s) scene.step();  // leave the start
+  for (int s = 0; s < block; ++s) scene.step_as_scheduled();  // leave the start
   WorkSplit& split = WorkSplit::instance();
   std::vector<double> equal_cum(threads + 1);
   for (int t = 0; t <= threads; ++t) equal_cum[t] = double(t) / threads;
@@ -184,7 +184,7 @@ std::string work_split_json(int threads, int reps, bool quick) {
       split.set_shares(frozen ? equal_cum : std::vector<double>{}, frozen == 1);
       double sum0 = 0;
       const auto t0 = Clock::now();
-      for (int s = 0; s < block; ++s) scene.step(), sum0 += split.share(0);
+      for (int s = 0; s < block; ++s) scene.step_as_scheduled(), sum0 += split.share(0);
       sec[frozen] = std::chrono::duration<double>(Clock::now() - t0).count() / block;
       if (!frozen) share0.push_back(sum0 / block);
     }

@@ -88,13 +88,13 @@ Row scene_row(const std::string& axis, double value, const std::vector<std::stri
   const LatticeUnits lu = derive_lattice_units(spec);
   PeriodicSettling scene(spec, lu);
   scene.initialise();
-  for (int s = 0; s < 100; ++s) scene.step();  // leave the start (particles at rest, no contacts yet)
+  for (int s = 0; s < 100; ++s) scene.step_as_scheduled();  // leave the start (particles at rest, no contacts yet)
   const int W = stencil_width(lu.lambda);
   std::vector<double> wall, cpu;
   for (int r = 0; r < reps; ++r) {
     const auto t0 = Clock::now();
     const double c0 = cpu_now();
-    for (int s = 0; s < steps; ++s) scene.step();
+    for (int s = 0; s < steps; ++s) scene.step_as_scheduled();
     cpu.push_back((cpu_now() - c0) / steps);
     wall.push_back(std::chrono::duration<double>(Clock::now() - t0).count() / steps);
   }

@@ -85,7 +85,10 @@ TEST(LatticeSums, AgreeWithAPlainSumOverTheFields) {
 }
 
 TEST(LatticeSums, StepsWithoutTheFieldsGiveTheSameBytes) {
-  const Case c({12, 6, 5});
+  // nx = 13: the rows of the fields start at every offset modulo 32 B, the buffer at one
+  for (const LatticeGrid g : {LatticeGrid{12, 6, 5}, LatticeGrid{13, 5, 7}, LatticeGrid{3, 4, 2}}) {
+  SCOPED_TRACE(g.nx);
+  const Case c(g);
   const LatticeSources s = c.sources();
   Lattice with(c.g, 0.6, kMagic), without(c.g, 0.6, kMagic);
   with.initialise_fields(c.rho, c.ux, c.uy, c.uz);
@@ -99,6 +102,7 @@ TEST(LatticeSums, StepsWithoutTheFieldsGiveTheSameBytes) {
   }
   EXPECT_TRUE(same_bytes(with.rho(), without.rho()) && same_bytes(with.ux(), without.ux()) &&
               same_bytes(with.uz(), without.uz()));
+  }
 }
 
 TEST(LatticeSums, WeightsWithoutMassSource) {

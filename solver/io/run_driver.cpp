@@ -156,9 +156,7 @@ struct Driver {
         spdlog::warn("{}", m);
         return kInterrupted;
       }
-      // the liquid's rho, u fields only on the steps that read them (a row of the series, a snapshot)
-      const std::int64_t next = scene->steps_done() + 1;
-      scene->step(next % lu.sample_interval == 0 || (lu.snapshot_interval > 0 && next % lu.snapshot_interval == 0));
+      scene->step_as_scheduled();  // the liquid's rho, u fields only on the steps sampled or snapshot below
       const std::int64_t s = scene->steps_done();
       if (!scene->failure().empty()) {
         const std::string m = "diverged: " + scene->failure();

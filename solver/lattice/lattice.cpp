@@ -179,28 +179,34 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
 }
 
 // Adds the nx cells of one row to the plane's sums (LatticeSums): rho, u from the row's start, the
-// weights phi_c and field forces from the row's cell index. A SIMD reduction: its order is fixed by
-// the build, the same for every row and thread count.
+// weights phi_c and field forces from the row's cell index. Four partial sums, cell x into lane
+// x % 4 (the tail into lane 0), combined pairwise: the order is written here, not left to the
+// vectoriser, so the bytes do not depend on where the row lies in memory (fields or buffer).
 template <bool kWeights, bool kForce>
 void add_row_cells(LatticeSums& s, int nx, const double* __restrict rho, const double* __restrict ux,
                    const double* __restrict uy, const double* __restrict uz, const double* __restrict phic,
                    const double* __restrict fx, const double* __restrict fy, const double* __restrict fz,
                    const double b[3]) {
+  constexpr int L = 4;
   const double bx = b[0], by = b[1], bz = b[2];
-  double m = 0, mx = 0, my = 0, mz = 0, u2 = 0;
-#pragma omp simd reduction(+ : m, mx, my, mz) reduction(max : u2)
-  for (int x = 0; x < nx; ++x) {
+  double m[L] = {}, mx[L] = {}, my[L] = {}, mz[L] = {}, u2[L] = {};
+  auto cell = [&](int x, int l) {
     const double p = kWeights ? phic[x] : 1.0, w = p * rho[x];
     const double Fx = kForce ? bx + fx[x] : bx, Fy = kForce ? by + fy[x] : by, Fz = kForce ? bz + fz[x] : bz;
-    m += w;
-    mx += w * ux[x] + 0.5 * p * Fx;
-    my += w * uy[x] + 0.5 * p * Fy;
-    mz += w * uz[x] + 0.5 * p * Fz;
+    m[l] += w;
+    mx[l] += w * ux[x] + 0.5 * p * Fx;
+    my[l] += w * uy[x] + 0.5 * p * Fy;
+    mz[l] += w * uz[x] + 0.5 * p * Fz;
     const double q = ux[x] * ux[x] + uy[x] * uy[x] + uz[x] * uz[x];
-    u2 = u2 > q ? u2 : q;
-  }
-  s.mass += m, s.momentum[0] += mx, s.momentum[1] += my, s.momentum[2] += mz;
-  s.max_speed_sq = std::max(s.max_speed_sq, u2);
+    u2[l] = u2[l] > q ? u2[l] : q;
+  };
+  int x = 0;
+  for (; x + L <= nx; x += L)
+    for (int l = 0; l < L; ++l) cell(x + l, l);
+  for (; x < nx; ++x) cell(x, 0);
+  auto sum = [](const double* a) { return (a[0] + a[1]) + (a[2] + a[3]); };
+  s.mass += sum(m), s.momentum[0] += sum(mx), s.momentum[1] += sum(my), s.momentum[2] += sum(mz);
+  s.max_speed_sq = std::max({s.max_speed_sq, u2[0], u2[1], u2[2], u2[3]});
 }
 
 void add_row(LatticeSums& s, int nx, std::int64_t row, const double* rho, const double* ux, const double* uy,
@@ -362,11 +368,13 @@ void Lattice::step(const LatticeSources& s, bool write_fields) {
   plane_sums_.resize(nz);
   // Without the fields, a row's rho, u go to a per-thread buffer that stays in L1 for add_row.
   const std::int64_t buffer_stride = (4 * std::int64_t(nx) + 7) / 8 * 8;  // doubles, whole cache lines
-  if (!write_fields) row_buffer_.resize(std::max(row_buffer_.size(), std::size_t(omp_get_max_threads() * buffer_stride)));
+  if (!write_fields) row_buffer_.resize(std::max(row_buffer_.size(), std::size_t(omp_get_max_threads() * buffer_stride + 8)));
+  // each thread's buffer on cache lines of its own: start at the first 64 B boundary of the vector
+  double* const buffers = row_buffer_.data() + (8 - (reinterpret_cast<std::uintptr_t>(row_buffer_.data()) / 8) % 8) % 8;
 
 #pragma omp parallel
   {
-  double* buffer = write_fields ? nullptr : row_buffer_.data() + omp_get_thread_num() * buffer_stride;
+  double* buffer = write_fields ? nullptr : buffers + omp_get_thread_num() * buffer_stride;
   std::int64_t z0, z1;
   my_range(nz, z0, z1);  // the thread's planes (WorkSplit): where its particles are
   for (int z = int(z0); z < int(z1); ++z) {

@@ -56,6 +56,12 @@ class PeriodicSettling {
   // keep_fields: also write the liquid's rho, u fields (sample(), snapshots); without it the step
   // moves 32 B a cell less. The populations, particles and sums are the same either way.
   void step(bool keep_fields = true);
+  // A step as a run takes it: the fields kept only when the next step is one the driver samples
+  // (run.sample_every) or snapshots (run.snapshot_every).
+  void step_as_scheduled() {
+    const std::int64_t next = step_ + 1;
+    step(next % lu_.sample_interval == 0 || (lu_.snapshot_interval > 0 && next % lu_.snapshot_interval == 0));
+  }
   Sample sample();  // also resets the "since the previous row" accumulators
 
   std::int64_t steps_done() const { return step_; }
