@@ -27,8 +27,8 @@ struct LatticeSources {
 
 // Liquid totals at the end of a step, from the rho, u of its collision: mass sum phi_c rho, momentum
 // sum phi_c (rho u + F/2) (the other half of the step's Guo force, F = body + field force), and the
-// largest |u|^2 (unweighted). Summed per z plane in x, y order, then over the planes in z order: the
-// same bytes for any thread count.
+// largest |u|^2 (unweighted). Summed per row in four fixed lanes (lattice.cpp), the rows of a z plane
+// in y order, then the planes in z order: the same bytes for any thread count.
 struct LatticeSums {
   double mass = 0, momentum[3] = {0, 0, 0}, max_speed_sq = 0;
 };
