@@ -165,8 +165,8 @@ struct Driver {
         spdlog::error("{}", m);
         return kDiverged;
       }
-      if (s % lu.sample_interval == 0) series->append(scene->sample());
-      if (lu.snapshot_interval > 0 && s % lu.snapshot_interval == 0) snapshot();
+      if (lu.sample_due(s)) series->append(scene->sample());
+      if (lu.snapshot_due(s)) snapshot();
       if (s % lu.restart_interval == 0 || s == lu.total_steps) write_restart();
       const auto now = std::chrono::steady_clock::now();
       if (std::chrono::duration<double>(now - last).count() >= spec.progress_every) {

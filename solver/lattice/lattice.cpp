@@ -367,14 +367,11 @@ void Lattice::step(const LatticeSources& s, bool write_fields) {
   const int p = parity_;
   plane_sums_.resize(nz);
   // Without the fields, a row's rho, u go to a per-thread buffer that stays in L1 for add_row.
-  const std::int64_t buffer_stride = (4 * std::int64_t(nx) + 7) / 8 * 8;  // doubles, whole cache lines
-  if (!write_fields) row_buffer_.resize(std::max(row_buffer_.size(), std::size_t(omp_get_max_threads() * buffer_stride + 8)));
-  // each thread's buffer on cache lines of its own: start at the first 64 B boundary of the vector
-  double* const buffers = row_buffer_.data() + (8 - (reinterpret_cast<std::uintptr_t>(row_buffer_.data()) / 8) % 8) % 8;
+  if (!write_fields) row_buffer_.resize(omp_get_max_threads(), 4 * std::size_t(nx));
 
 #pragma omp parallel
   {
-  double* buffer = write_fields ? nullptr : buffers + omp_get_thread_num() * buffer_stride;
+  double* buffer = write_fields ? nullptr : row_buffer_.row(omp_get_thread_num());
   std::int64_t z0, z1;
   my_range(nz, z0, z1);  // the thread's planes (WorkSplit): where its particles are
   for (int z = int(z0); z < int(z1); ++z) {

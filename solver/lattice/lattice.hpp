@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lattice/huge_page_buffer.hpp"
+#include "parallel/thread_rows.hpp"
 
 namespace slurry {
 
@@ -84,7 +85,7 @@ class Lattice {
   // Bytes held: the population buffer (padded, see population_stride), rho, u and the per-plane sums.
   std::size_t bytes() const {
     return f_.size() * sizeof(double) + (rho_.capacity() + ux_.capacity() + uy_.capacity() + uz_.capacity()) * sizeof(double) +
-           plane_sums_.capacity() * sizeof(LatticeSums) + row_buffer_.capacity() * sizeof(double);
+           plane_sums_.capacity() * sizeof(LatticeSums) + row_buffer_.bytes();
   }
 
  private:
@@ -102,7 +103,7 @@ class Lattice {
   bool fields_current_ = true;
   LatticeSums sums_;
   std::vector<LatticeSums> plane_sums_;  // per z plane, combined in z order
-  std::vector<double> row_buffer_;       // per thread: rho, u of one row when the fields are not written
+  ThreadRowsOf<double> row_buffer_;      // per thread: rho, u of one row when the fields are not written
 };
 
 }  // namespace slurry

@@ -23,6 +23,10 @@ struct LatticeUnits {
   double steps_per_time_unit = 0;  // time steps per d/u_inf
   std::int64_t total_steps = 0;
   std::int64_t sample_interval = 1, restart_interval = 1, snapshot_interval = 0;
+  // Whether the run writes a row of the series / a snapshot after step s (the driver, and the
+  // scene's choice of the steps that keep the liquid's fields).
+  bool sample_due(std::int64_t s) const { return s % sample_interval == 0; }
+  bool snapshot_due(std::int64_t s) const { return snapshot_interval > 0 && s % snapshot_interval == 0; }
   double contact_stiffness = 0; // k = pi^2 m / t_c^2
   double weight_overlap = 0;    // contact overlap / d under one particle's net weight
   double lubrication_damping = 0;  // 2 c_sat dt / m, saturated lubrication per time step

@@ -58,10 +58,7 @@ class PeriodicSettling {
   void step(bool keep_fields = true);
   // A step as a run takes it: the fields kept only when the next step is one the driver samples
   // (run.sample_every) or snapshots (run.snapshot_every).
-  void step_as_scheduled() {
-    const std::int64_t next = step_ + 1;
-    step(next % lu_.sample_interval == 0 || (lu_.snapshot_interval > 0 && next % lu_.snapshot_interval == 0));
-  }
+  void step_as_scheduled() { step(lu_.sample_due(step_ + 1) || lu_.snapshot_due(step_ + 1)); }
   Sample sample();  // also resets the "since the previous row" accumulators
 
   std::int64_t steps_done() const { return step_; }
