@@ -78,6 +78,19 @@ TEST(MappingKernel, MuIntegratesToOneAndMatchesEq9) {
   }
 }
 
+TEST(MappingKernel, AntiderivativeIsExactlyOneHalfAtTheClip) {
+  // M(+-lambda) = +-(15/16)(1/5 - 2/3 + 1) = +-1/2. Written with the exact coefficients 3/16, 5/8
+  // and 15/16, a = xi/lambda = 1 gives 0.5 with no rounding, so a stencil's weights telescope to 1
+  // up to the rounding of their differences only (with 1/5 and 2/3 it was 0.5 + 1 ulp).
+  for (double l : {0.75, 1.0, 1.5, 2.0, 2.25, 3.0, 4.5, 6.0, 0.1 * 37}) {
+    const MappingKernel K(l);
+    EXPECT_EQ(K.antiderivative(l), 0.5) << "lambda " << l;
+    EXPECT_EQ(K.antiderivative(-l), -0.5) << "lambda " << l;
+    EXPECT_EQ(K.antiderivative(10 * l), 0.5) << "lambda " << l;  // clipped beyond the support
+    EXPECT_EQ(K.antiderivative(0.0), 0.0);
+  }
+}
+
 TEST(MappingKernel, WeightsSumToOneForRandomKappaAndLambda) {
   std::mt19937_64 rng(12345);
   std::uniform_real_distribution<double> U_l(0.75, 6.0), U_k(0.0, 40.0);

@@ -23,7 +23,7 @@ class MappingKernel {
     xi = xi > -l_ ? xi : -l_;
     xi = xi < l_ ? xi : l_;
     const double a = xi / l_, a2 = a * a;
-    return 15.0 / 16.0 * a * (a2 * a2 / 5.0 - 2.0 * a2 / 3.0 + 1.0);
+    return a * ((0.1875 * a2 - 0.625) * a2 + 0.9375);  // (15/16) a (a^4/5 - 2 a^2/3 + 1), exact coefficients
   }
   // 1-D weights of cells [i, i+1] for a particle at kappa (grid units, cell i centred at i + 1/2).
   // Writes width() weights starting at cell `start` (not yet wrapped); unused tail entries are 0.
