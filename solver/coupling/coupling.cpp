@@ -44,7 +44,7 @@ void Coupling::size_stencils(const Particles& p) {
     for (int g = 0; g < groups; ++g)
       rank_of_group_[g] = groups < 2 || g >= paired ? g : g % 2 == 0 ? g / 2 : paired / 2 + g / 2;
   }
-  w_.resize(3 * N * W), cell_.resize(3 * N * W), slab_.resize(2 * N);
+  w_.resize(3 * N * W), cell_.resize(3 * N * W), reach_x_.resize(N), slab_.resize(2 * N);
   plane_count_.resize(omp_get_max_threads(), std::size_t(grid_.nz) * groups_);  // incremented in the stencil loop
 }
 
@@ -68,7 +68,7 @@ void Coupling::build_stencils_and_planes(const Particles& p) {
   for (std::size_t k = k0; k < k1; ++k) {
     int sx, sy, sz;  // stencil start cells (unwrapped)
     double* w = &w_[k * 3 * W];
-    kernel_.weights(p.x[k], sx, w);
+    reach_x_[k] = kernel_.weights(p.x[k], sx, w);  // the x loops stop at the zero tail
     kernel_.weights(p.y[k], sy, w + W);
     kernel_.weights(p.z[k], sz, w + 2 * W);
     // wrapped cell indices, once per step (no modulo in the hot loops); one modulo per axis
@@ -281,7 +281,7 @@ std::size_t Coupling::cell_bytes() const {
 std::size_t Coupling::particle_bytes() const {
   std::size_t b = 0;
   for (const auto* v : {&w_, &u_seen_x, &u_seen_y, &u_seen_z, &phi_seen, &drag_x, &drag_y, &drag_z}) b += bytes_of(*v);
-  b += bytes_of(cell_) + bytes_of(plane_entries_);
+  b += bytes_of(cell_) + bytes_of(reach_x_) + bytes_of(plane_entries_);
   for (const auto* v : {&rank_of_group_, &slab_, &plane_start_})
     b += bytes_of(*v);
   return b + plane_count_.bytes();

@@ -70,8 +70,11 @@ class Coupling {
     for (int c = 0; c < W_; ++c) for_each_weight_in_plane(k, c, scale, f);
   }
   // The part of particle k's stencil in its c-th z plane (same arithmetic and order as above).
+  // Along x it visits the reach_x_[k] cells the kernel reaches, not the zero tail of the W (at
+  // lambda = 1.5 Delta: 4 of 5), which adds exactly 0 (the same bytes as visiting it).
   template <class F>
   void for_each_weight_in_plane(std::size_t k, int c, double scale, F&& f) const {
+    const int reach = reach_x_[k];
     const double* __restrict wx = &w_[k * 3 * W_];
     const double* __restrict wy = wx + W_;
     const std::int32_t* __restrict ix = &cell_[k * 3 * W_];
@@ -83,7 +86,7 @@ class Coupling {
       const double wyz = wy[b] * wzs;
       if (wyz == 0.0) continue;
       const std::int64_t row = iy[b] + zoff;
-      for (int a = 0; a < W_; ++a) f(row + ix[a], wx[a] * wyz);
+      for (int a = 0; a < reach; ++a) f(row + ix[a], wx[a] * wyz);
     }
   }
   // Plane-owner spreading: each z plane of the grid is written by one thread only, which adds the
@@ -101,6 +104,7 @@ class Coupling {
   // (32-bit: the constructor refuses grids of more cells).
   std::vector<double> w_;
   std::vector<std::int32_t> cell_;
+  std::vector<std::int32_t> reach_x_;           // per particle: cells with a weight along x (<= W)
   int groups_ = 0;                              // z slabs of the canonical summation order
   std::vector<int> rank_of_group_;              // position of each slab in the canonical order
   std::vector<int> slab_;                       // per particle: wrapped z start plane, slab rank

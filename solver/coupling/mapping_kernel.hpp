@@ -27,7 +27,9 @@ class MappingKernel {
   }
   // 1-D weights of cells [i, i+1] for a particle at kappa (grid units, cell i centred at i + 1/2).
   // Writes width() weights starting at cell `start` (not yet wrapped); unused tail entries are 0.
-  void weights(double kappa, int& start, double* w) const {
+  // Returns the cells the kernel reaches, floor(kappa + lambda) - start + 1 (at most width()): the
+  // weights past them are the zero tail.
+  int weights(double kappa, int& start, double* w) const {
     start = static_cast<int>(std::floor(kappa - l_));
     const int last = static_cast<int>(std::floor(kappa + l_));
     const int W = width();
@@ -38,6 +40,7 @@ class MappingKernel {
       w[k] = next - prev;
       prev = next;
     }
+    return last - start + 1 < W ? last - start + 1 : W;
   }
 
  private:

@@ -63,14 +63,14 @@ LatticeUnits derive_unchecked(const RunSpec& s) {
   // Per particle: state (9 doubles; rotation 3 more and 3 interpolated vorticities), its id (8 B)
   // and the spatial sort's scratch (key pair 16 B, one double, one id); coupling:
   // interpolated u and phi, drag (7 doubles) and, with a local kernel of W = floor(2 lambda) + 2
-  // cells per side, 3W weights (8 B), 3W cell offsets (4 B), W plane entries (8 B) and the start
-  // slab (8 B); neighbour search: cell order and positions (4 words, 32 B), the incidence count of
+  // cells per side, 3W weights (8 B), 3W cell offsets (4 B), W plane entries (8 B), the start
+  // slab (8 B) and the cells reached along x (4 B); neighbour search: cell order and positions (4 words, 32 B), the incidence count of
   // each thread (4 B, one thread counted) and about 6 phi pairs per particle within 1.1 d (2.05 at
   // phi = 0.35), each kept in the pair list and a thread buffer (40 B each, 1.5 for vector growth)
   // and twice in the incidence lists (4 B); lubrication: start velocities (3).
   const double W = std::isinf(lu.lambda) ? 0.0 : std::floor(2.0 * lu.lambda) + 2.0;
   const double pairs = 6.0 * lu.solids_fraction;
-  double per_particle = 9 * 8.0 + (s.rotation ? 48.0 : 0.0) + (8.0 + 16.0 + 8.0 + 8.0) + 7 * 8.0 + (W > 0 ? 44.0 * W + 8.0 : 0.0);
+  double per_particle = 9 * 8.0 + (s.rotation ? 48.0 : 0.0) + (8.0 + 16.0 + 8.0 + 8.0) + 7 * 8.0 + (W > 0 ? 44.0 * W + 12.0 : 0.0);
   if (s.contacts || s.lubrication) per_particle += 32.0 + 4.0 + 4.0 + pairs * (2 * 40.0 * 1.5 + 2 * 4.0);
   if (s.lubrication) per_particle += 3 * 8.0;
   lu.memory_bytes = per_cell * double(lu.n_cells) + per_particle * double(lu.n_particles);
