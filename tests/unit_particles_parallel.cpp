@@ -260,17 +260,20 @@ TEST(ParallelLubrication, ColouredSweepFollowsTheColourOrderForOneAndTwoThreads)
 
 // Mapping: phi equals, to the bit, the volume added cell by cell in the canonical order written out
 // plainly (particles of the even z slabs, then the odd ones, then the last slab if the count is odd,
-// each slab in index order), for 1 to 4 slabs and 1 and 2 threads.
+// each slab in index order), for 1 to 4 slabs and 1 and 2 threads. lambda = 1.5 (4 cells along x),
+// 3 (7) and 6 (13: the coupling visits unwrapped rows as contiguous runs, and the stencil wraps more
+// than once in y and z where the box is narrower than 13 cells) cover both row paths.
 TEST(ParallelCoupling, MappedVolumeFollowsTheCanonicalOrder) {
   ThreadGuard guard;
+  for (double l : {1.5, 3.0, 6.0})
   for (int nz : {4, 6, 12, 16, 20}) {
     const LatticeGrid g{24, 12, nz};
     const std::size_t n = static_cast<std::size_t>(0.3 * g.n() / (M_PI / 6.0));
     const Particles p = dense_particles(g.nx, g.ny, g.nz, n, 13);
-    const MappingKernel kernel(1.5);
+    const MappingKernel kernel(l);
     const int W = kernel.width(), groups = std::max(1, nz / W);
     auto start = [&](double x, int n) {
-      const int s = static_cast<int>(std::floor(x - 1.5));
+      const int s = static_cast<int>(std::floor(x - l));
       return ((s % n) + n) % n;
     };
     std::vector<std::vector<int>> slab(groups);
@@ -287,7 +290,7 @@ TEST(ParallelCoupling, MappedVolumeFollowsTheCanonicalOrder) {
     const double vp = M_PI / 6.0;
     std::vector<double> ref(g.n(), 0.0);
     for (int k : order) {
-      double wx[8], wy[8], wz[8];
+      double wx[32], wy[32], wz[32];
       int sx, sy, sz;
       kernel.weights(p.x[k], sx, wx), kernel.weights(p.y[k], sy, wy), kernel.weights(p.z[k], sz, wz);
       for (int c = 0; c < W; ++c) {
@@ -306,9 +309,9 @@ TEST(ParallelCoupling, MappedVolumeFollowsTheCanonicalOrder) {
       if (v > 0.9) v = 0.9;  // the clip at max_phi
     for (int th : {1, 2}) {
       omp_set_num_threads(th);
-      Coupling cp(g, 1.5, 0.9);
+      Coupling cp(g, l, 0.9);
       cp.map_solids_fraction(p);
-      EXPECT_TRUE(same_bytes(cp.solids_fraction(), ref)) << "nz " << nz << ", " << th << " threads";
+      EXPECT_TRUE(same_bytes(cp.solids_fraction(), ref)) << "lambda " << l << ", nz " << nz << ", " << th << " threads";
     }
   }
 }

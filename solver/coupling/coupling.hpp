@@ -71,9 +71,21 @@ class Coupling {
   }
   // The part of particle k's stencil in its c-th z plane (same arithmetic and order as above).
   // Along x it visits the reach_x_[k] cells the kernel reaches, not the zero tail of the W (at
-  // lambda = 1.5 Delta: 4 of 5), which adds exactly 0 (the same bytes as visiting it).
+  // lambda = 1.5 Delta: 4 of 5), which adds exactly 0 (the same bytes as visiting it). Rows of at
+  // least kContiguousRow cells that do not wrap are visited by index i0 + a rather than through
+  // the offset table: the same cells in the same order, and spreading becomes a vector loop.
+  // Measured on one process against the table alone (coupling's particle work, 1 thread): 1/1.39
+  // of the time at 13 cells (d = 2 Delta, lambda = 3 d), 1/1.28 at 9, 1/1.08 and 1/1.05 at 7,
+  // no change at 5 and 3% more at 4; stencils of W <= kContiguousRow cells (lambda < 2.5 Delta)
+  // take the table loop alone, a choice made once per call for every particle alike.
   template <class F>
   void for_each_weight_in_plane(std::size_t k, int c, double scale, F&& f) const {
+    // the choice is the same for every particle (W_ is fixed): small stencils keep the table loop alone
+    if (W_ > kContiguousRow) weights_in_plane<true>(k, c, scale, f);
+    else weights_in_plane<false>(k, c, scale, f);
+  }
+  template <bool kWide, class F>
+  void weights_in_plane(std::size_t k, int c, double scale, F& f) const {
     const int reach = reach_x_[k];
     const double* __restrict wx = &w_[k * 3 * W_];
     const double* __restrict wy = wx + W_;
@@ -86,7 +98,12 @@ class Coupling {
       const double wyz = wy[b] * wzs;
       if (wyz == 0.0) continue;
       const std::int64_t row = iy[b] + zoff;
-      for (int a = 0; a < reach; ++a) f(row + ix[a], wx[a] * wyz);
+      if (kWide && reach >= kContiguousRow && ix[reach - 1] == ix[0] + reach - 1) {  // a row that does not wrap
+        const std::int64_t i0 = row + ix[0];  // contiguous cells: a loop the compiler vectorises
+        for (int a = 0; a < reach; ++a) f(i0 + a, wx[a] * wyz);
+      } else {
+        for (int a = 0; a < reach; ++a) f(row + ix[a], wx[a] * wyz);
+      }
     }
   }
   // Plane-owner spreading: each z plane of the grid is written by one thread only, which adds the
@@ -94,6 +111,7 @@ class Coupling {
   template <class F> void for_each_plane_entry(int z, F&& f) const {
     for (int e = plane_start_[z]; e < plane_start_[z + 1]; ++e) f(std::size_t(plane_entries_[e].k), plane_entries_[e].c);
   }
+  static constexpr int kContiguousRow = 6;  // cells along x from which a row is visited by index
   LatticeGrid grid_;
   bool uniform_;
   MappingKernel kernel_;
