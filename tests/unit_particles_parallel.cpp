@@ -315,3 +315,54 @@ TEST(ParallelCoupling, MappedVolumeFollowsTheCanonicalOrder) {
     }
   }
 }
+
+// Interpolation (eq. 10 weights) against the triple sum over the whole W^3 stencil written out
+// plainly, for a narrow stencil (lambda = 1.5: every row through the offset table) and wide ones
+// (lambda = 3, 6: unwrapped rows visited by index), with the same bytes for 1 and 2 threads.
+TEST(ParallelCoupling, InterpolationMatchesTheTripleSumForNarrowAndWideStencils) {
+  ThreadGuard guard;
+  const LatticeGrid g{24, 12, 16};
+  const Particles p = dense_particles(g.nx, g.ny, g.nz, 600, 21);
+  std::vector<double> ux(g.n()), uy(g.n()), uz(g.n());
+  for (std::int64_t i = 0; i < g.n(); ++i)
+    ux[i] = 1e-3 * std::sin(0.1 * i) + 2e-3, uy[i] = 1e-4 * std::cos(0.3 * i), uz[i] = -5e-4 * std::sin(0.7 * i);
+  for (double l : {1.5, 3.0, 6.0}) {
+    const MappingKernel kernel(l);
+    const int W = kernel.width();
+    std::vector<double> seen[2];
+    for (int th : {1, 2}) {
+      omp_set_num_threads(th);
+      Coupling c(g, l, 0.9);
+      c.map_solids_fraction(p);
+      c.interpolate(p, ux, uy, uz);
+      seen[th - 1] = c.u_seen_x;
+      seen[th - 1].insert(seen[th - 1].end(), c.phi_seen.begin(), c.phi_seen.end());
+      if (th == 2) break;
+      const std::vector<double>& phi = c.solids_fraction();
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        double wx[32], wy[32], wz[32];
+        int sx, sy, sz;
+        kernel.weights(p.x[k], sx, wx), kernel.weights(p.y[k], sy, wy), kernel.weights(p.z[k], sz, wz);
+        double ref[4] = {0, 0, 0, 0}, mag = 0;
+        for (int cz = 0; cz < W; ++cz)
+          for (int b = 0; b < W; ++b)
+            for (int a = 0; a < W; ++a) {
+              const double w = wx[a] * wy[b] * wz[cz];
+              const auto i = g.index(((sx + a) % g.nx + g.nx) % g.nx, ((sy + b) % g.ny + g.ny) % g.ny,
+                                     ((sz + cz) % g.nz + g.nz) % g.nz);
+              ref[0] += w * ux[i], ref[1] += w * uy[i], ref[2] += w * uz[i], ref[3] += w * phi[i];
+              mag += w * (std::abs(ux[i]) + std::abs(uy[i]) + std::abs(uz[i]) + phi[i]);
+            }
+        // The same terms summed in another order (the weight is formed as wx (wy wz) there): up to
+        // 13^3 terms, round-off below 1e-13 of the sum of magnitudes (~1e-16 per addition times a
+        // few thousand additions).
+        const double tol = 1e-13 * mag;
+        ASSERT_NEAR(c.u_seen_x[k], ref[0], tol) << "lambda " << l << " particle " << k;
+        ASSERT_NEAR(c.u_seen_y[k], ref[1], tol) << "lambda " << l << " particle " << k;
+        ASSERT_NEAR(c.u_seen_z[k], ref[2], tol) << "lambda " << l << " particle " << k;
+        ASSERT_NEAR(c.phi_seen[k], ref[3], tol) << "lambda " << l << " particle " << k;
+      }
+    }
+    EXPECT_TRUE(same_bytes(seen[0], seen[1])) << "lambda " << l;
+  }
+}
