@@ -11,9 +11,9 @@ namespace slurry::bench {
 // W = floor(2 lambda / Delta) + 2 (W = 0 for uniform mapping). Keep these equal to the constants
 // there; `slurry bench --scaling` fits them anew (1 thread) and prints both.
 struct CostModel {
-  double per_cell = 0.0288e-6;         // s per cell update (lattice, coupling fields, diagnostics)
-  double per_particle = 0.284e-6;      // s per particle (drag, neighbour search, contacts, lubrication)
-  double per_stencil_cell = 2.92e-9;   // s per particle and stencil cell (map, interpolate, spread)
+  double per_cell = 0.0261e-6;         // s per cell update (lattice, coupling fields, diagnostics)
+  double per_particle = 0.277e-6;      // s per particle (drag, neighbour search, contacts, lubrication)
+  double per_stencil_cell = 2.35e-9;   // s per particle and stencil cell (map, interpolate, spread)
   double seconds_per_step(double cells, double particles, double stencil_cells) const {
     return cells * per_cell + particles * (per_particle + per_stencil_cell * stencil_cells);
   }

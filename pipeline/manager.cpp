@@ -199,12 +199,13 @@ Manager::Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<E
 // step (lattice step, bare velocity, coupling fields, diagnostics). When a kernel changes, rerun the
 // bench and the quick.yaml check of pipeline/README.md and keep the rates that predict finished runs
 // (2026-12-16, spatially sorted particles: refitted to the core-seconds of the 17 finished runs of
-// base_case.yaml and quick.yaml, pipeline/README.md). kCostStartPerParticle: packing and set-up
+// base_case.yaml and quick.yaml; again that evening, after the faster wide stencils, to the 15 runs
+// of base_case.yaml: pipeline/README.md). kCostStartPerParticle: packing and set-up
 // (CPU time of a 0.02 d/u_inf base-case run / particles). Calibrated below against finished runs.
 namespace {
-constexpr double kCostPerCell = 0.0288e-6;         // s per cell and step
-constexpr double kCostPerParticle = 0.284e-6;      // s per particle and step: drag, neighbours, contacts, lubrication
-constexpr double kCostPerStencilCell = 2.92e-9;   // s per particle, stencil cell and step: map, interpolate, spread
+constexpr double kCostPerCell = 0.0261e-6;         // s per cell and step
+constexpr double kCostPerParticle = 0.277e-6;      // s per particle and step: drag, neighbours, contacts, lubrication
+constexpr double kCostPerStencilCell = 2.35e-9;   // s per particle, stencil cell and step: map, interpolate, spread
 constexpr double kCostStartPerParticle = 50e-6; // s per particle, once per run
 }  // namespace
 
