@@ -113,21 +113,24 @@ TEST(MappingKernel, WeightsSumToOneForRandomKappaAndLambda) {
 
 TEST(MappingKernel, WeightsReturnTheCellsReachedAndOnlyZerosPastThem) {
   // The coupling's x loops stop at the returned count: every weight past it must be exactly 0, and
-  // the count is floor(kappa + lambda) - start + 1, at most width().
+  // the count is floor(kappa + lambda) - start + 1, at most width(). With kappa -+ lambda on a cell
+  // face the first or last weight can be exactly 0 (the loops visit it; it adds 0), never negative:
+  // M is held to [-1/2, 1/2] where the rounding at the flat ends of the kernel would overshoot.
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> U_l(0.75, 6.0), U_k(-5.0, 40.0);
   for (int t = 0; t < 4000; ++t) {
     const double l = U_l(rng);
     double kappa = U_k(rng);
-    if (t % 3 == 1) kappa = std::floor(kappa) - l;  // kappa - lambda on a cell face (up to rounding)
-    if (t % 3 == 2) kappa = std::floor(kappa) + 0.5;
+    if (t % 4 == 1) kappa = std::floor(kappa) + l;  // kappa - lambda on a cell face (up to rounding)
+    if (t % 4 == 2) kappa = std::floor(kappa) - l;  // kappa + lambda on a cell face: a zero last weight
+    if (t % 4 == 3) kappa = std::floor(kappa) + 0.5;
     const MappingKernel K(l);
     std::vector<double> w(K.width(), -1.0);
     int start = 0;
     const int reach = K.weights(kappa, start, w.data());
     ASSERT_EQ(reach, static_cast<int>(std::floor(kappa + l)) - start + 1) << "lambda " << l << " kappa " << kappa;
     ASSERT_LE(reach, K.width());
-    EXPECT_GT(w[0], 0.0);
+    for (int k = 0; k < reach; ++k) ASSERT_GE(w[k], 0.0) << "lambda " << l << " kappa " << kappa << " k " << k;
     for (int k = reach; k < K.width(); ++k) EXPECT_EQ(w[k], 0.0) << "lambda " << l << " kappa " << kappa << " k " << k;
   }
 }

@@ -23,7 +23,12 @@ class MappingKernel {
     xi = xi > -l_ ? xi : -l_;
     xi = xi < l_ ? xi : l_;
     const double a = xi / l_, a2 = a * a;
-    return a * ((0.1875 * a2 - 0.625) * a2 + 0.9375);  // (15/16) a (a^4/5 - 2 a^2/3 + 1), exact coefficients
+    double m = a * ((0.1875 * a2 - 0.625) * a2 + 0.9375);  // (15/16) a (a^4/5 - 2 a^2/3 + 1), exact coefficients
+    // M is flat at the clip (mu(+-lambda) = 0): just inside it the rounding can land 1 ulp past
+    // +-1/2, which would give the cell between a weight of -1 ulp; held to [-1/2, 1/2], M never
+    // decreases (the same select form as the clamp of xi above)
+    m = m > -0.5 ? m : -0.5;
+    return m < 0.5 ? m : 0.5;
   }
   // 1-D weights of cells [i, i+1] for a particle at kappa (grid units, cell i centred at i + 1/2).
   // Writes width() weights starting at cell `start` (not yet wrapped); unused tail entries are 0.
@@ -40,6 +45,9 @@ class MappingKernel {
       w[k] = next - prev;
       prev = next;
     }
+    // floor(kappa + l) - floor(kappa - l) <= floor(2 l) + 1 in exact arithmetic. The clamp guards the
+    // rounding of kappa +- l at cell faces (a search over lambda a few ulps below half-integers found
+    // no case that needs it), so that the x loops never read past the W weights.
     return last - start + 1 < W ? last - start + 1 : W;
   }
 
