@@ -337,7 +337,7 @@ TEST(ParallelCoupling, InterpolationMatchesTheTripleSumForNarrowAndWideStencils)
       c.interpolate(p, ux, uy, uz);
       seen[th - 1] = c.u_seen_x;
       seen[th - 1].insert(seen[th - 1].end(), c.phi_seen.begin(), c.phi_seen.end());
-      if (th == 2) break;
+      if (th == 2) continue;  // the reference once, at 1 thread; 2 threads must give its bytes
       const std::vector<double>& phi = c.solids_fraction();
       for (std::size_t k = 0; k < p.size(); ++k) {
         double wx[32], wy[32], wz[32];

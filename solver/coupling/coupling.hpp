@@ -71,16 +71,15 @@ class Coupling {
   }
   // The part of particle k's stencil in its c-th z plane (same arithmetic and order as above).
   // Along x it visits the reach_x_[k] cells the kernel reaches, not the zero tail of the W (at
-  // lambda = 1.5 Delta: 4 of 5), which adds exactly 0 (the same bytes as visiting it). Rows of at
-  // least kContiguousRow cells that do not wrap are visited by index i0 + a rather than through
-  // the offset table: the same cells in the same order, and spreading becomes a vector loop.
-  // Measured on one process against the table alone (coupling's particle work, 1 thread): 1/1.39
-  // of the time at 13 cells (d = 2 Delta, lambda = 3 d), 1/1.28 at 9, 1/1.08 and 1/1.05 at 7,
-  // no change at 5 and 3% more at 4; stencils of W <= kContiguousRow cells (lambda < 2.5 Delta)
-  // take the table loop alone, a choice made once per call for every particle alike.
+  // lambda = 1.5 Delta: 4 of 5), which adds exactly 0 (the same bytes as visiting it). In a stencil
+  // of W > kContiguousRow cells whose x cells do not wrap, every row is visited by index i0 + a
+  // rather than through the offset table: the same cells in the same order, and spreading becomes
+  // a vector loop. Measured on one process against the table alone (coupling's particle work,
+  // 1 thread): 1/1.39 of the time at 13 cells (d = 2 Delta, lambda = 3 d), 1/1.28 at 9, 1/1.08 and
+  // 1/1.05 at 7, no change at 5 and 3% more at 4. Narrower stencils (lambda < 2.5 Delta) take the
+  // table loop alone: W_ is the same for every particle, so the choice is one predictable branch.
   template <class F>
   void for_each_weight_in_plane(std::size_t k, int c, double scale, F&& f) const {
-    // the choice is the same for every particle (W_ is fixed): small stencils keep the table loop alone
     if (W_ > kContiguousRow) weights_in_plane<true>(k, c, scale, f);
     else weights_in_plane<false>(k, c, scale, f);
   }
@@ -94,12 +93,14 @@ class Coupling {
     const double wzs = wx[2 * W_ + c] * scale;
     if (wzs == 0.0) return;
     const std::int64_t zoff = ix[2 * W_ + c];
+    // the particle's x cells do not wrap (the same for all its rows): contiguous from ix[0]
+    const bool contiguous = kWide && reach >= kContiguousRow && ix[reach - 1] == ix[0] + reach - 1;
     for (int b = 0; b < W_; ++b) {
       const double wyz = wy[b] * wzs;
       if (wyz == 0.0) continue;
       const std::int64_t row = iy[b] + zoff;
-      if (kWide && reach >= kContiguousRow && ix[reach - 1] == ix[0] + reach - 1) {  // a row that does not wrap
-        const std::int64_t i0 = row + ix[0];  // contiguous cells: a loop the compiler vectorises
+      if (contiguous) {
+        const std::int64_t i0 = row + ix[0];  // a loop the compiler vectorises
         for (int a = 0; a < reach; ++a) f(i0 + a, wx[a] * wyz);
       } else {
         for (int a = 0; a < reach; ++a) f(row + ix[a], wx[a] * wyz);

@@ -64,7 +64,8 @@ LatticeUnits derive_unchecked(const RunSpec& s) {
   // and the spatial sort's scratch (key pair 16 B, one double, one id); coupling:
   // interpolated u and phi, drag (7 doubles) and, with a local kernel of W = floor(2 lambda) + 2
   // cells per side, 3W weights (8 B), 3W cell offsets (4 B), W plane entries (8 B), the start
-  // slab (8 B) and the cells reached along x (4 B); neighbour search: cell order and positions (4 words, 32 B), the incidence count of
+  // slab (8 B) and the cells reached along x (4 B); neighbour search: cell order and positions
+  // (4 words, 32 B), the incidence count of
   // each thread (4 B, one thread counted) and about 6 phi pairs per particle within 1.1 d (2.05 at
   // phi = 0.35), each kept in the pair list and a thread buffer (40 B each, 1.5 for vector growth)
   // and twice in the incidence lists (4 B); lubrication: start velocities (3).
