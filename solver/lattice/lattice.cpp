@@ -19,8 +19,11 @@
 // Either way each cell reads and writes the same 19 locations, which no other cell touches, so the
 // update is in place and race-free; after a parity-1 step A = P again. Both kinds feed the
 // collision the same f_q(x) as a two-array pull step would. Per row the 19 read and write offsets
-// are computed once; the x loop is a plain SIMD loop over contiguous memory, with the periodic
-// wrap in x handled by giving the two end cells of a row their own offsets.
+// are computed once; the x loop is a plain SIMD loop over contiguous memory. A parity-1 step is
+// local, so a whole row is one loop from its first (64-byte aligned) cell; a parity-0 step handles
+// the periodic wrap in x by giving the two end cells of a row their own offsets. A cell may so take
+// the SIMD body at one parity and the scalar path at the other: both round the same (no FMA
+// contraction, CMakeLists.txt), which the exact-restart test checks across parities.
 
 namespace slurry {
 using namespace d3q19;
@@ -99,11 +102,12 @@ struct Collision {
   double *rho, *ux, *uy, *uz;        // macroscopic fields of the collision, from the row's start
 };
 
-// Collides cells x0 <= x < x1 of the row starting at cell index `row`. Offsets of the phi_c
-// neighbours along x: phi_c[pxm + x], phi_c[pxp + x]; along y and z: rows ym, yp, zm, zp.
+// Collides cells x0 <= x < x1 of the row starting at cell index `row`. The phi_c neighbours along
+// x come from the row's ghost copy (phix[x] = phi_c(x - 1), phix[x + 2] = phi_c(x + 1), with the
+// periodic wrap); along y and z from rows ym, yp, zm, zp.
 template <bool kForce, bool kPhi>
 void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[Q], const std::int64_t wr_in[Q],
-             std::int64_t row, std::int64_t pxm, std::int64_t pxp, std::int64_t rym, std::int64_t ryp,
+             std::int64_t row, const double* __restrict phix, std::int64_t rym, std::int64_t ryp,
              std::int64_t rzm, std::int64_t rzp, int x0, int x1) {
   std::int64_t rd[Q], wr[Q];
   for (int q = 0; q < Q; ++q) rd[q] = rd_in[q], wr[q] = wr_in[q];
@@ -133,7 +137,7 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
     double S = 0.0;  // mass source of eq. 3 per time step: -(rho/phi_c)(d phi_c/dt + u . grad phi_c)
     if constexpr (kPhi) {
       const double p = phic[i];
-      const double gx = 0.5 * (phic[pxp + x] - phic[pxm + x]);
+      const double gx = 0.5 * (phix[x + 2] - phix[x]);
       const double gy = 0.5 * (phic[ryp + x] - phic[rym + x]);
       const double gz = 0.5 * (phic[rzp + x] - phic[rzm + x]);
       const double dt = p - phic_prev[i];
@@ -341,6 +345,10 @@ void Lattice::bare_velocity(std::vector<double>& vx, std::vector<double>& vy, st
       std::int64_t rd[Q], wr[Q], erd[Q], ewr[Q];
       const std::int64_t row = grid_.index(0, y, z);
       row_offsets(grid_, stride_, p, y, z, rd, wr);
+      if (p == 1) {  // all local: one loop
+        bare_cells(A, rd, row, vx.data(), vy.data(), vz.data(), 0, nx);
+        continue;
+      }
       if (nx > 2) bare_cells(A, rd, row, vx.data(), vy.data(), vz.data(), 1, nx - 1);
       for (int x = 0; x < nx; x += nx - 1) {  // the two end cells of the row, with the wrap in x
         end_offsets(grid_, p, x, rd, wr, erd, ewr);
@@ -367,11 +375,14 @@ void Lattice::step(const LatticeSources& s, bool write_fields) {
   const int p = parity_;
   plane_sums_.resize(nz);
   // Without the fields, a row's rho, u go to a per-thread buffer that stays in L1 for add_row.
-  if (!write_fields) row_buffer_.resize(omp_get_max_threads(), 4 * std::size_t(nx));
+  // With phi_c, each row's phi_c is copied there with one ghost cell at each end (the x wrap).
+  const std::size_t fields_part = write_fields ? 0 : 4 * std::size_t(nx);
+  if (!write_fields || phi) row_buffer_.resize(omp_get_max_threads(), fields_part + (phi ? std::size_t(nx) + 2 : 0));
 
 #pragma omp parallel
   {
   double* buffer = write_fields ? nullptr : row_buffer_.row(omp_get_thread_num());
+  double* ghost = phi ? row_buffer_.row(omp_get_thread_num()) + fields_part : nullptr;
   std::int64_t z0, z1;
   my_range(nz, z0, z1);  // the thread's planes (WorkSplit): where its particles are
   for (int z = int(z0); z < int(z1); ++z) {
@@ -384,16 +395,22 @@ void Lattice::step(const LatticeSources& s, bool write_fields) {
       else cr.rho += row, cr.ux += row, cr.uy += row, cr.uz += row;
       const std::int64_t rym = grid_.index(0, wrap(y - 1, ny), z), ryp = grid_.index(0, wrap(y + 1, ny), z);
       const std::int64_t rzm = grid_.index(0, y, wrap(z - 1, nz)), rzp = grid_.index(0, y, wrap(z + 1, nz));
+      if (ghost) {
+        const double* ph = s.liquid_fraction + row;
+        ghost[0] = ph[nx - 1], ghost[nx + 1] = ph[0];
+        for (int x = 0; x < nx; ++x) ghost[x + 1] = ph[x];
+      }
       row_offsets(grid_, stride_, p, y, z, rd, wr);
-      // The same split into interior and end cells for both parities and in bare_velocity, so that
-      // a cell takes the same code path (SIMD body or scalar) whatever the parity: a run resumed
-      // from a canonical restart file stays bit-identical to the straight run.
-      if (nx > 2) run(A, cr, rd, wr, row, row - 1, row + 1, rym, ryp, rzm, rzp, 1, nx - 1);
-      // the two end cells of the row, with the periodic wrap in x
-      for (int x = 0; x < nx; x += nx - 1) {
-        end_offsets(grid_, p, x, rd, wr, erd, ewr);
-        run(A, cr, erd, ewr, row, row + wrap(x - 1, nx) - x, row + wrap(x + 1, nx) - x, rym, ryp, rzm, rzp, x, x + 1);
-        if (nx == 1) break;
+      if (p == 1) {
+        run(A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, 0, nx);  // all 19 streams local: one loop
+      } else {
+        if (nx > 2) run(A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, 1, nx - 1);
+        // the two end cells of the row, with the periodic wrap in x
+        for (int x = 0; x < nx; x += nx - 1) {
+          end_offsets(grid_, p, x, rd, wr, erd, ewr);
+          run(A, cr, erd, ewr, row, ghost, rym, ryp, rzm, rzp, x, x + 1);
+          if (nx == 1) break;
+        }
       }
       add_row(plane, nx, row, cr.rho, cr.ux, cr.uy, cr.uz, s);
     }
