@@ -103,7 +103,8 @@ class Lattice {
   bool fields_current_ = true;
   LatticeSums sums_;
   std::vector<LatticeSums> plane_sums_;  // per z plane, combined in z order
-  ThreadRowsOf<double> row_buffer_;      // per thread: rho, u of one row when the fields are not written
+  ThreadRowsOf<double> row_buffer_;      // per thread: rho, u of one row when the fields are not written, and
+                                         // the row's phi_c with a ghost cell at each end (the x wrap of the gradient)
 };
 
 }  // namespace slurry
