@@ -20,7 +20,8 @@
 // update is in place and race-free; after a parity-1 step A = P again. Both kinds feed the
 // collision the same f_q(x) as a two-array pull step would. Per row the 19 read and write offsets
 // are computed once; the x loop is a plain SIMD loop over contiguous memory. A parity-1 step is
-// local, so a whole row is one loop from its first (64-byte aligned) cell; a parity-0 step handles
+// local, so a whole row is one loop from its first cell (64-byte aligned when nx is a multiple of 8:
+// the q-arrays start on cache lines, population_stride); a parity-0 step handles
 // the periodic wrap in x by giving the two end cells of a row their own offsets. A cell may so take
 // the SIMD body at one parity and the scalar path at the other: both round the same (no FMA
 // contraction, CMakeLists.txt), which the exact-restart test checks across parities.
