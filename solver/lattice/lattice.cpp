@@ -57,14 +57,13 @@ void row_offsets(const LatticeGrid& g, std::int64_t s, int parity, int y, int z,
   }
 }
 
-// The row offsets corrected for the single cell x of the row, with the periodic wrap in x.
-void end_offsets(const LatticeGrid& g, int parity, int x, const std::int64_t rd_row[Q], const std::int64_t wr_row[Q],
+// The parity-0 row offsets corrected for the single cell x of the row, with the periodic wrap in x
+// (a parity-1 step is local: its end cells need no correction, and both callers run it as one loop).
+void end_offsets(const LatticeGrid& g, int x, const std::int64_t rd_row[Q], const std::int64_t wr_row[Q],
                  std::int64_t rd[Q], std::int64_t wr[Q]) {
   for (int q = 0; q < Q; ++q) {
-    rd[q] = rd_row[q], wr[q] = wr_row[q];
-    if (parity == 1) continue;
-    rd[q] += cx[q] + wrap(x - cx[q], g.nx) - x;
-    wr[q] += -cx[q] + wrap(x + cx[q], g.nx) - x;
+    rd[q] = rd_row[q] + cx[q] + wrap(x - cx[q], g.nx) - x;
+    wr[q] = wr_row[q] - cx[q] + wrap(x + cx[q], g.nx) - x;
   }
 }
 
@@ -346,15 +345,15 @@ void Lattice::bare_velocity(std::vector<double>& vx, std::vector<double>& vy, st
       std::int64_t rd[Q], wr[Q], erd[Q], ewr[Q];
       const std::int64_t row = grid_.index(0, y, z);
       row_offsets(grid_, stride_, p, y, z, rd, wr);
-      if (p == 1) {  // all local: one loop
-        bare_cells(A, rd, row, vx.data(), vy.data(), vz.data(), 0, nx);
-        continue;
-      }
-      if (nx > 2) bare_cells(A, rd, row, vx.data(), vy.data(), vz.data(), 1, nx - 1);
-      for (int x = 0; x < nx; x += nx - 1) {  // the two end cells of the row, with the wrap in x
-        end_offsets(grid_, p, x, rd, wr, erd, ewr);
-        bare_cells(A, erd, row, vx.data(), vy.data(), vz.data(), x, x + 1);
-        if (nx == 1) break;
+      if (p == 1) {
+        bare_cells(A, rd, row, vx.data(), vy.data(), vz.data(), 0, nx);  // all local: one loop
+      } else {
+        if (nx > 2) bare_cells(A, rd, row, vx.data(), vy.data(), vz.data(), 1, nx - 1);
+        for (int x = 0; x < nx; x += nx - 1) {  // the two end cells of the row, with the wrap in x
+          end_offsets(grid_, x, rd, wr, erd, ewr);
+          bare_cells(A, erd, row, vx.data(), vy.data(), vz.data(), x, x + 1);
+          if (nx == 1) break;
+        }
       }
     }
   }
@@ -408,7 +407,7 @@ void Lattice::step(const LatticeSources& s, bool write_fields) {
         if (nx > 2) run(A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, 1, nx - 1);
         // the two end cells of the row, with the periodic wrap in x
         for (int x = 0; x < nx; x += nx - 1) {
-          end_offsets(grid_, p, x, rd, wr, erd, ewr);
+          end_offsets(grid_, x, rd, wr, erd, ewr);
           run(A, cr, erd, ewr, row, ghost, rym, ryp, rzm, rzp, x, x + 1);
           if (nx == 1) break;
         }
