@@ -4,16 +4,18 @@
 #pragma once
 #include <string>
 
+#include "cost_rates.hpp"
+
 namespace slurry::bench {
 
 // The dry-run cost model of `campaign submit --dry-run` (pipeline/manager.cpp, Manager::predict):
 // seconds per step = cells * per_cell + particles * (per_particle + per_stencil_cell * W^3), with
-// W = floor(2 lambda / Delta) + 2 (W = 0 for uniform mapping). Keep these equal to the constants
-// there; `slurry bench --scaling` fits them anew (1 thread) and prints both.
+// W = floor(2 lambda / Delta) + 2 (W = 0 for uniform mapping), with the rates it uses
+// (schemas/cost_rates.hpp); `slurry bench --scaling` fits them anew (1 thread) and prints both.
 struct CostModel {
-  double per_cell = 0.0261e-6;         // s per cell update (lattice, coupling fields, diagnostics)
-  double per_particle = 0.277e-6;      // s per particle (drag, neighbour search, contacts, lubrication)
-  double per_stencil_cell = 2.35e-9;   // s per particle and stencil cell (map, interpolate, spread)
+  double per_cell = cost_rates::kPerCell;                 // s per cell update
+  double per_particle = cost_rates::kPerParticle;         // s per particle
+  double per_stencil_cell = cost_rates::kPerStencilCell;  // s per particle and stencil cell
   double seconds_per_step(double cells, double particles, double stencil_cells) const {
     return cells * per_cell + particles * (per_particle + per_stencil_cell * stencil_cells);
   }

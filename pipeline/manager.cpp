@@ -1,5 +1,7 @@
 #include "manager.hpp"
 
+#include "cost_rates.hpp"
+
 #include <signal.h>
 #include <unistd.h>
 
@@ -194,8 +196,8 @@ Manager::Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<E
 //   total_steps * (cells * kCostPerCell + particles * (kCostPerParticle + kCostPerStencilCell * W^3))
 //     + particles * kCostStartPerParticle
 // with W = floor(2 lambda) + 2 the stencil's cells per side (lambda in lattice units; none for uniform
-// mapping). The three rates (the same numbers as CostModel in bench/bench_particles.hpp: keep them
-// equal) are fitted to finished runs on the 2-core development machine. kCostPerCell is all the per-cell work of a
+// mapping). The three rates (schemas/cost_rates.hpp, shared with `slurry bench --scaling`) are fitted
+// to finished runs on the 2-core development machine. kCostPerCell is all the per-cell work of a
 // step (lattice step, bare velocity, coupling fields, diagnostics). When a kernel changes, rerun the
 // bench and the quick.yaml check of pipeline/README.md and keep the rates that predict finished runs
 // (2026-12-16, spatially sorted particles: refitted to the core-seconds of the 17 finished runs of
@@ -203,9 +205,9 @@ Manager::Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<E
 // of base_case.yaml: pipeline/README.md). kCostStartPerParticle: packing and set-up
 // (CPU time of a 0.02 d/u_inf base-case run / particles). Calibrated below against finished runs.
 namespace {
-constexpr double kCostPerCell = 0.0261e-6;         // s per cell and step
-constexpr double kCostPerParticle = 0.277e-6;      // s per particle and step: drag, neighbours, contacts, lubrication
-constexpr double kCostPerStencilCell = 2.35e-9;   // s per particle, stencil cell and step: map, interpolate, spread
+constexpr double kCostPerCell = cost_rates::kPerCell;
+constexpr double kCostPerParticle = cost_rates::kPerParticle;
+constexpr double kCostPerStencilCell = cost_rates::kPerStencilCell;
 constexpr double kCostStartPerParticle = 50e-6; // s per particle, once per run
 }  // namespace
 

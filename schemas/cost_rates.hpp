@@ -1,0 +1,13 @@
+// Rates of the dry-run cost model, one source for both sides: `campaign submit --dry-run`
+// (pipeline/manager.cpp, Manager::predict) and `slurry bench --scaling` (bench/bench_particles.hpp,
+// CostModel), which compares them with a fresh 1-thread fit. Core-seconds per step:
+//   cells * kPerCell + particles * (kPerParticle + kPerStencilCell * W^3),
+// W = floor(2 lambda / Delta) + 2 (no stencil term for uniform mapping). Fitted to finished runs on the
+// 2-core development machine; how and when: pipeline/README.md (cost model).
+#pragma once
+
+namespace slurry::cost_rates {
+inline constexpr double kPerCell = 0.0261e-6;        // s per cell and step: lattice, coupling fields, diagnostics
+inline constexpr double kPerParticle = 0.277e-6;     // s per particle and step: drag, neighbours, contacts, lubrication
+inline constexpr double kPerStencilCell = 2.35e-9;   // s per particle, stencil cell and step: map, interpolate, spread
+}  // namespace slurry::cost_rates
