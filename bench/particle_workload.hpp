@@ -1,6 +1,12 @@
 // The particle work of one step that the benchmarks time, on a random packing of the spec's box:
 // coupling = map volume, interpolate u and phi, drag, spread force; contacts = neighbour search,
 // soft sphere, lubrication. Shared by the particle section of bench.cpp and bench_particles.cpp.
+// The particles move, so that the Verlet list is searched as often as in a run: each at u_inf (the
+// isolated settling speed, about the fastest particle of a base-case run) in a fixed direction,
+// turning back every 25 steps so that they stay near their sorted place; a search is also forced
+// every SpatialOrder::kInterval steps, as the scene's re-sort does. In the base-case run
+// (campaigns/specs/base_case_run.yaml, 40 d/u_inf) the list was searched in 1 of 4.2 steps; here
+// 1 of 5 (searches() / updates()).
 #pragma once
 #include <omp.h>
 
@@ -20,13 +26,17 @@ namespace slurry::bench {
 struct ParticleWorkload {
   explicit ParticleWorkload(const LatticeUnits& lu)
       : grid{lu.nx, lu.ny, lu.nz}, liquid_coupling(grid, lu.lambda, 0.9), law{lu.nu, lu.d, 2.65, false},
-        ns(1.1 * lu.d), contact{lu.contact_stiffness}, lub{lu.nu} {
+        ns(lu.neighbour_cutoff, lu.neighbour_skin), contact{lu.contact_stiffness}, lub{lu.nu} {
     p.diameter = lu.d, p.mass = lu.particle_mass;
     p.box[0] = lu.nx, p.box[1] = lu.ny, p.box[2] = lu.nz;
     build_random_packing(p, lu.n_particles, 1);
     SpatialOrder().sort(p);  // the storage order the scene keeps (particles barely move in a bench)
     for (std::size_t k = 0; k < p.size(); ++k) p.ux[k] = 1e-3 * std::sin(double(k)), p.fx[k] = -1e-4;
     ux.assign(grid.n(), 1e-3), uy.assign(grid.n(), 0.0), uz.assign(grid.n(), 0.0);
+    for (std::size_t k = 0; k < p.size(); ++k) {  // a fixed direction per particle, speed u_inf
+      const double cz = std::cos(double(3 * k + 1)), s = std::sqrt(1.0 - cz * cz), a = double(7 * k + 2);
+      vx.push_back(lu.u_inf * s * std::cos(a)), vy.push_back(lu.u_inf * s * std::sin(a)), vz.push_back(lu.u_inf * cz);
+    }
   }
   void coupling() {
     WorkSplit::instance().adapt(omp_get_max_threads());  // as the scene does once per step
@@ -36,7 +46,12 @@ struct ParticleWorkload {
     liquid_coupling.spread_drag();
   }
   void contacts() {
-    ns.find_pairs(p);
+    const double sign = (calls / 25) % 2 == 0 ? 1.0 : -1.0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      p.x[k] = wrap(p.x[k] + sign * vx[k], p.box[0]), p.y[k] = wrap(p.y[k] + sign * vy[k], p.box[1]);
+      p.z[k] = wrap(p.z[k] + sign * vz[k], p.box[2]);
+    }
+    ns.update(p, SpatialOrder::due(calls++));
     contact(p, ns);
     lub(p, ns, 1.0, p.ux, p.uy, p.uz);  // start-of-step velocities = current ones
   }
@@ -47,6 +62,8 @@ struct ParticleWorkload {
   std::vector<double> ux, uy, uz;
   DragLaw law;
   double accel[3] = {1e-5, 0, 0};
+  std::vector<double> vx, vy, vz;  // particle displacement per step
+  std::int64_t calls = 0;
   NeighbourSearch ns;
   SoftSphereContact contact;
   Lubrication lub;

@@ -29,8 +29,9 @@ TEST_P(MemoryEstimate, WithinFifteenPercentOfTheCountedBytes) {
   scene.initialise();
   for (int s = 0; s < 3; ++s) scene.step();  // every array at its working size
   const double counted = scene.memory().total(double(lu.n_cells), double(lu.n_particles));
-  // 15%: the estimate assumes 6 phi pairs per particle and 1.5x vector growth for the pair arrays;
-  // the counted pairs per particle vary with the packing (2.0-2.1 at phi = 0.35), and the per-cell
+  // 15%: the estimate assumes 6 phi pairs per particle within the cut-off, scaled to the Verlet
+  // list's radius, and 1.5x vector growth for the pair arrays; the counted pairs per particle vary
+  // with the packing and the list's age (about 3.1 in the list at phi = 0.35), and the per-cell
   // neighbour-search lists and the per-thread counts of the plane lists are not in the estimate.
   std::printf("%s: estimate %.0f B, counted %.0f B, ratio %.3f\n", GetParam().name, lu.memory_bytes, counted,
               lu.memory_bytes / counted);

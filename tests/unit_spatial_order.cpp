@@ -88,7 +88,7 @@ TEST(SpatialOrder, SceneGivesTheSameBytesForOneAndTwoThreads) {
   const RunSpec spec = test::spec_with({"physics.rotation=true"});
   const LatticeUnits lu = derive_lattice_units(spec);
   ASSERT_EQ(lu.nz, 12);
-  ASSERT_GE(int(std::floor(lu.nz / (1.1 * lu.d))), 8);  // search-cell layers: the coloured lubrication runs
+  ASSERT_GE(int(std::floor(lu.nz / (lu.neighbour_cutoff + lu.neighbour_skin))), 8);  // search-cell layers: the coloured lubrication runs
   const test::SceneState one = test::run_scene(spec, 1, 160), two = test::run_scene(spec, 2, 160);
   ASSERT_TRUE(one.failure.empty()) << one.failure;
   EXPECT_EQ(one.ids, two.ids);

@@ -50,6 +50,11 @@ void expect_same_state(const fs::path& a, const fs::path& b) {
     ASSERT_EQ(va.size(), vb.size()) << name;
     EXPECT_EQ(0, std::memcmp(va.data(), vb.data(), va.size() * sizeof(double))) << name << " differs";
   }
+  // the Verlet list's search positions (scenes with contacts or lubrication: these specs' default)
+  for (const char* name : {"neighbour_x", "neighbour_y", "neighbour_z"}) {
+    ASSERT_TRUE(ra.has(name) && rb.has(name)) << name;
+    EXPECT_EQ(ra.get_f64(name), rb.get_f64(name)) << name << " differs";
+  }
 }
 fs::path write_spec(const fs::path& dir) {
   fs::create_directories(dir);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include <omp.h>
 
@@ -13,8 +14,11 @@ namespace slurry {
 // Cell list by counting sort (particles of a cell contiguous, in increasing index), and per cell
 // the unique neighbour cells, computed once per box (boxes of 1 or 2 cells visit no cell twice).
 const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
+  const double radius = cutoff_ + skin_;
+  ++searches_, have_list_ = true;
+  if (skin_ > 0) ref_x_ = p.x, ref_y_ = p.y, ref_z_ = p.z;
   int nc[3];
-  for (int a = 0; a < 3; ++a) nc[a] = std::max(1, static_cast<int>(std::floor(p.box[a] / cutoff_)));
+  for (int a = 0; a < 3; ++a) nc[a] = std::max(1, static_cast<int>(std::floor(p.box[a] / radius)));
   const int ncell = nc[0] * nc[1] * nc[2];
   if (ncell != ncell_ || nc[0] != nc_[0] || nc[1] != nc_[1]) {
     ncell_ = ncell;
@@ -47,7 +51,7 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
   cell_of_.resize(N);
   cell_start_.assign(ncell + 1, 0);
   const double sx = nc[0] / p.box[0], sy = nc[1] / p.box[1], sz = nc[2] / p.box[2];
-  const double c2 = cutoff_ * cutoff_;
+  const double c2 = radius * radius, cut2 = cutoff_ * cutoff_;
   const double Lx = p.box[0], Ly = p.box[1], Lz = p.box[2];
   xs_.resize(N), ys_.resize(N), zs_.resize(N);
   sorted_.resize(N);
@@ -123,8 +127,13 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
       for (int q = 0; q < n_hits; ++q) {
         const int b = hits[q];
         double dx, dy, dz;
-        const double r = std::sqrt(separation(a, b, dx, dy, dz));
+        const double r2 = separation(a, b, dx, dy, dz);
         const int i = srt[a], j = srt[b];
+        if (!(r2 < cut2)) {  // in the skin: listed, no force until it comes within the cut-off
+          out.push_back({std::min(i, j), std::max(i, j), 0.0, 0.0, 0.0, std::numeric_limits<double>::infinity()});
+          continue;
+        }
+        const double r = std::sqrt(r2);
         if (i < j) out.push_back({i, j, dx / r, dy / r, dz / r, r});
         else out.push_back({j, i, -dx / r, -dy / r, -dz / r, r});
       }
@@ -178,6 +187,68 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
   return pairs_;
 }
 
+const std::vector<Pair>& NeighbourSearch::update(const Particles& p, bool search) {
+  ++updates_;
+  if (search || !have_list_ || skin_ <= 0 || ref_x_.size() != p.size() || moved_past_half_skin(p)) return find_pairs(p);
+  refresh(p);
+  return pairs_;
+}
+
+void NeighbourSearch::restore(const Particles& p, const std::vector<double>& x, const std::vector<double>& y,
+                              const std::vector<double>& z) {
+  Particles at_search;  // find_pairs reads the box and the positions only
+  for (int a = 0; a < 3; ++a) at_search.box[a] = p.box[a];
+  at_search.x = x, at_search.y = y, at_search.z = z;
+  find_pairs(at_search);
+  refresh(p);
+}
+
+bool NeighbourSearch::moved_past_half_skin(const Particles& p) const {
+  const double limit = 0.49 * skin_, limit2 = limit * limit;
+  const int N = static_cast<int>(p.size());
+  double worst = 0;  // a max: the same for any split
+#pragma omp parallel for schedule(static) reduction(max : worst)
+  for (int i = 0; i < N; ++i) {
+    const double dx = min_image(p.x[i] - ref_x_[i], p.box[0]), dy = min_image(p.y[i] - ref_y_[i], p.box[1]);
+    const double dz = min_image(p.z[i] - ref_z_[i], p.box[2]);
+    worst = std::max(worst, dx * dx + dy * dy + dz * dz);
+  }
+  return worst > limit2;
+}
+
+// The arithmetic of the search's separation() and emit(), from i to j: min image by the same
+// selects, which are odd in the separation, so i < j here gives the bits emit() gives for either
+// scan order. Pairs a search at the cut-off would skip (r >= cut-off, and coincident centres) get
+// dist = inf: no pair force acts at that distance, so the forces are those of such a search's pairs.
+void NeighbourSearch::refresh(const Particles& p) {
+  const double Lx = p.box[0], Ly = p.box[1], Lz = p.box[2], hx = 0.5 * Lx, hy = 0.5 * Ly, hz = 0.5 * Lz;
+  const double c2 = cutoff_ * cutoff_;  // the search's test at skin 0
+  const double* __restrict x = p.x.data();
+  const double* __restrict y = p.y.data();
+  const double* __restrict z = p.z.data();
+  Pair* __restrict pairs = pairs_.data();
+  const std::int64_t n = static_cast<std::int64_t>(pairs_.size());
+#pragma omp parallel
+  {
+    std::int64_t e0, e1;
+    my_range(n, e0, e1);
+    for (std::int64_t e = e0; e < e1; ++e) {
+      Pair& c = pairs[e];
+      double dx = x[c.j] - x[c.i], dy = y[c.j] - y[c.i], dz = z[c.j] - z[c.i];
+      dx = dx > hx ? dx - Lx : dx < -hx ? dx + Lx : dx;
+      dy = dy > hy ? dy - Ly : dy < -hy ? dy + Ly : dy;
+      dz = dz > hz ? dz - Lz : dz < -hz ? dz + Lz : dz;
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (!(r2 < c2) || r2 == 0.0) {  // what a search at the cut-off would not have listed
+        c.nx = c.ny = c.nz = 0.0, c.dist = std::numeric_limits<double>::infinity();
+        continue;
+      }
+      const double r = std::sqrt(r2);
+      c.nx = dx / r, c.ny = dy / r, c.nz = dz / r, c.dist = r;
+    }
+  }
+}
+
 std::size_t NeighbourSearch::bytes() const {
   std::size_t b = pairs_.capacity() * sizeof(Pair) +
                   (offsets_.capacity() + layer_pair_start_.capacity()) * sizeof(std::size_t) +
@@ -187,7 +258,7 @@ std::size_t NeighbourSearch::bytes() const {
                          &incident_})
     b += v->capacity() * sizeof(int);
   b += incident_count_.bytes() + range_total_.bytes();
-  for (const auto* v : {&xs_, &ys_, &zs_}) b += v->capacity() * sizeof(double);
+  for (const auto* v : {&xs_, &ys_, &zs_, &ref_x_, &ref_y_, &ref_z_}) b += v->capacity() * sizeof(double);
   return b;
 }
 

@@ -1,5 +1,7 @@
-// Cell-list neighbour search on the periodic box: pairs with centre distance below a cut-off.
+// Cell-list neighbour search on the periodic box: pairs with centre distance below a cut-off, kept
+// as a Verlet list (cut-off plus a skin) between searches when the scene gives a skin.
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "parallel/thread_rows.hpp"
@@ -15,9 +17,31 @@ struct Pair {
 
 class NeighbourSearch {
  public:
-  explicit NeighbourSearch(double cutoff) : cutoff_(cutoff) {}
-  // Rebuilds the pair list (i < j, n from i to j); each pair appears once, in cell order.
+  // skin = 0: every find_pairs() is a search at the cut-off. skin > 0: the list radius is cutoff + skin.
+  explicit NeighbourSearch(double cutoff, double skin = 0.0) : cutoff_(cutoff), skin_(skin) {}
+  // Searches (i < j, n from i to j): every pair within cutoff + skin, once each, in cell order;
+  // those at the cut-off or beyond get dist = inf and n = 0 (see update()).
   const std::vector<Pair>& find_pairs(const Particles& p);
+  // Verlet list: while no particle has moved more than skin / 2 (less a 2% margin for rounding)
+  // since the last search, keeps that search's pairs, in its order, and only recomputes their n and
+  // dist from the current positions (the same values a search gives, bit for bit), so every pair
+  // now within the cut-off is in the list. Pairs beyond it (and coincident centres, which a search
+  // skips) stay listed with dist = inf and n = 0, where no pair force acts: the forces are those of
+  // a search at the cut-off, summed in the list's order. Searches when `search` is true (the
+  // scene re-sorted its storage), when there is no list, or when a particle moved further. The
+  // list, its order and its layers depend only on the positions at the search, for any thread count.
+  const std::vector<Pair>& update(const Particles& p, bool search);
+  // Restart: the list the search at these positions (storage order of p) gave, refreshed to p's.
+  void restore(const Particles& p, const std::vector<double>& x, const std::vector<double>& y,
+               const std::vector<double>& z);
+  // Positions at the last search (empty without a skin): what a restart file keeps of the list.
+  const std::vector<double>& searched_x() const { return ref_x_; }
+  const std::vector<double>& searched_y() const { return ref_y_; }
+  const std::vector<double>& searched_z() const { return ref_z_; }
+  std::int64_t searches() const { return searches_; }  // searches and update() calls so far
+  std::int64_t updates() const { return updates_; }
+  double cutoff() const { return cutoff_; }
+  double skin() const { return skin_; }
   const std::vector<Pair>& pairs() const { return pairs_; }
   // Per particle, the indices into pairs() of its pairs, in pair order: incident()[incident_start()[i]
   // .. incident_start()[i + 1]). Rebuilt with the pairs. Lets pair forces be summed per particle in
@@ -32,7 +56,12 @@ class NeighbourSearch {
   std::size_t bytes() const;
 
  private:
-  double cutoff_;
+  double cutoff_, skin_;
+  std::vector<double> ref_x_, ref_y_, ref_z_;  // positions at the last search (with a skin)
+  bool have_list_ = false;
+  std::int64_t searches_ = 0, updates_ = 0;
+  bool moved_past_half_skin(const Particles& p) const;
+  void refresh(const Particles& p);  // n and dist of the listed pairs from the current positions
   int ncell_ = -1, nc_[3] = {0, 0, 0};
   std::vector<int> neighbour_start_, neighbour_cells_;  // per cell: its unique neighbour cells
   std::vector<int> cell_of_, cell_start_, sorted_, fill_;

@@ -55,6 +55,7 @@ LatticeUnits derive_unchecked(const RunSpec& s) {
   lu.weight_overlap = (1.0 - lu.solids_fraction) * (lu.rho_s - 1.0) * lu.g * vp / lu.contact_stiffness / lu.d;
   // saturated lubrication (s <= d/100) relaxes a pair at 2 c / m per step
   lu.lubrication_damping = 2.0 * Lubrication{lu.nu}.coefficient(0.0, lu.d) / lu.particle_mass;
+  lu.neighbour_cutoff = 1.1 * lu.d, lu.neighbour_skin = 0.2 * lu.d;
   // Allocation estimate by module; PeriodicSettling::memory counts the real containers and
   // tests/unit_memory_estimate.cpp keeps the two within 15%. Per cell, doubles:
   // populations (19, in place), rho and u (4), phi, phi_c and previous phi_c (3), force (3), the
@@ -66,13 +67,14 @@ LatticeUnits derive_unchecked(const RunSpec& s) {
   // cells per side, 3W weights (8 B), 3W cell offsets (4 B), W plane entries (8 B), the start
   // slab (8 B) and the cells reached along x (4 B); neighbour search: cell order and positions
   // (4 words, 32 B), the incidence count of
-  // each thread (4 B, one thread counted) and about 6 phi pairs per particle within 1.1 d (2.05 at
-  // phi = 0.35), each kept in the pair list and a thread buffer (40 B each, 1.5 for vector growth)
-  // and twice in the incidence lists (4 B); lubrication: start velocities (3).
+  // each thread (4 B, one thread counted), the positions of the last search (3 doubles) and about
+  // 6 phi pairs per particle within 1.1 d (2.05 at phi = 0.35), times (1 + skin / cut-off)^3 for
+  // the Verlet list's radius, each kept in the pair list and a thread buffer (40 B each, 1.5 for
+  // vector growth) and twice in the incidence lists (4 B); lubrication: start velocities (3).
   const double W = std::isinf(lu.lambda) ? 0.0 : std::floor(2.0 * lu.lambda) + 2.0;
-  const double pairs = 6.0 * lu.solids_fraction;
+  const double pairs = 6.0 * lu.solids_fraction * std::pow(1.0 + lu.neighbour_skin / lu.neighbour_cutoff, 3);
   double per_particle = 9 * 8.0 + (s.rotation ? 48.0 : 0.0) + (8.0 + 16.0 + 8.0 + 8.0) + 7 * 8.0 + (W > 0 ? 44.0 * W + 12.0 : 0.0);
-  if (s.contacts || s.lubrication) per_particle += 32.0 + 4.0 + 4.0 + pairs * (2 * 40.0 * 1.5 + 2 * 4.0);
+  if (s.contacts || s.lubrication) per_particle += 32.0 + 4.0 + 4.0 + 24.0 + pairs * (2 * 40.0 * 1.5 + 2 * 4.0);
   if (s.lubrication) per_particle += 3 * 8.0;
   lu.memory_bytes = per_cell * double(lu.n_cells) + per_particle * double(lu.n_particles);
   return lu;

@@ -30,6 +30,10 @@ struct LatticeUnits {
   double contact_stiffness = 0; // k = pi^2 m / t_c^2
   double weight_overlap = 0;    // contact overlap / d under one particle's net weight
   double lubrication_damping = 0;  // 2 c_sat dt / m, saturated lubrication per time step
+  // Pair list of contacts and lubrication, Delta: pairs within the cut-off 1.1 d (lubrication acts
+  // for gaps under d/10), kept as a Verlet list with a skin of 0.2 d (searched again once a
+  // particle has moved 0.49 skin, and after each spatial re-sort)
+  double neighbour_cutoff = 0, neighbour_skin = 0;
   double memory_bytes = 0;      // estimate of the run's allocation
 };
 

@@ -20,7 +20,7 @@ PeriodicSettling::PeriodicSettling(const RunSpec& spec, const LatticeUnits& lu)
   p_.diameter = lu.d;
   p_.mass = lu.particle_mass;
   p_.box[0] = lu.nx, p_.box[1] = lu.ny, p_.box[2] = lu.nz;
-  if (spec.contacts || spec.lubrication) neighbours_.emplace(1.1 * lu.d);  // lubrication acts for s < d/10
+  if (spec.contacts || spec.lubrication) neighbours_.emplace(lu.neighbour_cutoff, lu.neighbour_skin);
   if (spec.contacts) contacts_.emplace(SoftSphereContact{lu.contact_stiffness});
   if (spec.lubrication) lubrication_.emplace(Lubrication{lu.nu});
   const double phi = lu.solids_fraction, vp = M_PI * lu.d * lu.d * lu.d / 6.0;
@@ -111,7 +111,7 @@ void PeriodicSettling::step(bool keep_fields) {
   std::fill(p_.fx.begin(), p_.fx.end(), net_gravity_);
   std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
   std::fill(p_.fz.begin(), p_.fz.end(), 0.0);
-  if (neighbours_) neighbours_->find_pairs(p_);
+  if (neighbours_) neighbours_->update(p_, SpatialOrder::due(step_));  // a search after each re-sort
   if (lubrication_) u0x_ = p_.ux, u0y_ = p_.uy, u0z_ = p_.uz;  // start-of-step velocities
   clock.lap(Module::neighbour_search);
   if (contacts_) max_overlap_since_row_ = std::max(max_overlap_since_row_, (*contacts_)(p_, *neighbours_));
@@ -202,6 +202,8 @@ std::string PeriodicSettling::timing_report() const {
     if (timings_.seconds[m] == 0.0) continue;
     out += fmt::format("{}{} {:.1f}%", out.empty() ? "" : ", ", kModuleNames[m], 100.0 * timings_.seconds[m] / total);
   }
+  if (neighbours_ && neighbours_->updates() > 0)
+    out += fmt::format("; neighbour list searched in {} of {} steps", neighbours_->searches(), neighbours_->updates());
   return out;
 }
 
@@ -269,6 +271,10 @@ void PeriodicSettling::save(io::H5Writer& w) const {
                    last_liquid_volume_, have_drift_ ? 1.0 : 0.0, last_body_[0], last_body_[1], last_body_[2]});
   w.put_i64("clipped_since_row", {clipped_since_row_});
   w.put_i64("pid", p_.id);  // storage order of the particle arrays above
+  if (neighbours_ && !neighbours_->searched_x().empty()) {  // the Verlet list: its search positions
+    w.put("neighbour_x", neighbours_->searched_x()), w.put("neighbour_y", neighbours_->searched_y());
+    w.put("neighbour_z", neighbours_->searched_z());
+  }
 }
 
 void PeriodicSettling::load(const io::H5Reader& r) {
@@ -319,6 +325,11 @@ void PeriodicSettling::load(const io::H5Reader& r) {
   for (int a = 0; a < 3; ++a) last_body_[a] = rem[8 + a];
   for (int a = 0; a < 3; ++a) prev_momentum_[a] = rem[a], drift_[a] = rem[3 + a];
   last_liquid_volume_ = rem[6], have_drift_ = rem[7] != 0.0;
+  // the pair list of the run's last search, in its order (files without one: a search next step)
+  if (neighbours_ && r.has("neighbour_x"))
+    neighbours_->restore(p_, expect(r.get_f64("neighbour_x"), N, "neighbour_x"),
+                         expect(r.get_f64("neighbour_y"), N, "neighbour_y"),
+                         expect(r.get_f64("neighbour_z"), N, "neighbour_z"));
   // recompute the interpolation state the next step reads (u_seen used by sample())
   coupling_.map_solids_fraction(p_);
   lattice_.bare_velocity(u_bare_x_, u_bare_y_, u_bare_z_);  // j/rho at the start of the step
