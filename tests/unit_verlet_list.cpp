@@ -16,6 +16,7 @@
 #include "particles/contacts.hpp"
 #include "particles/neighbour_search.hpp"
 #include "particles/packing.hpp"
+#include "parallel/work_split.hpp"
 
 using namespace slurry;
 
@@ -161,19 +162,69 @@ TEST(VerletList, RestoreFromTheSearchPositionsGivesTheSameList) {
   EXPECT_GT(run.searches(), before);  // a search came in those steps too
 }
 
-TEST(VerletList, SameListForOneAndTwoThreads) {
+// The list, its active pairs (the lubrication's sweep) and their layer starts are the same for
+// 1 thread, 2 threads, and 2 threads with shares 0.2 / 0.8 (WorkSplit, as a slow core gets): each
+// thread indexes its own share of the pairs.
+TEST(VerletList, SameListAndActivePairsForAnyThreadSplit) {
   const int saved = omp_get_max_threads();
-  std::vector<Pair> lists[2];
-  for (int t : {1, 2}) {
-    omp_set_num_threads(t);
+  std::vector<Pair> lists[3];
+  std::vector<int> active[3];
+  std::vector<std::size_t> starts[3];
+  for (int run : {0, 1, 2}) {
+    omp_set_num_threads(run == 0 ? 1 : 2);
+    WorkSplit::instance().set_shares(run == 2 ? std::vector<double>{0.0, 0.2, 1.0} : std::vector<double>{}, run == 2);
     Particles p = dense_particles(7);
     NeighbourSearch list(kCutoff, kSkin);
     list.update(p, true);
     std::mt19937_64 g(14);
-    for (int s = 0; s < 12; ++s) jitter(p, g, 0.02), list.update(p, false);
-    lists[t - 1] = list.pairs();
+    for (int s = 0; s < 7; ++s) jitter(p, g, 0.02), list.update(p, false);
+    lists[run] = list.pairs();
+    active[run].assign(list.active_pairs(), list.active_pairs() + list.active_pair_count());
+    starts[run] = list.layer_active_start();
+    std::size_t finite = 0;
+    for (const Pair& c : list.pairs()) finite += std::isfinite(c.dist);
+    EXPECT_EQ(finite, list.active_pair_count());
+    ASSERT_FALSE(starts[run].empty());  // the half shell: 9 layers of search cells
+    EXPECT_EQ(starts[run].back(), active[run].size());
+    for (std::size_t L = 0; L + 1 < starts[run].size(); ++L)  // each layer's active pairs lie in its pair range
+      for (std::size_t e = starts[run][L]; e < starts[run][L + 1]; ++e) {
+        EXPECT_GE(std::size_t(active[run][e]), list.layer_pair_start()[L]);
+        EXPECT_LT(std::size_t(active[run][e]), list.layer_pair_start()[L + 1]);
+      }
   }
+  WorkSplit::instance().set_shares({}, false);
   omp_set_num_threads(saved);
-  ASSERT_EQ(lists[0].size(), lists[1].size());
-  EXPECT_EQ(0, std::memcmp(lists[0].data(), lists[1].data(), lists[0].size() * sizeof(Pair)));
+  for (int run : {1, 2}) {
+    ASSERT_EQ(lists[0].size(), lists[run].size());
+    EXPECT_EQ(0, std::memcmp(lists[0].data(), lists[run].data(), lists[0].size() * sizeof(Pair))) << run;
+    EXPECT_EQ(active[0], active[run]) << run;
+    EXPECT_EQ(starts[0], starts[run]) << run;
+  }
+}
+
+// The same with unequal thread shares (WorkSplit, as a slow core gets): lubrication, which sweeps
+// the active list by layers, gives the bytes of 1 thread.
+TEST(VerletList, LubricationSameBytesForOneThreadAndUnequalShares) {
+  const int saved = omp_get_max_threads();
+  std::vector<double> ux[3];
+  for (int run : {0, 1, 2}) {
+    omp_set_num_threads(run == 0 ? 1 : 2);
+    WorkSplit::instance().set_shares(run == 2 ? std::vector<double>{0.0, 0.2, 1.0} : std::vector<double>{0.0, 0.5, 1.0}, true);
+    Particles p = dense_particles(9);
+    std::mt19937_64 g(16);
+    std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+    for (std::size_t k = 0; k < p.size(); ++k) p.ux[k] = u(g), p.uy[k] = u(g), p.uz[k] = u(g);
+    NeighbourSearch list(kCutoff, kSkin);
+    list.update(p, true);
+    const Lubrication lub{0.05};
+    for (int s = 0; s < 9; ++s) {
+      jitter(p, g, 0.02), list.update(p, false);
+      lub(p, list, 1.0, p.ux, p.uy, p.uz);
+    }
+    ux[run] = p.ux;
+  }
+  WorkSplit::instance().set_shares({}, false);
+  omp_set_num_threads(saved);
+  EXPECT_EQ(0, std::memcmp(ux[0].data(), ux[1].data(), ux[0].size() * sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(ux[0].data(), ux[2].data(), ux[0].size() * sizeof(double)));
 }

@@ -40,14 +40,15 @@ struct SoftSphereContact {
     my_range(N, i0, i1);  // the thread's own particles (WorkSplit)
     for (int i = int(i0); i < int(i1); ++i) {
       double fx = p.fx[i], fy = p.fy[i], fz = p.fz[i];
+      // Branch-free (whether a listed pair touches is as good as random): a pair apart adds
+      // (+-0) * n, which leaves every sum as it was (x + 0 = x, and a sum is -0 only if it starts
+      // so, which the forces here never do); -(F n) added is F n subtracted, bit for bit.
       for (int e = start[i]; e < start[i + 1]; ++e) {
         const Pair& c = pairs[inc[e]];
         const double delta = d - c.dist;
-        if (delta <= 0) continue;
-        max_overlap = std::fmax(max_overlap, delta);
-        const double F = k * delta;
-        if (c.j == i) fx += F * c.nx, fy += F * c.ny, fz += F * c.nz;
-        else fx -= F * c.nx, fy -= F * c.ny, fz -= F * c.nz;
+        max_overlap = delta > max_overlap ? delta : max_overlap;  // a NaN is skipped, as fmax does
+        const double F = (c.j == i ? k : -k) * (delta > 0 ? delta : 0.0);
+        fx += F * c.nx, fy += F * c.ny, fz += F * c.nz;
       }
       p.fx[i] = fx, p.fy[i] = fy, p.fz[i] = fz;
     }
@@ -67,7 +68,7 @@ struct Lubrication {
   double nu, rho = 1.0;
   double coefficient(double s, double d) const {  // c(s) with F = -c du_r
     if (s >= 0.1 * d) return 0.0;
-    s = std::fmax(s, 0.01 * d);
+    s = s > 0.01 * d ? s : 0.01 * d;  // std::fmax, inlined (a NaN gap gives 0.01 d either way)
     return 3.0 / 8.0 * M_PI * nu * rho * d * d * (1.0 / s - 10.0 / d);
   }
   // No other forces during the step (start-of-step velocities are the current ones, a = 0): the
@@ -91,11 +92,12 @@ struct Lubrication {
   void operator()(Particles& p, const NeighbourSearch& ns, double dt, const std::vector<double>& u0x,
                   const std::vector<double>& u0y, const std::vector<double>& u0z) const {
     const std::vector<Pair>& pairs = ns.pairs();
-    const std::vector<std::size_t>& layer = ns.layer_pair_start();
+    const int* act = ns.active_pairs();  // the pairs within the cut-off, in pair order
+    const std::vector<std::size_t>& layer = ns.layer_active_start();
     const int L = layer.empty() ? 0 : static_cast<int>(layer.size()) - 1;
     const int S = 2 * (L / 4);
     if (S < 4) {
-      (*this)(p, pairs, dt, u0x, u0y, u0z);
+      for (std::size_t e = 0; e < ns.active_pair_count(); ++e) apply(p, pairs[act[e]], dt, u0x, u0y, u0z);
       return;
     }
 #pragma omp parallel
@@ -104,7 +106,7 @@ struct Lubrication {
       for (int m = 0; m < S / 2; ++m) {
         const int s = 2 * m + colour;  // slab s: layers [s L / S, (s + 1) L / S)
         const std::size_t e0 = layer[s * L / S], e1 = layer[(s + 1) * L / S];
-        for (std::size_t e = e0; e < e1; ++e) apply(p, pairs[e], dt, u0x, u0y, u0z);
+        for (std::size_t e = e0; e < e1; ++e) apply(p, pairs[act[e]], dt, u0x, u0y, u0z);
       }
     }
   }

@@ -56,6 +56,7 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
   xs_.resize(N), ys_.resize(N), zs_.resize(N);
   sorted_.resize(N);
   const int T = omp_get_max_threads();
+  active_count_.resize(T + 1, 1);
   if (int(buffers_.size()) < T) buffers_.resize(T);
   ThreadBuffers* buffers = buffers_.data();
   const int layer_cells = nc[0] * nc[1];
@@ -183,6 +184,11 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
     }
     std::copy(out.begin(), out.end(), pairs_.begin() + offsets_[t]);
     build_incidence(N, out);
+    std::int64_t e0, e1, m = 0;  // this thread's share of the list for index_active (WorkSplit)
+    my_range(std::int64_t(pairs_.size()), e0, e1);
+#pragma omp barrier
+    for (std::int64_t e = e0; e < e1; ++e) m += std::isfinite(pairs_[e].dist);
+    index_active(e0, e1, m);
   }
   return pairs_;
 }
@@ -228,9 +234,10 @@ void NeighbourSearch::refresh(const Particles& p) {
   const double* __restrict z = p.z.data();
   Pair* __restrict pairs = pairs_.data();
   const std::int64_t n = static_cast<std::int64_t>(pairs_.size());
+  active_count_.resize(omp_get_max_threads() + 1, 1);
 #pragma omp parallel
   {
-    std::int64_t e0, e1;
+    std::int64_t e0, e1, m = 0;
     my_range(n, e0, e1);
     for (std::int64_t e = e0; e < e1; ++e) {
       Pair& c = pairs[e];
@@ -238,15 +245,47 @@ void NeighbourSearch::refresh(const Particles& p) {
       dx = dx > hx ? dx - Lx : dx < -hx ? dx + Lx : dx;
       dy = dy > hy ? dy - Ly : dy < -hy ? dy + Ly : dy;
       dz = dz > hz ? dz - Lz : dz < -hz ? dz + Lz : dz;
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (!(r2 < c2) || r2 == 0.0) {  // what a search at the cut-off would not have listed
-        c.nx = c.ny = c.nz = 0.0, c.dist = std::numeric_limits<double>::infinity();
-        continue;
-      }
-      const double r = std::sqrt(r2);
-      c.nx = dx / r, c.ny = dy / r, c.nz = dz / r, c.dist = r;
+      const double r2 = dx * dx + dy * dy + dz * dz, r = std::sqrt(r2);
+      // selects, not a branch (in or out of the cut-off is as good as random, pair by pair)
+      const bool active = (r2 < c2) & (r2 != 0.0);  // what a search at the cut-off lists
+      c.nx = active ? dx / r : 0.0, c.ny = active ? dy / r : 0.0, c.nz = active ? dz / r : 0.0;
+      c.dist = active ? r : std::numeric_limits<double>::infinity();
+      m += active;
     }
+    index_active(e0, e1, m);
   }
+}
+
+// Each thread counted the active pairs of its share [e0, e1) of the list (WorkSplit); one thread
+// turns the counts into offsets, then each writes its active indices (pair order within and across
+// the shares) and the layer starts that fall in its share (the last thread also those at the end).
+// The parallel region's end is the barrier after it.
+void NeighbourSearch::index_active(std::int64_t e0, std::int64_t e1, std::int64_t m) {
+  const int T = omp_get_num_threads(), t = omp_get_thread_num();
+  active_count_.row(t + 1)[0] = m;
+#pragma omp barrier
+#pragma omp single
+  {
+    active_count_.row(0)[0] = 0;
+    for (int u = 0; u < T; ++u) active_count_.row(u + 1)[0] += active_count_.row(u)[0];
+    n_active_ = static_cast<std::size_t>(active_count_.row(T)[0]);
+    active_.resize(n_active_);
+    layer_active_start_.resize(layer_pair_start_.size());
+  }
+  std::int64_t w = active_count_.row(t)[0];
+  const std::vector<std::size_t>& L = layer_pair_start_;
+  std::size_t l = std::lower_bound(L.begin(), L.end(), std::size_t(e0)) - L.begin();
+  // Branch-free up to the share's last active pair: every index is written at w, and w moves on
+  // past the active ones, so an inactive one's slot is taken by the next active pair of this share
+  // (past that last one it would be the next share's first slot: written by the other thread).
+  std::int64_t last = e1 - 1;
+  while (last >= e0 && !std::isfinite(pairs_[last].dist)) --last;
+  for (std::int64_t e = e0; e < e1; ++e) {
+    for (; l < L.size() && L[l] == std::size_t(e); ++l) layer_active_start_[l] = w;
+    if (e <= last) active_[w] = static_cast<int>(e), w += std::isfinite(pairs_[e].dist);
+  }
+  if (t == T - 1)
+    for (; l < L.size(); ++l) layer_active_start_[l] = w;  // starts at the end of the list
 }
 
 std::size_t NeighbourSearch::bytes() const {
@@ -257,7 +296,8 @@ std::size_t NeighbourSearch::bytes() const {
   for (const auto* v : {&neighbour_start_, &neighbour_cells_, &cell_of_, &cell_start_, &sorted_, &fill_, &incident_start_,
                          &incident_})
     b += v->capacity() * sizeof(int);
-  b += incident_count_.bytes() + range_total_.bytes();
+  b += incident_count_.bytes() + range_total_.bytes() + active_count_.bytes();
+  b += active_.capacity() * sizeof(int) + layer_active_start_.capacity() * sizeof(std::size_t);
   for (const auto* v : {&xs_, &ys_, &zs_, &ref_x_, &ref_y_, &ref_z_}) b += v->capacity() * sizeof(double);
   return b;
 }

@@ -52,6 +52,12 @@ class NeighbourSearch {
   // (cells of equal cz) are pairs()[layer_pair_start()[L] .. layer_pair_start()[L + 1]), and each
   // touches particles of layers L and L + 1 (wrapped) only. Empty otherwise.
   const std::vector<std::size_t>& layer_pair_start() const { return layer_pair_start_; }
+  // The pairs a pair force can act on (finite dist, within the cut-off): their indices into pairs(),
+  // in pair order, and with the half shell where each layer's begin in that list (layer_pair_start()
+  // counted in it). Lubrication sweeps these, skipping the skin's pairs without a branch per pair.
+  const int* active_pairs() const { return active_.data(); }
+  std::size_t active_pair_count() const { return n_active_; }
+  const std::vector<std::size_t>& layer_active_start() const { return layer_active_start_; }
   // Bytes held (capacities): cell list, positions in cell order, pair list and thread buffers, incidence.
   std::size_t bytes() const;
 
@@ -62,6 +68,13 @@ class NeighbourSearch {
   std::int64_t searches_ = 0, updates_ = 0;
   bool moved_past_half_skin(const Particles& p) const;
   void refresh(const Particles& p);  // n and dist of the listed pairs from the current positions
+  std::vector<int> active_;
+  std::size_t n_active_ = 0;
+  std::vector<std::size_t> layer_active_start_;
+  ThreadRowsOf<std::int64_t> active_count_;  // per thread: its active pairs, then their prefix sum
+  // By every thread of a parallel region, with its share [e0, e1) of the pairs and the m of them
+  // of finite dist, once every dist is final: fills active_ and layer_active_start_.
+  void index_active(std::int64_t e0, std::int64_t e1, std::int64_t m);
   int ncell_ = -1, nc_[3] = {0, 0, 0};
   std::vector<int> neighbour_start_, neighbour_cells_;  // per cell: its unique neighbour cells
   std::vector<int> cell_of_, cell_start_, sorted_, fill_;
