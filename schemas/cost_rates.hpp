@@ -7,7 +7,7 @@
 #pragma once
 
 namespace slurry::cost_rates {
-inline constexpr double kPerCell = 0.0261e-6;        // s per cell and step: lattice, coupling fields, diagnostics
-inline constexpr double kPerParticle = 0.277e-6;     // s per particle and step: drag, neighbours, contacts, lubrication
-inline constexpr double kPerStencilCell = 2.35e-9;   // s per particle, stencil cell and step: map, interpolate, spread
+inline constexpr double kPerCell = 0.0182e-6;        // s per cell and step: lattice, coupling fields, diagnostics
+inline constexpr double kPerParticle = 0.232e-6;     // s per particle and step: drag, neighbours, contacts, lubrication
+inline constexpr double kPerStencilCell = 2.69e-9;   // s per particle, stencil cell and step: map, interpolate, spread
 }  // namespace slurry::cost_rates
