@@ -6,8 +6,12 @@
 
 #include <omp.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <algorithm>
 #include <map>
 #include <random>
 #include <utility>
@@ -15,7 +19,10 @@
 
 #include "particles/contacts.hpp"
 #include "particles/neighbour_search.hpp"
+#include "io/h5archive.hpp"
 #include "particles/packing.hpp"
+#include "particles/spatial_order.hpp"
+#include "scene_helpers.hpp"
 #include "parallel/work_split.hpp"
 
 using namespace slurry;
@@ -162,69 +169,116 @@ TEST(VerletList, RestoreFromTheSearchPositionsGivesTheSameList) {
   EXPECT_GT(run.searches(), before);  // a search came in those steps too
 }
 
-// The list, its active pairs (the lubrication's sweep) and their layer starts are the same for
-// 1 thread, 2 threads, and 2 threads with shares 0.2 / 0.8 (WorkSplit, as a slow core gets): each
-// thread indexes its own share of the pairs.
-TEST(VerletList, SameListAndActivePairsForAnyThreadSplit) {
-  const int saved = omp_get_max_threads();
-  std::vector<Pair> lists[3];
-  std::vector<int> active[3];
-  std::vector<std::size_t> starts[3];
-  for (int run : {0, 1, 2}) {
-    omp_set_num_threads(run == 0 ? 1 : 2);
-    WorkSplit::instance().set_shares(run == 2 ? std::vector<double>{0.0, 0.2, 1.0} : std::vector<double>{}, run == 2);
-    Particles p = dense_particles(7);
-    NeighbourSearch list(kCutoff, kSkin);
-    list.update(p, true);
-    std::mt19937_64 g(14);
-    for (int s = 0; s < 7; ++s) jitter(p, g, 0.02), list.update(p, false);
-    lists[run] = list.pairs();
-    active[run].assign(list.active_pairs(), list.active_pairs() + list.active_pair_count());
-    starts[run] = list.layer_active_start();
-    std::size_t finite = 0;
-    for (const Pair& c : list.pairs()) finite += std::isfinite(c.dist);
-    EXPECT_EQ(finite, list.active_pair_count());
-    ASSERT_FALSE(starts[run].empty());  // the half shell: 9 layers of search cells
-    EXPECT_EQ(starts[run].back(), active[run].size());
-    for (std::size_t L = 0; L + 1 < starts[run].size(); ++L)  // each layer's active pairs lie in its pair range
-      for (std::size_t e = starts[run][L]; e < starts[run][L + 1]; ++e) {
-        EXPECT_GE(std::size_t(active[run][e]), list.layer_pair_start()[L]);
-        EXPECT_LT(std::size_t(active[run][e]), list.layer_pair_start()[L + 1]);
-      }
-  }
-  WorkSplit::instance().set_shares({}, false);
-  omp_set_num_threads(saved);
-  for (int run : {1, 2}) {
-    ASSERT_EQ(lists[0].size(), lists[run].size());
-    EXPECT_EQ(0, std::memcmp(lists[0].data(), lists[run].data(), lists[0].size() * sizeof(Pair))) << run;
-    EXPECT_EQ(active[0], active[run]) << run;
-    EXPECT_EQ(starts[0], starts[run]) << run;
-  }
+// The colour sweep of Lubrication(p, ns, ...) as it was before the active-pair index: every
+// listed pair of each slab's layers, in pair order (pairs of dist = inf add nothing).
+void reference_lubrication(const Lubrication& lub, Particles& p, const NeighbourSearch& ns) {
+  const std::vector<std::size_t>& layer = ns.layer_pair_start();
+  const int L = static_cast<int>(layer.size()) - 1, S = 2 * (L / 4);
+  ASSERT_GE(S, 4);
+  const std::vector<Pair>& pairs = ns.pairs();
+  for (int colour = 0; colour < 2; ++colour)
+    for (int m = 0; m < S / 2; ++m) {
+      const int s = 2 * m + colour;
+      const std::vector<Pair> slab(pairs.begin() + layer[s * L / S], pairs.begin() + layer[(s + 1) * L / S]);
+      lub(p, slab, 1.0, p.ux, p.uy, p.uz);
+    }
 }
 
-// The same with unequal thread shares (WorkSplit, as a slow core gets): lubrication, which sweeps
-// the active list by layers, gives the bytes of 1 thread.
-TEST(VerletList, LubricationSameBytesForOneThreadAndUnequalShares) {
+// The list, its active pairs (exactly the finite ones, in pair order) and their layer starts are
+// the same for 1 thread and for 2 threads at shares 1/2, 0.2/0.8, 0/1 and 1/0 (one thread's share
+// empty) and with the share boundary on a layer start (WorkSplit, as a slow core gets); and
+// lubrication through the index gives the bits of the former sweep over all listed pairs.
+TEST(VerletList, SameListActivePairsAndLubricationForAnyThreadSplit) {
   const int saved = omp_get_max_threads();
-  std::vector<double> ux[3];
-  for (int run : {0, 1, 2}) {
+  std::vector<std::vector<double>> splits = {{}, {}, {0.0, 0.2, 1.0}, {0.0, 0.0, 1.0}, {0.0, 1.0, 1.0}, {}};
+  const int runs = static_cast<int>(splits.size());
+  std::vector<std::vector<Pair>> lists(runs);
+  std::vector<std::vector<int>> active(runs);
+  std::vector<std::vector<std::size_t>> starts(runs);
+  std::vector<std::vector<double>> ux(runs);
+  for (int run = 0; run < runs; ++run) {
     omp_set_num_threads(run == 0 ? 1 : 2);
-    WorkSplit::instance().set_shares(run == 2 ? std::vector<double>{0.0, 0.2, 1.0} : std::vector<double>{0.0, 0.5, 1.0}, true);
-    Particles p = dense_particles(9);
-    std::mt19937_64 g(16);
+    WorkSplit::instance().set_shares(splits[run], !splits[run].empty());
+    Particles p = dense_particles(7);
+    std::mt19937_64 g(14);
     std::uniform_real_distribution<double> u(-1e-3, 1e-3);
     for (std::size_t k = 0; k < p.size(); ++k) p.ux[k] = u(g), p.uy[k] = u(g), p.uz[k] = u(g);
     NeighbourSearch list(kCutoff, kSkin);
     list.update(p, true);
-    const Lubrication lub{0.05};
-    for (int s = 0; s < 9; ++s) {
-      jitter(p, g, 0.02), list.update(p, false);
-      lub(p, list, 1.0, p.ux, p.uy, p.uz);
+    if (run == runs - 1) {  // the share boundary on the start of layer 3 (list and pair index)
+      const double c = (double(list.layer_pair_start()[3]) + 0.5) / double(list.pairs().size());
+      splits[run] = {0.0, c, 1.0};
+      WorkSplit::instance().set_shares(splits[run], true);
+      ASSERT_EQ(std::size_t(WorkSplit::instance().begin(1, 2, std::int64_t(list.pairs().size()))), list.layer_pair_start()[3]);
     }
+    for (int s = 0; s < 7; ++s) jitter(p, g, 0.02), list.update(p, false);
+    ASSERT_EQ(list.searches(), 1);  // the last update was a refresh
+    lists[run] = list.pairs();
+    active[run].assign(list.active_pairs(), list.active_pairs() + list.active_pair_count());
+    starts[run] = list.layer_active_start();
+    std::vector<int> finite;
+    for (std::size_t e = 0; e < list.pairs().size(); ++e)
+      if (std::isfinite(list.pairs()[e].dist)) finite.push_back(int(e));
+    EXPECT_EQ(active[run], finite) << run;
+    ASSERT_EQ(starts[run].size(), list.layer_pair_start().size());  // the half shell: 9 layers of search cells
+    for (std::size_t L = 0; L < starts[run].size(); ++L) {  // layer L's first active pair: the first finite one from its start
+      const std::size_t first = std::lower_bound(finite.begin(), finite.end(), int(list.layer_pair_start()[L])) - finite.begin();
+      EXPECT_EQ(starts[run][L], first) << "run " << run << " layer " << L;
+    }
+    Particles q = p;
+    const Lubrication lub{0.05};
+    lub(p, list, 1.0, p.ux, p.uy, p.uz);
+    reference_lubrication(lub, q, list);
+    EXPECT_EQ(0, std::memcmp(p.ux.data(), q.ux.data(), p.ux.size() * sizeof(double))) << run;
+    EXPECT_EQ(0, std::memcmp(p.uz.data(), q.uz.data(), p.uz.size() * sizeof(double))) << run;
     ux[run] = p.ux;
   }
   WorkSplit::instance().set_shares({}, false);
   omp_set_num_threads(saved);
-  EXPECT_EQ(0, std::memcmp(ux[0].data(), ux[1].data(), ux[0].size() * sizeof(double)));
-  EXPECT_EQ(0, std::memcmp(ux[0].data(), ux[2].data(), ux[0].size() * sizeof(double)));
+  for (int run = 1; run < runs; ++run) {
+    ASSERT_EQ(lists[0].size(), lists[run].size());
+    EXPECT_EQ(0, std::memcmp(lists[0].data(), lists[run].data(), lists[0].size() * sizeof(Pair))) << run;
+    EXPECT_EQ(active[0], active[run]) << run;
+    EXPECT_EQ(starts[0], starts[run]) << run;
+    EXPECT_EQ(0, std::memcmp(ux[0].data(), ux[run].data(), ux[0].size() * sizeof(double))) << run;
+  }
+}
+
+// A scene saved at a step where the straight run then keeps its list (no search on the next step,
+// not a re-sort step), loaded into a fresh scene: the next steps give the straight run's bits, and
+// the resumed scene's first step refreshes the restored list instead of searching. Without the
+// restore the resumed run would search at the restart positions, in another pair order.
+TEST(VerletList, SceneResumedWhileTheListIsKeptEqualsStraight) {
+  const RunSpec spec = test::spec_with({"run.threads=1"});
+  const LatticeUnits lu = derive_lattice_units(spec);
+  // the straight run's searches per step, to pick the split
+  PeriodicSettling probe(spec, lu);
+  probe.initialise();
+  std::vector<std::int64_t> searches;
+  for (int s = 0; s < 80; ++s) probe.step(), searches.push_back(probe.neighbour_search()->searches());
+  int split = -1;  // steps done at the save; step split + 1 must refresh
+  for (int s = 55; s < 78 && split < 0; ++s)
+    if (s % SpatialOrder::kInterval != 0 && searches[s] == searches[s - 1]) split = s;
+  ASSERT_GT(split, 0) << "no step in 56..78 kept the list";
+  const std::string path = (std::filesystem::temp_directory_path() / ("slurry_verlet_" + std::to_string(getpid()) + ".h5")).string();
+  PeriodicSettling straight(spec, lu), resumed(spec, lu);
+  straight.initialise();
+  for (int s = 0; s < split; ++s) straight.step();
+  {
+    io::H5Writer w(path, "slurry-restart", 1);
+    straight.save(w);
+    w.commit();
+  }
+  io::H5Reader r(path, "slurry-restart", 1);
+  resumed.load(r);
+  std::filesystem::remove(path);
+  const std::int64_t restored = resumed.neighbour_search()->searches();
+  for (int s = 0; s < 4; ++s) straight.step(), resumed.step();
+  EXPECT_EQ(resumed.neighbour_search()->searches() - restored,
+            straight.neighbour_search()->searches() - searches[split - 1]);
+  const Particles &a = straight.particles(), &b = resumed.particles();
+  for (std::size_t v = 0; v < a.arrays().size(); ++v)
+    EXPECT_EQ(0, std::memcmp(a.arrays()[v]->data(), b.arrays()[v]->data(), a.arrays()[v]->size() * sizeof(double))) << v;
+  EXPECT_EQ(0, std::memcmp(straight.lattice().populations().data(), resumed.lattice().populations().data(),
+                           straight.lattice().populations().size() * sizeof(double)));
 }

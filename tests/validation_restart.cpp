@@ -53,7 +53,9 @@ void expect_same_state(const fs::path& a, const fs::path& b) {
   // the Verlet list's search positions (scenes with contacts or lubrication: these specs' default)
   for (const char* name : {"neighbour_x", "neighbour_y", "neighbour_z"}) {
     ASSERT_TRUE(ra.has(name) && rb.has(name)) << name;
-    EXPECT_EQ(ra.get_f64(name), rb.get_f64(name)) << name << " differs";
+    const auto va = ra.get_f64(name), vb = rb.get_f64(name);
+    ASSERT_EQ(va.size(), vb.size()) << name;
+    EXPECT_EQ(0, std::memcmp(va.data(), vb.data(), va.size() * sizeof(double))) << name << " differs";
   }
 }
 fs::path write_spec(const fs::path& dir) {
@@ -158,7 +160,7 @@ TEST(Restart, EmptyScalarDatasetFallsBackToThePreviousFile) {
   fs::remove_all(base);
 }
 
-// The base-case box with 2 threads: the coloured parallel lubrication (10 layers of search cells)
+// The base-case box with 2 threads: the coloured parallel lubrication (9 layers of search cells)
 // and the spatial sort (every 50 steps; the split lands on step 100, a sort step) through a resume.
 // The final snapshot lists particle id i in row i: it equals the restart file's arrays put in id
 // order by their `pid` (d = Delta here, so snapshot lengths / d are the lattice positions).

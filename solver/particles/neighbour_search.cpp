@@ -52,6 +52,8 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
   cell_start_.assign(ncell + 1, 0);
   const double sx = nc[0] / p.box[0], sy = nc[1] / p.box[1], sz = nc[2] / p.box[2];
   const double c2 = radius * radius, cut2 = cutoff_ * cutoff_;
+  // with a skin, coincident centres are listed too (inactive): they may part before the next search
+  const bool keep_coincident = skin_ > 0;
   const double Lx = p.box[0], Ly = p.box[1], Lz = p.box[2];
   xs_.resize(N), ys_.resize(N), zs_.resize(N);
   sorted_.resize(N);
@@ -120,7 +122,7 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
         double dx, dy, dz;
         const double r2 = separation(a, b, dx, dy, dz);
         h[m] = b;
-        m += (r2 < c2) & (r2 != 0.0);
+        m += (r2 < c2) & ((r2 != 0.0) | keep_coincident);
       }
       n_hits += m;
     };
@@ -130,13 +132,15 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
         double dx, dy, dz;
         const double r2 = separation(a, b, dx, dy, dz);
         const int i = srt[a], j = srt[b];
-        if (!(r2 < cut2)) {  // in the skin: listed, no force until it comes within the cut-off
+        if (!(r2 < cut2) || r2 == 0.0) {  // in the skin (or coincident): listed, no force yet
           out.push_back({std::min(i, j), std::max(i, j), 0.0, 0.0, 0.0, std::numeric_limits<double>::infinity()});
           continue;
         }
         const double r = std::sqrt(r2);
-        if (i < j) out.push_back({i, j, dx / r, dy / r, dz / r, r});
-        else out.push_back({j, i, -dx / r, -dy / r, -dz / r, r});
+        // n from the lower index to the higher, computed in that direction (as refresh() does; the
+        // negated separation would differ from it in the sign of a zero component)
+        if (i > j) separation(b, a, dx, dy, dz);
+        out.push_back({std::min(i, j), std::max(i, j), dx / r, dy / r, dz / r, r});
       }
       n_hits = 0;
     };
@@ -232,7 +236,7 @@ void NeighbourSearch::refresh(const Particles& p) {
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict z = p.z.data();
-  Pair* __restrict pairs = pairs_.data();
+  Pair* pairs = pairs_.data();  // not restrict: index_active() reads them through pairs_
   const std::int64_t n = static_cast<std::int64_t>(pairs_.size());
   active_count_.resize(omp_get_max_threads() + 1, 1);
 #pragma omp parallel

@@ -26,8 +26,9 @@ class NeighbourSearch {
   // since the last search, keeps that search's pairs, in its order, and only recomputes their n and
   // dist from the current positions (the same values a search gives, bit for bit), so every pair
   // now within the cut-off is in the list. Pairs beyond it (and coincident centres, which a search
-  // skips) stay listed with dist = inf and n = 0, where no pair force acts: the forces are those of
-  // a search at the cut-off, summed in the list's order. Searches when `search` is true (the
+  // at skin 0 skips; with a skin they are listed, as they may part) stay listed with dist = inf and
+  // n = 0, where no pair force acts: the forces are those of a search at the cut-off, summed in the
+  // list's order. Searches when `search` is true (the
   // scene re-sorted its storage), when there is no list, or when a particle moved further. The
   // list, its order and its layers depend only on the positions at the search, for any thread count.
   const std::vector<Pair>& update(const Particles& p, bool search);

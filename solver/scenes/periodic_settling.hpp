@@ -62,6 +62,7 @@ class PeriodicSettling {
   Sample sample();  // also resets the "since the previous row" accumulators
 
   std::int64_t steps_done() const { return step_; }
+  const NeighbourSearch* neighbour_search() const { return neighbours_ ? &*neighbours_ : nullptr; }
   // Empty string while the run is inside the stable region, else the cause (NaN, speed guard).
   const std::string& failure() const { return failure_; }
 
