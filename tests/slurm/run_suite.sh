@@ -8,7 +8,7 @@
 #   3. submits two long runs of a second campaign as two job arrays (--max-array-size 1) and
 #      cancels them with `campaign cancel` (scancel); once Slurm has forgotten the jobs
 #      (MinJobAge), `campaign status` must still learn their end from the jobcomp file;
-#   4. `campaign resume quick --time 5 --wait`: the killed run is resumed from its restart file with
+#   4. `campaign resume quick --time 10 --wait`: the killed run is resumed from its restart file with
 #      a new job, and the long run, whose 1-minute job got SIGTERM before its time limit, is resumed
 #      too; both must finish, each with a `resume` attempt that started at a restart step > 0;
 #   5. packs two short runs into one array task (--pack) and checks both finish in that one task;
@@ -121,8 +121,8 @@ grep -q "JobState=CANCELLED .*ArrayJobId=${JR%_*} ArrayTaskId=0 " "$SLURM_BASE/l
 say "cancel campaign: both runs cancelled, recorded from the jobcomp file"
 
 # ---- 4. resume: A from its restart file with a new job; B after its time limit -------------------------
-say "resume quick --time 5 --wait"
-C resume quick --time 5 --wait --progress-every 10 || fail "resume --wait exited $?"
+say "resume quick --time 10 --wait"  # the long run's remaining ~100000 steps: ~1 min, 10 on a slow day
+C resume quick --time 10 --wait --progress-every 10 || fail "resume --wait exited $?"
 for r in "$A" "$B"; do  # not_steady: finished, but too short for 20 effective samples (quick's 1.5 run)
   [[ "$(q "$DB" "SELECT state FROM runs WHERE id='$r'")" =~ ^(done|not_steady)$ ]] || fail "run $r not done: $(q "$DB" "SELECT state, reason FROM runs WHERE id='$r'")"
 done
