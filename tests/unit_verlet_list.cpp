@@ -276,9 +276,10 @@ TEST(VerletList, SceneResumedWhileTheListIsKeptEqualsStraight) {
   for (int s = 0; s < 4; ++s) straight.step(), resumed.step();
   EXPECT_EQ(resumed.neighbour_search()->searches() - restored,
             straight.neighbour_search()->searches() - searches[split - 1]);
+  auto same_bytes = [](const std::vector<double>& x, const std::vector<double>& y) {  // empty ones: no memcmp of null
+    return x.size() == y.size() && (x.empty() || std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0);
+  };
   const Particles &a = straight.particles(), &b = resumed.particles();
-  for (std::size_t v = 0; v < a.arrays().size(); ++v)
-    EXPECT_EQ(0, std::memcmp(a.arrays()[v]->data(), b.arrays()[v]->data(), a.arrays()[v]->size() * sizeof(double))) << v;
-  EXPECT_EQ(0, std::memcmp(straight.lattice().populations().data(), resumed.lattice().populations().data(),
-                           straight.lattice().populations().size() * sizeof(double)));
+  for (std::size_t v = 0; v < a.arrays().size(); ++v) EXPECT_TRUE(same_bytes(*a.arrays()[v], *b.arrays()[v])) << v;
+  EXPECT_TRUE(same_bytes(straight.lattice().populations(), resumed.lattice().populations()));
 }
