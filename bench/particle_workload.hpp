@@ -30,10 +30,10 @@ struct ParticleWorkload {
     p.diameter = lu.d, p.mass = lu.particle_mass;
     p.box[0] = lu.nx, p.box[1] = lu.ny, p.box[2] = lu.nz;
     build_random_packing(p, lu.n_particles, 1);
-    SpatialOrder().sort(p);  // the storage order the scene keeps (particles barely move in a bench)
-    for (std::size_t k = 0; k < p.size(); ++k) p.ux[k] = 1e-3 * std::sin(double(k)), p.fx[k] = -1e-4;
+    SpatialOrder().sort(p);  // the storage order the scene keeps (they move at most 0.5 d from it)
     ux.assign(grid.n(), 1e-3), uy.assign(grid.n(), 0.0), uz.assign(grid.n(), 0.0);
     for (std::size_t k = 0; k < p.size(); ++k) {  // a fixed direction per particle, speed u_inf
+      p.ux[k] = 1e-3 * std::sin(double(k)), p.fx[k] = -1e-4;
       const double cz = std::cos(double(3 * k + 1)), s = std::sqrt(1.0 - cz * cz), a = double(7 * k + 2);
       vx.push_back(lu.u_inf * s * std::cos(a)), vy.push_back(lu.u_inf * s * std::sin(a)), vz.push_back(lu.u_inf * cz);
     }

@@ -28,7 +28,10 @@
 using namespace slurry;
 
 namespace {
-constexpr double kCutoff = 1.1, kSkin = 0.2;  // d = 1
+// The scene's list for the base case (d = Delta = 1, as the packings below), from LatticeUnits,
+// the one place that sets it: 1.1 d and a skin of 0.2 d.
+const LatticeUnits kBase = derive_lattice_units(test::spec_with({}));
+const double kCutoff = kBase.neighbour_cutoff, kSkin = kBase.neighbour_skin;
 
 Particles dense_particles(unsigned seed) {
   Particles p;

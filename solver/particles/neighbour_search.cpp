@@ -11,11 +11,18 @@
 
 namespace slurry {
 
+namespace {
+// Minimum image of a separation component by selects (the values of min_image, without its
+// branches in the candidate loop). Odd in d: the search's emit() and refresh() rely on it to give
+// the same bits whichever particle a pair was seen from.
+inline double min_image_select(double d, double L, double h) { return d > h ? d - L : d < -h ? d + L : d; }
+}  // namespace
+
 // Cell list by counting sort (particles of a cell contiguous, in increasing index), and per cell
 // the unique neighbour cells, computed once per box (boxes of 1 or 2 cells visit no cell twice).
 const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
   const double radius = cutoff_ + skin_;
-  ++searches_, have_list_ = true;
+  ++searches_;
   if (skin_ > 0) ref_x_ = p.x, ref_y_ = p.y, ref_z_ = p.z;
   int nc[3];
   for (int a = 0; a < 3; ++a) nc[a] = std::max(1, static_cast<int>(std::floor(p.box[a] / radius)));
@@ -109,9 +116,7 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
     int n_hits = 0;
     auto separation = [&](int a, int b, double& dx, double& dy, double& dz) {
       dx = xs[b] - xs[a], dy = ys[b] - ys[a], dz = zs[b] - zs[a];
-      dx = dx > hx ? dx - Lx : dx < -hx ? dx + Lx : dx;
-      dy = dy > hy ? dy - Ly : dy < -hy ? dy + Ly : dy;
-      dz = dz > hz ? dz - Lz : dz < -hz ? dz + Lz : dz;
+      dx = min_image_select(dx, Lx, hx), dy = min_image_select(dy, Ly, hy), dz = min_image_select(dz, Lz, hz);
       return dx * dx + dy * dy + dz * dz;
     };
     auto scan = [&](int a, int b0, int b1) {
@@ -199,7 +204,8 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
 
 const std::vector<Pair>& NeighbourSearch::update(const Particles& p, bool search) {
   ++updates_;
-  if (search || !have_list_ || skin_ <= 0 || ref_x_.size() != p.size() || moved_past_half_skin(p)) return find_pairs(p);
+  // no list yet (ref_x_ empty), or one of another particle count: a search
+  if (search || skin_ <= 0 || ref_x_.size() != p.size() || moved_past_half_skin(p)) return find_pairs(p);
   refresh(p);
   return pairs_;
 }
@@ -246,9 +252,7 @@ void NeighbourSearch::refresh(const Particles& p) {
     for (std::int64_t e = e0; e < e1; ++e) {
       Pair& c = pairs[e];
       double dx = x[c.j] - x[c.i], dy = y[c.j] - y[c.i], dz = z[c.j] - z[c.i];
-      dx = dx > hx ? dx - Lx : dx < -hx ? dx + Lx : dx;
-      dy = dy > hy ? dy - Ly : dy < -hy ? dy + Ly : dy;
-      dz = dz > hz ? dz - Lz : dz < -hz ? dz + Lz : dz;
+      dx = min_image_select(dx, Lx, hx), dy = min_image_select(dy, Ly, hy), dz = min_image_select(dz, Lz, hz);
       const double r2 = dx * dx + dy * dy + dz * dz, r = std::sqrt(r2);
       // selects, not a branch (in or out of the cut-off is as good as random, pair by pair)
       const bool active = (r2 < c2) & (r2 != 0.0);  // what a search at the cut-off lists

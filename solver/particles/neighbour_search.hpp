@@ -65,7 +65,6 @@ class NeighbourSearch {
  private:
   double cutoff_, skin_;
   std::vector<double> ref_x_, ref_y_, ref_z_;  // positions at the last search (with a skin)
-  bool have_list_ = false;
   std::int64_t searches_ = 0, updates_ = 0;
   bool moved_past_half_skin(const Particles& p) const;
   void refresh(const Particles& p);  // n and dist of the listed pairs from the current positions
