@@ -18,6 +18,7 @@
 #include "io/spec.hpp"
 #include "lattice/huge_page_buffer.hpp"
 #include "lattice/lattice.hpp"
+#include "parallel/work_split.hpp"
 #include "particles/contacts.hpp"
 #include "particles/neighbour_search.hpp"
 #include "particles/packing.hpp"
@@ -55,15 +56,31 @@ struct RooflineProbe {
     for (std::int64_t i = 0; i < n; ++i)
       for (int q = 0; q < 19; ++q) p[q * stride + i] = 1.0 + 1e-3 * q;
   }
+  // The cells are split between the threads by their measured streaming speed (a WorkSplit of the
+  // probe's own, adapted at every sweep), as the lattice splits its planes: an equal split would
+  // run at twice the slower core's speed, which is not what the memory can give when one core
+  // streams at 0.6 of the other.
+  static WorkSplit& split() {
+    static WorkSplit s;
+    return s;
+  }
   void sweep() {
     double* p[19];
     for (int q = 0; q < 19; ++q) p[q] = a.data() + q * stride;
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
-      double s0 = 0, s1 = 0;
-      for (int q = 0; q < 18; q += 2) s0 += p[q][i], s1 += p[q + 1][i];
-      const double s = (s0 + s1 + p[18][i]) * (1.0 / 19.0);
-      for (int q = 0; q < 19; ++q) p[q][i] = 0.999 * p[q][i] + 0.001 * s;
+    WorkSplit& w = split();
+    w.adapt(omp_get_max_threads());
+#pragma omp parallel
+    {
+      const double t0 = omp_get_wtime();
+      std::int64_t i0, i1;
+      my_range(n, i0, i1, w);
+      for (std::int64_t i = i0; i < i1; ++i) {
+        double s0 = 0, s1 = 0;
+        for (int q = 0; q < 18; q += 2) s0 += p[q][i], s1 += p[q + 1][i];
+        const double s = (s0 + s1 + p[18][i]) * (1.0 / 19.0);
+        for (int q = 0; q < 19; ++q) p[q][i] = 0.999 * p[q][i] + 0.001 * s;
+      }
+      w.record(omp_get_thread_num(), omp_get_wtime() - t0);
     }
   }
   double sample() {  // MLUPS of one sample of 3 sweeps

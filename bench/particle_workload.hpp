@@ -47,9 +47,14 @@ struct ParticleWorkload {
   }
   void contacts() {
     const double sign = (calls / 25) % 2 == 0 ? 1.0 : -1.0;
-    for (std::size_t k = 0; k < p.size(); ++k) {
-      p.x[k] = wrap(p.x[k] + sign * vx[k], p.box[0]), p.y[k] = wrap(p.y[k] + sign * vy[k], p.box[1]);
-      p.z[k] = wrap(p.z[k] + sign * vz[k], p.box[2]);
+#pragma omp parallel
+    {
+      std::int64_t k0, k1;
+      my_range(std::int64_t(p.size()), k0, k1);  // each thread its own particles, as the scene's integration
+      for (std::int64_t k = k0; k < k1; ++k) {
+        p.x[k] = wrap(p.x[k] + sign * vx[k], p.box[0]), p.y[k] = wrap(p.y[k] + sign * vy[k], p.box[1]);
+        p.z[k] = wrap(p.z[k] + sign * vz[k], p.box[2]);
+      }
     }
     ns.update(p, SpatialOrder::due(calls++));
     contact(p, ns);

@@ -339,7 +339,7 @@ void Lattice::bare_velocity(std::vector<double>& vx, std::vector<double>& vy, st
 #pragma omp parallel
   {
   std::int64_t z0, z1;
-  my_range(nz, z0, z1);  // the thread's planes (WorkSplit): where its particles are
+  my_range(nz, z0, z1, WorkSplit::lattice());  // the thread's planes, as in step()
   for (int z = int(z0); z < int(z1); ++z)
     for (int y = 0; y < ny; ++y) {
       std::int64_t rd[Q], wr[Q], erd[Q], ewr[Q];
@@ -379,12 +379,18 @@ void Lattice::step(const LatticeSources& s, bool write_fields) {
   const std::size_t fields_part = write_fields ? 0 : 4 * std::size_t(nx);
   if (!write_fields || phi) row_buffer_.resize(omp_get_max_threads(), fields_part + (phi ? std::size_t(nx) + 2 : 0));
 
+  // The thread's planes by the lattice's own split (WorkSplit::lattice()), adapted to the cores'
+  // streaming speeds measured here; the planes differ from those of its particles only near the
+  // share boundaries.
+  WorkSplit& split = WorkSplit::lattice();
+  split.adapt(omp_get_max_threads());
 #pragma omp parallel
   {
+  const double t0 = omp_get_wtime();
   double* buffer = write_fields ? nullptr : row_buffer_.row(omp_get_thread_num());
   double* ghost = phi ? row_buffer_.row(omp_get_thread_num()) + fields_part : nullptr;
   std::int64_t z0, z1;
-  my_range(nz, z0, z1);  // the thread's planes (WorkSplit): where its particles are
+  my_range(nz, z0, z1, split);
   for (int z = int(z0); z < int(z1); ++z) {
     LatticeSums plane;
     for (int y = 0; y < ny; ++y) {
@@ -416,6 +422,7 @@ void Lattice::step(const LatticeSources& s, bool write_fields) {
     }
     plane_sums_[z] = plane;
   }
+  split.record(omp_get_thread_num(), omp_get_wtime() - t0);
   }
   sums_ = combine(plane_sums_);
   fields_current_ = write_fields;

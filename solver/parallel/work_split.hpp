@@ -5,6 +5,10 @@
 // space. Every loop that uses it gives the same bytes for any split: the work per item does not
 // depend on the split, and sums that feed back keep a fixed order (see each caller), so the shares
 // change only the time.
+// Two splits: instance() for the particle modules and the coupling (measured on the interpolation),
+// lattice() for the lattice step and the moments read from it (measured on the step). The cores'
+// speed ratio differs between the two kinds of work: memory-bound streaming against particle
+// arithmetic (one run measured a core at 0.62 of the other streaming and 0.73 on particles).
 #pragma once
 #include <omp.h>
 
@@ -21,6 +25,10 @@ class WorkSplit {
     static WorkSplit s;
     return s;
   }
+  static WorkSplit& lattice() {
+    static WorkSplit s;
+    return s;
+  }
   // First item of thread t of T out of n (t = T gives n).
   std::int64_t begin(int t, int T, std::int64_t n) const {
     if (t <= 0) return 0;
@@ -32,18 +40,28 @@ class WorkSplit {
   void record(int t, double seconds) {
     if (t < static_cast<int>(busy_.size()) / kPad) busy_[t * kPad] += seconds;
   }
-  // Outside parallel regions, once per step: every kWindow calls, move the shares half way toward
-  // equal finishing times over the busy times summed since (each share floored at 1 / (4 T) before
+  // Outside parallel regions, once per step: every kWindow calls, or sooner once a thread has
+  // summed kWindowSeconds of busy time (large work, such as a 128^3 lattice step, adapts at every
+  // call), move the shares half way toward equal finishing times over the busy times summed since (each share floored at 1 / (4 T) before
   // normalising, so a stalled thread keeps about that much; changes under 1% are left alone, they
-  // are noise). A change of thread count starts equal again.
+  // are noise). Each thread count keeps its own shares: a change of thread count takes up that
+  // count's last shares (equal the first time), so runs that alternate 1 and 2 threads (the bench's
+  // core scaling) do not start from equal shares every time.
   void adapt(int T) {
     if (frozen_ && static_cast<int>(cum_.size()) == T + 1) return;
     if (static_cast<int>(cum_.size()) != T + 1) {
-      cum_.resize(T + 1), busy_.assign(std::size_t(T) * kPad, 0.0), calls_ = 0;
-      for (int t = 0; t <= T; ++t) cum_[t] = double(t) / T;
+      if (cum_.size() >= 2) saved(int(cum_.size()) - 1) = cum_;
+      std::vector<double>& kept = saved(T);
+      if (static_cast<int>(kept.size()) != T + 1) {
+        kept.resize(T + 1);
+        for (int t = 0; t <= T; ++t) kept[t] = double(t) / T;
+      }
+      cum_ = kept, busy_.assign(std::size_t(T) * kPad, 0.0), calls_ = 0;
       return;
     }
-    if (++calls_ < kWindow) return;
+    double busiest = 0;
+    for (int t = 0; t < T; ++t) busiest = std::max(busiest, busy_[t * kPad]);
+    if (++calls_ < kWindow && busiest < kWindowSeconds) return;
     calls_ = 0;
     double sum = 0;
     for (int t = 0; t < T; ++t) {
@@ -64,25 +82,33 @@ class WorkSplit {
     for (int t = 0; t < T; ++t) cum_[t + 1] = cum_[t] + share[t] / total;
     cum_[T] = 1.0;
   }
-  // Shares by hand, kept by adapt() while frozen (tests: the results must not depend on them);
-  // unfrozen, or after a change of thread count, adapt() takes over again.
+  // Shares by hand for their thread count, kept by adapt() while frozen (tests: the results must
+  // not depend on them); unfrozen, adapt() takes over again. Empty: forget every thread count's
+  // shares (equal again at the next adapt()).
   void set_shares(const std::vector<double>& cumulative, bool frozen) {
     cum_ = cumulative, frozen_ = frozen, busy_.assign(cum_.size() * kPad, 0.0);
+    if (cum_.empty()) saved_.clear();
+    else saved(int(cum_.size()) - 1) = cum_;
   }
   double share(int t) const { return cum_.size() > std::size_t(t + 1) ? cum_[t + 1] - cum_[t] : 0.0; }
 
  private:
   static constexpr int kPad = 8;      // one cache line per thread's busy time
-  static constexpr int kWindow = 10;  // steps of busy time per adjustment
+  static constexpr int kWindow = 10;  // steps of busy time per adjustment, at most
+  static constexpr double kWindowSeconds = 0.01;  // or this much busy time of one thread
+  std::vector<double>& saved(int T) {
+    if (static_cast<int>(saved_.size()) <= T) saved_.resize(T + 1);
+    return saved_[T];
+  }
   std::vector<double> cum_, busy_;
+  std::vector<std::vector<double>> saved_;  // per thread count: its shares when last used
   bool frozen_ = false;
   int calls_ = 0;
 };
 
-// Inside a parallel region: this thread's items [b, e) of n.
-inline void my_range(std::int64_t n, std::int64_t& b, std::int64_t& e) {
+// Inside a parallel region: this thread's items [b, e) of n, by the particle split or by another.
+inline void my_range(std::int64_t n, std::int64_t& b, std::int64_t& e, const WorkSplit& w = WorkSplit::instance()) {
   const int T = omp_get_num_threads(), t = omp_get_thread_num();
-  const WorkSplit& w = WorkSplit::instance();
   b = w.begin(t, T, n), e = w.begin(t + 1, T, n);
 }
 
