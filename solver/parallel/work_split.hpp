@@ -42,9 +42,9 @@ class WorkSplit {
   }
   // Outside parallel regions, once per step: every kWindow calls, or sooner once a thread has
   // summed kWindowSeconds of busy time (large work, such as a 128^3 lattice step, adapts at every
-  // call), move the shares half way toward equal finishing times over the busy times summed since (each share floored at 1 / (4 T) before
-  // normalising, so a stalled thread keeps about that much; changes under 1% are left alone, they
-  // are noise). Each thread count keeps its own shares: a change of thread count takes up that
+  // call), move the shares half way toward equal finishing times over the busy times summed since
+  // (each share floored at 1 / (4 T) before normalising, so a stalled thread keeps about that much;
+  // changes under 1% are left alone, they are noise). Each thread count keeps its own shares: a change of thread count takes up that
   // count's last shares (equal the first time), so runs that alternate 1 and 2 threads (the bench's
   // core scaling) do not start from equal shares every time.
   void adapt(int T) {
