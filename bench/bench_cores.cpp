@@ -174,16 +174,15 @@ std::string work_split_json(int threads, int reps, bool quick) {
   scene.initialise();
   const int block = quick ? 20 : 200;
   for (int s = 0; s < block; ++s) scene.step_as_scheduled();  // leave the start
-  WorkSplit& split = WorkSplit::instance();  // the particles' split, and the lattice's alike
-  WorkSplit& lattice_split = WorkSplit::lattice();
+  WorkSplit& split = WorkSplit::instance();
+  WorkSplit* const splits[] = {&split, &WorkSplit::lattice()};  // the particles' and the lattice's alike
   std::vector<double> equal_cum(threads + 1);
   for (int t = 0; t <= threads; ++t) equal_cum[t] = double(t) / threads;
   std::vector<double> adapting, equal, ratio, share0;
   for (int r = 0; r < reps; ++r) {
     double sec[2];
     for (int frozen = 0; frozen < 2; ++frozen) {  // adapting first, then equal shares
-      split.set_shares(frozen ? equal_cum : std::vector<double>{}, frozen == 1);
-      lattice_split.set_shares(frozen ? equal_cum : std::vector<double>{}, frozen == 1);
+      for (WorkSplit* w : splits) w->set_shares(frozen ? equal_cum : std::vector<double>{}, frozen == 1);
       double sum0 = 0;
       const auto t0 = Clock::now();
       for (int s = 0; s < block; ++s) scene.step_as_scheduled(), sum0 += split.share(0);
@@ -192,7 +191,7 @@ std::string work_split_json(int threads, int reps, bool quick) {
     }
     adapting.push_back(sec[0]), equal.push_back(sec[1]), ratio.push_back(sec[0] / sec[1]);
   }
-  split.set_shares({}, false), lattice_split.set_shares({}, false);  // adapt() starts equal again
+  for (WorkSplit* w : splits) w->set_shares({}, false);  // adapt() starts equal again
   spdlog::info("bench: work split: adapting / equal shares {:.3f} (median of {} block pairs)", stats(ratio).median, reps);
   return fmt::format("\"work_split\": {{\"threads\": {}, \"block_steps\": {}, \"seconds_per_step_adapting\": {}, "
                      "\"seconds_per_step_equal\": {}, \"adapting_over_equal\": {}, \"thread0_share_adapting\": {}}}",

@@ -33,7 +33,7 @@ class WorkSplit {
   std::int64_t begin(int t, int T, std::int64_t n) const {
     if (t <= 0) return 0;
     if (t >= T) return n;
-    const double c = static_cast<int>(cum_.size()) == T + 1 ? cum_[t] : double(t) / T;
+    const double c = T == threads_ ? shares_[T][t] : double(t) / T;
     return std::min(n, static_cast<std::int64_t>(double(n) * c));
   }
   // Called by thread t inside a measured loop: its busy time for its share.
@@ -44,64 +44,70 @@ class WorkSplit {
   // summed kWindowSeconds of busy time (large work, such as a 128^3 lattice step, adapts at every
   // call), move the shares half way toward equal finishing times over the busy times summed since
   // (each share floored at 1 / (4 T) before normalising, so a stalled thread keeps about that much;
-  // changes under 1% are left alone, they are noise). Each thread count keeps its own shares: a change of thread count takes up that
-  // count's last shares (equal the first time), so runs that alternate 1 and 2 threads (the bench's
-  // core scaling) do not start from equal shares every time.
+  // changes under 1% are left alone, they are noise). Each thread count keeps its own shares: a
+  // change of thread count takes up that count's last shares (equal the first time), so runs that
+  // alternate 1 and 2 threads (the bench's core scaling) do not start from equal shares every time.
   void adapt(int T) {
-    if (frozen_ && static_cast<int>(cum_.size()) == T + 1) return;
-    if (static_cast<int>(cum_.size()) != T + 1) {
-      if (cum_.size() >= 2) saved(int(cum_.size()) - 1) = cum_;
-      std::vector<double>& kept = saved(T);
-      if (static_cast<int>(kept.size()) != T + 1) {
-        kept.resize(T + 1);
-        for (int t = 0; t <= T; ++t) kept[t] = double(t) / T;
-      }
-      cum_ = kept, busy_.assign(std::size_t(T) * kPad, 0.0), calls_ = 0;
+    if (T != threads_) {
+      take_up(T), busy_.assign(std::size_t(T) * kPad, 0.0), calls_ = 0;
       return;
     }
+    if (frozen_) return;
     double busiest = 0;
     for (int t = 0; t < T; ++t) busiest = std::max(busiest, busy_[t * kPad]);
     if (++calls_ < kWindow && busiest < kWindowSeconds) return;
     calls_ = 0;
+    std::vector<double>& cum = shares_[T];
     double sum = 0;
     for (int t = 0; t < T; ++t) {
       const double b = busy_[t * kPad];
       if (!(b > 0)) return;  // not measured
-      sum += (cum_[t + 1] - cum_[t]) / b;  // items per second
+      sum += (cum[t + 1] - cum[t]) / b;  // items per second
     }
     std::vector<double> share(T);
     double total = 0, moved = 0;
     for (int t = 0; t < T; ++t) {
-      const double s = cum_[t + 1] - cum_[t];
+      const double s = cum[t + 1] - cum[t];
       share[t] = std::max(0.25 / T, 0.5 * s + 0.5 * (s / busy_[t * kPad]) / sum);
       total += share[t];
     }
-    for (int t = 0; t < T; ++t) moved = std::max(moved, std::abs(share[t] / total - (cum_[t + 1] - cum_[t])));
+    for (int t = 0; t < T; ++t) moved = std::max(moved, std::abs(share[t] / total - (cum[t + 1] - cum[t])));
     std::fill(busy_.begin(), busy_.end(), 0.0);
     if (moved < 0.01) return;
-    for (int t = 0; t < T; ++t) cum_[t + 1] = cum_[t] + share[t] / total;
-    cum_[T] = 1.0;
+    for (int t = 0; t < T; ++t) cum[t + 1] = cum[t] + share[t] / total;
+    cum[T] = 1.0;
   }
   // Shares by hand for their thread count, kept by adapt() while frozen (tests: the results must
   // not depend on them); unfrozen, adapt() takes over again. Empty: forget every thread count's
   // shares (equal again at the next adapt()).
   void set_shares(const std::vector<double>& cumulative, bool frozen) {
-    cum_ = cumulative, frozen_ = frozen, busy_.assign(cum_.size() * kPad, 0.0);
-    if (cum_.empty()) saved_.clear();
-    else saved(int(cum_.size()) - 1) = cum_;
+    frozen_ = frozen, busy_.assign(cumulative.size() * kPad, 0.0);
+    if (cumulative.empty()) {
+      shares_.clear(), threads_ = 0;
+      return;
+    }
+    take_up(static_cast<int>(cumulative.size()) - 1);
+    shares_[threads_] = cumulative;
   }
-  double share(int t) const { return cum_.size() > std::size_t(t + 1) ? cum_[t + 1] - cum_[t] : 0.0; }
+  double share(int t) const { return t < threads_ ? shares_[threads_][t + 1] - shares_[threads_][t] : 0.0; }
 
  private:
   static constexpr int kPad = 8;      // one cache line per thread's busy time
   static constexpr int kWindow = 10;  // steps of busy time per adjustment, at most
   static constexpr double kWindowSeconds = 0.01;  // or this much busy time of one thread
-  std::vector<double>& saved(int T) {
-    if (static_cast<int>(saved_.size()) <= T) saved_.resize(T + 1);
-    return saved_[T];
+  // Makes T the current thread count, with its shares as last left (equal the first time).
+  void take_up(int T) {
+    if (static_cast<int>(shares_.size()) <= T) shares_.resize(T + 1);
+    std::vector<double>& cum = shares_[T];
+    if (static_cast<int>(cum.size()) != T + 1) {
+      cum.resize(T + 1);
+      for (int t = 0; t <= T; ++t) cum[t] = double(t) / T;
+    }
+    threads_ = T;
   }
-  std::vector<double> cum_, busy_;
-  std::vector<std::vector<double>> saved_;  // per thread count: its shares when last used
+  std::vector<std::vector<double>> shares_;  // per thread count T: cumulative shares (T + 1 values), once used
+  std::vector<double> busy_;
+  int threads_ = 0;  // the current thread count (0: none yet)
   bool frozen_ = false;
   int calls_ = 0;
 };
