@@ -8,7 +8,8 @@
 // Two splits: instance() for the particle modules and the coupling (measured on the interpolation),
 // lattice() for the lattice step and the moments read from it (measured on the step). The cores'
 // speed ratio differs between the two kinds of work: memory-bound streaming against particle
-// arithmetic (one run measured a core at 0.62 of the other streaming and 0.73 on particles).
+// arithmetic (two tests minutes apart measured the slower core at 0.61 of the other streaming and
+// at 0.73 on particles).
 #pragma once
 #include <omp.h>
 
