@@ -84,6 +84,46 @@ std::string scaling_json(const Affinity& aff, const Scaling& s, const char* unit
                      cores, unit, json(s.threads), json(s.speedup_over_mean_core), json(s.efficiency));
 }
 
+// What the cores can give each other, measured like the workloads below: two probes of pure
+// arithmetic, a fixed amount of it split between the threads, in operations per second.
+// - throughput: 64 independent chains (x = x * a + b, in 16 AVX2 vectors), enough to keep the
+//   floating-point units busy: T cores of their own give T times one, while two hardware threads
+//   of one physical core share its units and give about 1x.
+// - latency: one dependent square-root chain per thread, bound by the unit's latency, not its
+//   throughput: about T times one either way.
+// So throughput near 1x with latency near T says the CPUs are hardware threads of one core (a
+// virtual machine need not say so; lscpu on the development VM showed 1 thread per core when the
+// probes gave 1.04x and 1.95x), and no arithmetic-bound work can reach T times one thread there.
+std::function<double()> compute_rate(bool latency, bool quick) {
+  return [latency, quick] {
+    auto run = [latency](std::int64_t total) {
+      double sink = 0;
+#pragma omp parallel reduction(+ : sink)
+      {
+        const std::int64_t per = total / omp_get_num_threads();
+        if (latency) {
+          double x = 1.5 + omp_get_thread_num();
+          for (std::int64_t i = 0; i < per; ++i) x = std::sqrt(x + 1.0);
+          sink += x;
+        } else {
+          double x[64];
+          for (int j = 0; j < 64; ++j) x[j] = 1.0 + 1e-3 * j;
+          for (std::int64_t i = 0; i < per; ++i)
+            for (int j = 0; j < 64; ++j) x[j] = x[j] * 0.999999 + 1e-6;  // fixed point 1: no subnormals
+          for (int j = 0; j < 64; ++j) sink += x[j];
+        }
+      }
+      if (!(sink > 0)) throw std::runtime_error("compute probe: no result");  // keeps the loops
+    };
+    const std::int64_t total = quick ? (1 << 16) : latency ? (1 << 23) : (1 << 21);  // ~20 ms on one core
+    run(total / 8);  // wakes the team and the core
+    const auto t0 = Clock::now();
+    run(total);
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return double(total) * (latency ? 1.0 : 128.0) / seconds;  // operations per second
+  };
+}
+
 }  // namespace
 
 std::string core_scaling_json(int threads, int reps, bool quick, const std::vector<int>& lattice_sizes) {
@@ -112,9 +152,17 @@ std::string core_scaling_json(int threads, int reps, bool quick, const std::vect
     };
   };
   struct LatticeScaling { int size; Scaling single, coupled; };
-  Scaling sp, sp_large;
+  Scaling sp, sp_large, ct, cl;
   std::vector<LatticeScaling> sl;
   try {
+    ct = measure(aff, threads, reps, compute_rate(false, quick));
+    cl = measure(aff, threads, reps, compute_rate(true, quick));
+    spdlog::info("bench: core scaling: arithmetic {:.2f}x the mean core bound by throughput, {:.2f}x bound by "
+                 "latency (medians){}",
+                 ct.speedup_over_mean_core.median, cl.speedup_over_mean_core.median,
+                 ct.speedup_over_mean_core.median < 0.75 * cl.speedup_over_mean_core.median
+                     ? ": the CPUs share one core's arithmetic units (hardware threads of one core)"
+                     : "");
     sp = measure(aff, threads, reps, particle_rate(1));
     if (!quick) {
       spdlog::info("bench: core scaling: particles, box x2 per side");
@@ -161,9 +209,11 @@ std::string core_scaling_json(int threads, int reps, bool quick, const std::vect
                  sp_large.speedup_over_mean_core.median, sp_large.efficiency.median);
     large = scaling_json(aff, sp_large, "updates_per_s");
   }
-  return fmt::format("\"core_scaling\": {{\"threads\": {}, \"particles\": {},\n    \"particles_box_x2\": {},\n    "
+  return fmt::format("\"core_scaling\": {{\"threads\": {},\n    \"compute\": {{\"throughput_bound\": {},\n"
+                     "      \"latency_bound\": {}}},\n    \"particles\": {},\n    \"particles_box_x2\": {},\n    "
                      "\"lattice\": [{}]}}",
-                     threads, scaling_json(aff, sp, "updates_per_s"), large, lattice_json);
+                     threads, scaling_json(aff, ct, "ops_per_s"), scaling_json(aff, cl, "ops_per_s"),
+                     scaling_json(aff, sp, "updates_per_s"), large, lattice_json);
 }
 
 std::string work_split_json(int threads, int reps, bool quick) {
