@@ -88,12 +88,13 @@ std::string scaling_json(const Affinity& aff, const Scaling& s, const char* unit
 // arithmetic, a fixed amount of it split between the threads, in operations per second.
 // - throughput: 64 independent chains (x = x * a + b, in 16 AVX2 vectors), enough to keep the
 //   floating-point units busy: T cores of their own give T times one, while two hardware threads
-//   of one physical core share its units and give about 1x.
+//   of one physical core share its units and give well under 2x.
 // - latency: one dependent square-root chain per thread, bound by the unit's latency, not its
 //   throughput: about T times one either way.
-// So throughput near 1x with latency near T says the CPUs are hardware threads of one core (a
-// virtual machine need not say so; lscpu on the development VM showed 1 thread per core when the
-// probes gave 1.04x and 1.95x), and no arithmetic-bound work can reach T times one thread there.
+// So throughput well under T with latency near T says the CPUs are hardware threads of one core,
+// where no arithmetic-bound work can reach T times one thread. A virtual machine need not say so:
+// on the development VM on 2026-12-17 lscpu showed 1 thread per core while these probes gave
+// 1.33x and 1.96x (and independent square roots 1.04x).
 std::function<double()> compute_rate(bool latency, bool quick) {
   return [latency, quick] {
     auto run = [latency](std::int64_t total) {
