@@ -146,19 +146,22 @@ int do_submit(const CampaignSpec& c, SubmitOptions o, bool dry, const std::strin
     t.columns = {"idx", "run", "action"};
     std::vector<std::string> keys = c.swept_keys();
     t.columns.insert(t.columns.end(), keys.begin(), keys.end());
-    t.columns.insert(t.columns.end(), {"predicted_core_s", "note"});
-    double total = 0;
+    t.columns.insert(t.columns.end(), {"threads", "predicted_core_s", "note"});
+    double total = 0, wall = 0;  // wall: each run's core-seconds over its threads, shared by the jobs
     for (auto& p : plan) {
       std::vector<std::string> row{std::to_string(p.plan.idx), p.id, p.action};
       for (auto& k : keys) row.push_back(p.plan.spec.at(k));
+      const unsigned threads = m.threads_for(p);
+      row.push_back(std::to_string(threads));
       row.push_back(p.predicted_core_s >= 0 ? fmt_num(p.predicted_core_s, 3) : "?");
       row.push_back(p.note);
-      if (p.predicted_core_s > 0 && p.action != "done" && p.action != "skip" && p.action != "running") total += p.predicted_core_s;
+      if (p.predicted_core_s > 0 && p.action != "done" && p.action != "skip" && p.action != "running")
+        total += p.predicted_core_s, wall += p.predicted_core_s / threads;
       t.add(row);
     }
     std::cout << t.render("table");
     spdlog::info("{} runs; predicted cost of the work left: {} core-s ({} with --jobs {}); database {}", plan.size(),
-                 fmt_num(total, 3), fmt_num(total / o.jobs, 3) + " s wall", o.jobs, m.paths().db);
+                 fmt_num(total, 3), fmt_num(wall / o.jobs, 3) + " s wall", o.jobs, m.paths().db);
     return kOk;
   }
   m.db().set_campaign_executor(c.name, engine, eo.serialize());

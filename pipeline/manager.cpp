@@ -203,13 +203,20 @@ Manager::Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<E
 // (2026-12-16, spatially sorted particles: refitted to the core-seconds of the 17 finished runs of
 // base_case.yaml and quick.yaml; again that evening, after the faster wide stencils, to the 15 runs
 // of base_case.yaml: pipeline/README.md). kCostStartPerParticle: packing and set-up
-// (CPU time of a 0.02 d/u_inf base-case run / particles). Calibrated below against finished runs.
+// (CPU time of a 0.02 d/u_inf base-case run / particles). The stepping term is for 1 thread; a run
+// given T threads costs cost_rates::thread_cost_factor(T) times as much (parallel efficiency, fitted
+// at T = 2). Calibrated below against finished runs.
 namespace {
 constexpr double kCostPerCell = cost_rates::kPerCell;
 constexpr double kCostPerParticle = cost_rates::kPerParticle;
 constexpr double kCostPerStencilCell = cost_rates::kPerStencilCell;
 constexpr double kCostStartPerParticle = 50e-6; // s per particle, once per run
 }  // namespace
+
+unsigned Manager::threads_for(const PlannedRun& p) const {
+  if (p.plan.spec.at("run.threads") == "0") return exec_->threads_per_run();  // the executor's share
+  return static_cast<unsigned>(std::max(1.0, num(p.plan.spec, "run.threads")));
+}
 
 double Manager::predict(const PlannedRun& p) {
   if (opts_.solver.empty()) return -1;
@@ -224,8 +231,8 @@ double Manager::predict(const PlannedRun& p) {
       const double w = std::floor(2.0 * n["lambda_lattice"].as<double>()) + 2.0;
       stencil = w * w * w;
     }
-    return steps * (cells * kCostPerCell + parts * (kCostPerParticle + kCostPerStencilCell * stencil)) +
-           parts * kCostStartPerParticle;
+    const double one_thread = steps * (cells * kCostPerCell + parts * (kCostPerParticle + kCostPerStencilCell * stencil));
+    return one_thread * cost_rates::thread_cost_factor(threads_for(p)) + parts * kCostStartPerParticle;
   } catch (...) {
     return -1;
   }
@@ -387,9 +394,8 @@ std::optional<Manager::Prepared> Manager::prepare(const PlannedRun& p, int n_ext
       argv.insert(argv.end(), {"run", input, "--out", p.dir});
     }
     if (row && row->duration_override) argv.insert(argv.end(), {"--set", fmt::format("run.duration={}", *row->duration_override)});
-    unsigned threads = exec_->threads_per_run();
+    const unsigned threads = threads_for(p);
     if (p.plan.spec.at("run.threads") == "0") argv.insert(argv.end(), {"--set", fmt::format("run.threads={}", threads)});
-    else threads = static_cast<unsigned>(std::max(1.0, num(p.plan.spec, "run.threads")));
     Job j;
     j.run_id = p.id;
     j.dir = p.dir;

@@ -71,6 +71,9 @@ class Manager {
   Db& db() { return *db_; }
   const CampaignPaths& paths() const { return paths_; }
 
+  // Threads a run gets: its run.threads, or with run.threads: 0 the executor's share per run.
+  unsigned threads_for(const PlannedRun& p) const;
+
  private:
   struct Active {
     std::string run_id, dir, command;

@@ -9,6 +9,8 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <thread>
 
 #include <fmt/format.h>
@@ -123,6 +125,32 @@ TEST(Pipeline, SubmitRunsEverythingAndIsIdempotent) {
   EXPECT_NE(read_file(c.dir.path + "/compare.csv").find("uniform_mapping_a3"), std::string::npos);
   EXPECT_EQ(c.run("cost idem > cost.md"), 0);
   EXPECT_NE(read_file(c.dir.path + "/cost.md").find("pareto"), std::string::npos);
+}
+
+// The dry run predicts a run's core-seconds for the threads it will get: the 1-thread model times
+// T / S(T) (schemas/cost_rates.hpp), so the same run on 2 threads is predicted to cost 2 / 1.3 as
+// much in its stepping term (the set-up term, 400 particles x 50 us with the fake solver, is not
+// scaled: the bounds below leave it room), and the threads column says how many.
+TEST(Pipeline, DryRunPredictsCoreSecondsForTheRunsThreads) {
+  std::map<int, double> predicted;
+  for (int threads : {1, 2}) {
+    const std::string name = fmt::format("thr{}", threads);
+    Campaign c(name, spec_text(name, fmt::format("  run.threads: [{}]\n", threads), 5, 1));
+    ASSERT_EQ(c.run("submit spec.yaml --dry-run > dry.txt"), 0);
+    std::istringstream in(read_file(c.dir.path + "/dry.txt"));
+    std::string line;
+    std::getline(in, line);  // header: idx run action run.threads threads predicted_core_s note
+    ASSERT_NE(line.find("threads  predicted_core_s"), std::string::npos) << line;
+    ASSERT_TRUE(std::getline(in, line));
+    std::istringstream row(line);
+    std::string idx, id, action, swept, shown, core_s;
+    row >> idx >> id >> action >> swept >> shown >> core_s;
+    EXPECT_EQ(shown, std::to_string(threads)) << line;
+    predicted[threads] = std::stod(core_s);
+  }
+  const double ratio = predicted[2] / predicted[1];
+  EXPECT_GT(ratio, 1.45) << predicted[1] << " " << predicted[2];  // 2 / 1.3 = 1.54, less the unscaled set-up
+  EXPECT_LT(ratio, 2.0 / 1.3 + 1e-9) << predicted[1] << " " << predicted[2];
 }
 
 TEST(Pipeline, ChangedSpecIsANewRunNotAnOverwrite) {
