@@ -162,14 +162,16 @@ std::string scaling_json(int reps, bool quick, int threads) {
   const CostModel model, fit = fit_model(rows);
   std::string table = fmt::format(
       "scaling, {} thread(s): core-seconds (CPU time) per step of the base-case scene, min/median/max, and wall median;\n"
-      "model = campaign --dry-run constants ({:.3g} us/cell, {:.3g} us/particle, {:.3g} ns/particle/stencil cell), "
-      "fit = the same form fitted to these rows\n"
+      "model = campaign --dry-run constants ({:.3g} us/cell, {:.3g} us/particle, {:.3g} ns/particle/stencil cell, "
+      "times {:.3g} for the thread count, as the dry run does), fit = the same form fitted to these rows\n"
       "{:>14} {:>6} {:>7} {:>9} {:>8} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9}\n",
-      threads, model.per_cell * 1e6, model.per_particle * 1e6, model.per_stencil_cell * 1e9, "axis", "value",
+      threads, model.per_cell * 1e6, model.per_particle * 1e6, model.per_stencil_cell * 1e9,
+      cost_rates::thread_cost_factor(unsigned(threads)), "axis", "value",
       "cells", "particles", "stencil", "cpu_min", "cpu_median", "cpu_max", "wall_med", "model", "cpu/model", "cpu/fit");
   std::string js;
   for (Row& w : rows) {
-    w.model = model.seconds_per_step(double(w.cells), double(w.particles), w.stencil);
+    w.model = model.seconds_per_step(double(w.cells), double(w.particles), w.stencil) *
+              cost_rates::thread_cost_factor(unsigned(threads));  // core-seconds on this many threads
     w.fit = fit.seconds_per_step(double(w.cells), double(w.particles), w.stencil);
     table += fmt::format("{:>14} {:>6} {:>7} {:>9} {:>8} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g} {:>9.2f} {:>9.2f}\n",
                          w.axis, w.value, w.cells, w.particles, w.stencil, w.cpu_seconds.min, w.cpu_seconds.median,

@@ -26,8 +26,8 @@ struct CostModel {
 std::string particles_large_box_json(int reps, bool quick);
 // "scaling": time per step of the full base-case scene against cells (fixed particles, uniform
 // mapping), particles (fixed cells, solids fraction varied) and lambda/d, each row with the cost
-// model's prediction and the measured/predicted ratio; also the model fitted to these rows. The
-// readable table goes to stderr.
+// model's prediction for this thread count (cost_rates::thread_cost_factor, as the dry run) and the
+// measured/predicted ratio; also the model fitted to these rows. The readable table goes to stderr.
 std::string scaling_json(int reps, bool quick, int threads);
 // "memory": bytes per cell and per particle of the arrays the base-case scene allocates (counted
 // from the containers), and whether the paper's lab-scale tank fits in 24 GiB.
