@@ -86,15 +86,19 @@ std::string scaling_json(const Affinity& aff, const Scaling& s, const char* unit
 
 // What the cores can give each other, measured like the workloads below: two probes of pure
 // arithmetic, a fixed amount of it split between the threads, in operations per second.
-// - throughput: 64 independent chains (x = x * a + b, in 16 AVX2 vectors), enough to keep the
-//   floating-point units busy: T cores of their own give T times one, while two hardware threads
-//   of one physical core share its units and give well under 2x.
+// - throughput: 48 independent chains (x = x * a + b, in 12 AVX2 vectors: 6 cycles of multiply and
+//   add latency times 2 units), enough to keep the floating-point units busy: T cores of their own
+//   give T times one, while two hardware threads of one physical core share its units and give
+//   well under 2x. (With 64 chains, 16 vectors and the constants did not fit the 16 registers.)
 // - latency: one dependent square-root chain per thread, bound by the unit's latency, not its
 //   throughput: about T times one either way.
 // So throughput well under T with latency near T says the CPUs are hardware threads of one core,
 // where no arithmetic-bound work can reach T times one thread. A virtual machine need not say so:
-// on the development VM on 2026-12-17 lscpu showed 1 thread per core while these probes gave
-// 1.33x and 1.96x (and independent square roots 1.04x).
+// on the development VM on 2026-12-17 lscpu showed 1 thread per core while the first version of
+// these probes (64 chains) gave 1.33x and 1.96x (and independent square roots 1.04x). An hour later,
+// with two cores of its own, this version gave 2.51x and 1.99x: over 2x because one pinned core
+// then ran at 0.6 of the other alone, not together; the per-core rates in the output show that.
+constexpr int kChains = 48;  // 12 AVX2 vectors and the 2 constants: 14 of the 16 registers, no spills
 std::function<double()> compute_rate(bool latency, bool quick) {
   return [latency, quick] {
     auto run = [latency](std::int64_t total) {
@@ -107,11 +111,11 @@ std::function<double()> compute_rate(bool latency, bool quick) {
           for (std::int64_t i = 0; i < per; ++i) x = std::sqrt(x + 1.0);
           sink += x;
         } else {
-          double x[64];
-          for (int j = 0; j < 64; ++j) x[j] = 1.0 + 1e-3 * j;
+          double x[kChains];
+          for (int j = 0; j < kChains; ++j) x[j] = 1.0 + 1e-3 * j;
           for (std::int64_t i = 0; i < per; ++i)
-            for (int j = 0; j < 64; ++j) x[j] = x[j] * 0.999999 + 1e-6;  // fixed point 1: no subnormals
-          for (int j = 0; j < 64; ++j) sink += x[j];
+            for (int j = 0; j < kChains; ++j) x[j] = x[j] * 0.999999 + 1e-6;  // fixed point 1: no subnormals
+          for (int j = 0; j < kChains; ++j) sink += x[j];
         }
       }
       if (!(sink > 0)) throw std::runtime_error("compute probe: no result");  // keeps the loops
@@ -121,7 +125,7 @@ std::function<double()> compute_rate(bool latency, bool quick) {
     const auto t0 = Clock::now();
     run(total);
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    return double(total) * (latency ? 1.0 : 128.0) / seconds;  // operations per second
+    return double(total) * (latency ? 1.0 : 2.0 * kChains) / seconds;  // operations per second
   };
 }
 

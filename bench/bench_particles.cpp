@@ -160,18 +160,18 @@ std::string scaling_json(int reps, bool quick, int threads) {
   for (double l : quick ? std::vector<double>{1.5} : std::vector<double>{1.0, 1.5, 2.0, 3.0})
     rows.push_back(scene_row("lambda_over_d", l, {fmt::format("numerics.lambda_over_d={}", l)}, reps, steps));
   const CostModel model, fit = fit_model(rows);
+  const double thread_factor = cost_rates::thread_cost_factor(unsigned(threads));  // the dry run's T / S(T)
   std::string table = fmt::format(
       "scaling, {} thread(s): core-seconds (CPU time) per step of the base-case scene, min/median/max, and wall median;\n"
       "model = campaign --dry-run constants ({:.3g} us/cell, {:.3g} us/particle, {:.3g} ns/particle/stencil cell, "
       "times {:.3g} for the thread count, as the dry run does), fit = the same form fitted to these rows\n"
       "{:>14} {:>6} {:>7} {:>9} {:>8} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9}\n",
       threads, model.per_cell * 1e6, model.per_particle * 1e6, model.per_stencil_cell * 1e9,
-      cost_rates::thread_cost_factor(unsigned(threads)), "axis", "value",
+      thread_factor, "axis", "value",
       "cells", "particles", "stencil", "cpu_min", "cpu_median", "cpu_max", "wall_med", "model", "cpu/model", "cpu/fit");
   std::string js;
   for (Row& w : rows) {
-    w.model = model.seconds_per_step(double(w.cells), double(w.particles), w.stencil) *
-              cost_rates::thread_cost_factor(unsigned(threads));  // core-seconds on this many threads
+    w.model = model.seconds_per_step(double(w.cells), double(w.particles), w.stencil) * thread_factor;
     w.fit = fit.seconds_per_step(double(w.cells), double(w.particles), w.stencil);
     table += fmt::format("{:>14} {:>6} {:>7} {:>9} {:>8} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g} {:>9.2f} {:>9.2f}\n",
                          w.axis, w.value, w.cells, w.particles, w.stencil, w.cpu_seconds.min, w.cpu_seconds.median,
@@ -187,9 +187,10 @@ std::string scaling_json(int reps, bool quick, int threads) {
                        fit.per_particle * 1e6, fit.per_stencil_cell * 1e9);
   fmt::print(stderr, "{}", table);
   return fmt::format("\"scaling\": {{\"rows\": [{}\n    ],\n    \"model\": {{\"us_per_cell\": {:.4g}, \"us_per_particle\": {:.4g}, "
-                     "\"ns_per_stencil_cell\": {:.4g}}},\n    \"fit\": {{\"us_per_cell\": {}, \"us_per_particle\": {}, "
+                     "\"ns_per_stencil_cell\": {:.4g}, \"thread_factor\": {:.4g}}},\n    \"fit\": {{\"us_per_cell\": {}, \"us_per_particle\": {}, "
                      "\"ns_per_stencil_cell\": {}}}}}",
-                     js, model.per_cell * 1e6, model.per_particle * 1e6, model.per_stencil_cell * 1e9, num(fit.per_cell * 1e6),
+                     js, model.per_cell * 1e6, model.per_particle * 1e6, model.per_stencil_cell * 1e9, thread_factor,
+                     num(fit.per_cell * 1e6),
                      num(fit.per_particle * 1e6), num(fit.per_stencil_cell * 1e9));
 }
 

@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -146,22 +147,25 @@ int do_submit(const CampaignSpec& c, SubmitOptions o, bool dry, const std::strin
     t.columns = {"idx", "run", "action"};
     std::vector<std::string> keys = c.swept_keys();
     t.columns.insert(t.columns.end(), keys.begin(), keys.end());
-    t.columns.insert(t.columns.end(), {"threads", "predicted_core_s", "note"});
-    double total = 0, wall = 0;  // wall: each run's core-seconds over its threads, shared by the jobs
+    t.columns.insert(t.columns.end(), {"predicted_core_s", "threads", "note"});
+    double total = 0;
+    unsigned widest = 1;  // the most threads a run of the work left gets
     for (auto& p : plan) {
       std::vector<std::string> row{std::to_string(p.plan.idx), p.id, p.action};
       for (auto& k : keys) row.push_back(p.plan.spec.at(k));
-      const unsigned threads = m.threads_for(p);
-      row.push_back(std::to_string(threads));
       row.push_back(p.predicted_core_s >= 0 ? fmt_num(p.predicted_core_s, 3) : "?");
+      row.push_back(std::to_string(p.threads));
       row.push_back(p.note);
       if (p.predicted_core_s > 0 && p.action != "done" && p.action != "skip" && p.action != "running")
-        total += p.predicted_core_s, wall += p.predicted_core_s / threads;
+        total += p.predicted_core_s, widest = std::max(widest, p.threads);
       t.add(row);
     }
     std::cout << t.render("table");
+    // wall: the core-seconds over the CPUs the jobs keep busy (locally at most the machine's)
+    double cpus = double(o.jobs) * widest;
+    if (engine == "local") cpus = std::min(cpus, double(std::max(1u, std::thread::hardware_concurrency())));
     spdlog::info("{} runs; predicted cost of the work left: {} core-s ({} with --jobs {}); database {}", plan.size(),
-                 fmt_num(total, 3), fmt_num(wall / o.jobs, 3) + " s wall", o.jobs, m.paths().db);
+                 fmt_num(total, 3), fmt_num(total / cpus, 3) + " s wall", o.jobs, m.paths().db);
     return kOk;
   }
   m.db().set_campaign_executor(c.name, engine, eo.serialize());

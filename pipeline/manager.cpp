@@ -204,8 +204,8 @@ Manager::Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<E
 // base_case.yaml and quick.yaml; again that evening, after the faster wide stencils, to the 15 runs
 // of base_case.yaml: pipeline/README.md). kCostStartPerParticle: packing and set-up
 // (CPU time of a 0.02 d/u_inf base-case run / particles). The stepping term is for 1 thread; a run
-// given T threads costs cost_rates::thread_cost_factor(T) times as much (parallel efficiency, fitted
-// at T = 2). Calibrated below against finished runs.
+// given T threads costs cost_rates::thread_cost_factor(T) times as much (parallel efficiency, chosen
+// from measurements at T = 2). Calibrated below against finished runs.
 namespace {
 constexpr double kCostPerCell = cost_rates::kPerCell;
 constexpr double kCostPerParticle = cost_rates::kPerParticle;
@@ -214,9 +214,22 @@ constexpr double kCostStartPerParticle = 50e-6; // s per particle, once per run
 }  // namespace
 
 unsigned Manager::threads_for(const PlannedRun& p) const {
-  if (p.plan.spec.at("run.threads") == "0") return exec_->threads_per_run();  // the executor's share
+  if (executor_threads(p)) return exec_->threads_per_run();
   return static_cast<unsigned>(std::max(1.0, num(p.plan.spec, "run.threads")));
 }
+
+namespace {
+// The threads a finished run's last attempt ran on: the `--set run.threads=N` the manager gave it
+// (run.threads: 0), else `fallback` (the spec's own count).
+unsigned threads_of_attempt(const std::vector<AttemptRow>& attempts, unsigned fallback) {
+  if (attempts.empty()) return fallback;
+  const std::string& argv = attempts.back().argv;
+  const auto at = argv.rfind("run.threads=");
+  if (at == std::string::npos) return fallback;
+  const long n = std::strtol(argv.c_str() + at + std::string("run.threads=").size(), nullptr, 10);
+  return n >= 1 ? static_cast<unsigned>(n) : fallback;
+}
+}  // namespace
 
 double Manager::predict(const PlannedRun& p) {
   if (opts_.solver.empty()) return -1;
@@ -232,7 +245,7 @@ double Manager::predict(const PlannedRun& p) {
       stencil = w * w * w;
     }
     const double one_thread = steps * (cells * kCostPerCell + parts * (kCostPerParticle + kCostPerStencilCell * stencil));
-    return one_thread * cost_rates::thread_cost_factor(threads_for(p)) + parts * kCostStartPerParticle;
+    return one_thread * cost_rates::thread_cost_factor(p.threads) + parts * kCostStartPerParticle;
   } catch (...) {
     return -1;
   }
@@ -269,6 +282,7 @@ std::vector<PlannedRun> Manager::plan() {
     auto row = db_->run(p.id);
     const std::string st = row ? row->state : "pending";
     p.state = st;
+    p.threads = threads_for(p);
     if (auto it = std::find_if(active_.begin(), active_.end(), [&](const Active& a) { return a.run_id == p.id; });
         it != active_.end()) {  // its job has not ended yet (a cancelled one may still be stopping)
       p.action = "running";
@@ -276,8 +290,12 @@ std::vector<PlannedRun> Manager::plan() {
       continue;
     }
     bool has_restart = !restart_files(p.dir).empty();
+    const bool finished = st == "done" || st == "not_steady";
+    // a finished run is predicted on the threads it ran on, so that the calibration below compares
+    // like with like whatever --jobs this call has
+    if (finished) p.threads = threads_of_attempt(db_->attempts(p.id), p.threads);
     if (opts_.dry_run) p.predicted_core_s = predict(p);
-    if (st == "done" || st == "not_steady") {
+    if (finished) {
       p.action = "done";
       if (opts_.until_error) {
         for (auto& s : db_->statistics(p.id))
@@ -395,7 +413,7 @@ std::optional<Manager::Prepared> Manager::prepare(const PlannedRun& p, int n_ext
     }
     if (row && row->duration_override) argv.insert(argv.end(), {"--set", fmt::format("run.duration={}", *row->duration_override)});
     const unsigned threads = threads_for(p);
-    if (p.plan.spec.at("run.threads") == "0") argv.insert(argv.end(), {"--set", fmt::format("run.threads={}", threads)});
+    if (executor_threads(p)) argv.insert(argv.end(), {"--set", fmt::format("run.threads={}", threads)});
     Job j;
     j.run_id = p.id;
     j.dir = p.dir;

@@ -56,6 +56,7 @@ struct PlannedRun {
   std::string id, dir, action, note;
   std::string state;  // database state when planned
   double predicted_core_s = -1;
+  unsigned threads = 1;  // threads it gets (Manager::threads_for); a finished run: those it ran on
 };
 
 class Manager {
@@ -71,8 +72,10 @@ class Manager {
   Db& db() { return *db_; }
   const CampaignPaths& paths() const { return paths_; }
 
-  // Threads a run gets: its run.threads, or with run.threads: 0 the executor's share per run.
+  // Threads a run gets: its run.threads, or with run.threads: 0 (executor_threads) the executor's
+  // share per run.
   unsigned threads_for(const PlannedRun& p) const;
+  static bool executor_threads(const PlannedRun& p) { return p.plan.spec.at("run.threads") == "0"; }
 
  private:
   struct Active {

@@ -11,11 +11,9 @@ inline constexpr double kPerCell = 0.0182e-6;        // s per cell and step: lat
 inline constexpr double kPerParticle = 0.232e-6;     // s per particle and step: drag, neighbours, contacts, lubrication
 inline constexpr double kPerStencilCell = 2.69e-9;   // s per particle, stencil cell and step: map, interpolate, spread
 // A run on T threads costs T / S(T) times the core-seconds of one on 1 thread, with the speedup
-// S(T) = 1 + kSpeedupPerExtraThread (T - 1). On the 2-core development VM the base-case step ran
-// 1.36-1.62x as fast on 2 threads as on 1 in the bench runs of 2026-12-16/17 with two cores of
-// its own, and 1.03-1.11x when its CPUs were hardware threads of one core (2026-12-17, second
-// session): S(2) = 1.3 predicts a 2-thread run's core-seconds within -21% to +25% over that whole
-// range (what S = 2, perfect scaling, would miss by up to -48%). Only T = 2 has been measured.
+// S(T) = 1 + kSpeedupPerExtraThread (T - 1): S(2) = 1.3, a middle value of the 1.03-1.62x the 2-core
+// development VM gave (why, and what it predicts: pipeline/README.md, Cost model). Only T = 2 has
+// been measured.
 inline constexpr double kSpeedupPerExtraThread = 0.3;
 inline constexpr double thread_cost_factor(unsigned threads) {
   return threads <= 1 ? 1.0 : double(threads) / (1.0 + kSpeedupPerExtraThread * double(threads - 1));

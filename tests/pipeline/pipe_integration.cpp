@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "cost_rates.hpp"
 #include "database.hpp"
 #include "pipe_test_util.hpp"
 #include "series.hpp"
@@ -127,30 +128,73 @@ TEST(Pipeline, SubmitRunsEverythingAndIsIdempotent) {
   EXPECT_NE(read_file(c.dir.path + "/cost.md").find("pareto"), std::string::npos);
 }
 
+// Rows of a dry-run table (idx run action <swept keys> predicted_core_s threads note), split at
+// blanks, the header first.
+std::vector<std::vector<std::string>> dry_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::vector<std::string> row;
+    for (std::string w; words >> w;) row.push_back(w);
+    if (!row.empty()) rows.push_back(row);
+  }
+  return rows;
+}
+
 // The dry run predicts a run's core-seconds for the threads it will get: the 1-thread model times
-// T / S(T) (schemas/cost_rates.hpp), so the same run on 2 threads is predicted to cost 2 / 1.3 as
-// much in its stepping term (the set-up term, 400 particles x 50 us with the fake solver, is not
-// scaled: the bounds below leave it room), and the threads column says how many.
+// T / S(T) (schemas/cost_rates.hpp) in its stepping term (the set-up term, 400 particles x 50 us
+// with the fake solver, is not scaled: the lower bound leaves it room), and the threads column
+// says how many: run.threads, or with run.threads: 0 the CPUs over --jobs (at least 1).
 TEST(Pipeline, DryRunPredictsCoreSecondsForTheRunsThreads) {
   std::map<int, double> predicted;
   for (int threads : {1, 2}) {
     const std::string name = fmt::format("thr{}", threads);
     Campaign c(name, spec_text(name, fmt::format("  run.threads: [{}]\n", threads), 5, 1));
     ASSERT_EQ(c.run("submit spec.yaml --dry-run > dry.txt"), 0);
-    std::istringstream in(read_file(c.dir.path + "/dry.txt"));
-    std::string line;
-    std::getline(in, line);  // header: idx run action run.threads threads predicted_core_s note
-    ASSERT_NE(line.find("threads  predicted_core_s"), std::string::npos) << line;
-    ASSERT_TRUE(std::getline(in, line));
-    std::istringstream row(line);
-    std::string idx, id, action, swept, shown, core_s;
-    row >> idx >> id >> action >> swept >> shown >> core_s;
-    EXPECT_EQ(shown, std::to_string(threads)) << line;
-    predicted[threads] = std::stod(core_s);
+    const auto rows = dry_rows(read_file(c.dir.path + "/dry.txt"));
+    ASSERT_EQ(rows.size(), 2u);
+    ASSERT_EQ(rows[0], (std::vector<std::string>{"idx", "run", "action", "run.threads", "predicted_core_s", "threads", "note"}));
+    EXPECT_EQ(rows[1][5], std::to_string(threads));
+    predicted[threads] = std::stod(rows[1][4]);
   }
-  const double ratio = predicted[2] / predicted[1];
-  EXPECT_GT(ratio, 1.45) << predicted[1] << " " << predicted[2];  // 2 / 1.3 = 1.54, less the unscaled set-up
-  EXPECT_LT(ratio, 2.0 / 1.3 + 1e-9) << predicted[1] << " " << predicted[2];
+  const double ratio = predicted[2] / predicted[1], factor = slurry::cost_rates::thread_cost_factor(2);
+  EXPECT_GT(ratio, 0.95 * factor) << predicted[1] << " " << predicted[2];
+  EXPECT_LE(ratio, factor + 1e-9) << predicted[1] << " " << predicted[2];
+  // run.threads: 0 (the default) with more jobs than CPUs: 1 thread per run
+  Campaign c("thr0", spec_text("thr0", "  run.seed: [1]\n", 5, 1));
+  ASSERT_EQ(c.run("submit spec.yaml --dry-run -j 1024 > dry.txt"), 0);
+  const auto rows = dry_rows(read_file(c.dir.path + "/dry.txt"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][5], "1");
+  EXPECT_NEAR(std::stod(rows[1][4]), predicted[1], 0.01 * predicted[1]);
+}
+
+// Calibration on finished runs compares them with the threads they ran on, not with those this
+// call's --jobs would give: runs finished at 1 thread (-j 1024), then a new run planned at
+// -j 1 (all the CPUs) is predicted at T / S(T) times its prediction at -j 1024. If the finished
+// runs were re-predicted at T threads, the calibration would cancel the factor (ratio 1).
+TEST(Pipeline, CalibrationUsesTheThreadsFinishedRunsRanOn) {
+  const unsigned cpus = std::thread::hardware_concurrency();
+  if (cpus < 2) GTEST_SKIP() << "needs 2 CPUs or more (has " << cpus << ")";
+  Campaign c("calib", spec_text("calib", "  run.seed: [1, 2]\n", 5, 1));
+  ASSERT_EQ(c.run("submit spec.yaml -j 1024 --progress-every 0"), 0);
+  pipetest::write(c.dir.path + "/spec.yaml", spec_text("calib", "  run.seed: [1, 2, 3]\n", 5, 1));
+  std::map<std::string, std::vector<std::string>> row_at;  // the new run's row, per --jobs
+  for (std::string jobs : {"1024", "1"}) {
+    ASSERT_EQ(c.run("submit spec.yaml --dry-run -j " + jobs + " > dry.txt"), 0);
+    for (const auto& r : dry_rows(read_file(c.dir.path + "/dry.txt"))) {
+      if (r.size() > 5 && r[2] == "done") EXPECT_EQ(r[5], "1") << "a finished run shows the threads it ran on";
+      if (r.size() > 5 && r[2] == "new") row_at[jobs] = r;
+    }
+    ASSERT_EQ(row_at.count(jobs), 1u) << read_file(c.dir.path + "/dry.txt");
+  }
+  EXPECT_EQ(row_at["1024"][5], "1");
+  EXPECT_EQ(row_at["1"][5], std::to_string(cpus));
+  const double ratio = std::stod(row_at["1"][4]) / std::stod(row_at["1024"][4]);
+  const double factor = slurry::cost_rates::thread_cost_factor(cpus);
+  EXPECT_GT(ratio, 0.9 * factor) << "(1 would mean the calibration cancelled the thread factor)";
+  EXPECT_LE(ratio, factor * 1.01);
 }
 
 TEST(Pipeline, ChangedSpecIsANewRunNotAnOverwrite) {
