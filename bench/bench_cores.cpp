@@ -165,6 +165,8 @@ std::string core_scaling_json(int threads, int reps, bool quick, const std::vect
     spdlog::info("bench: core scaling: arithmetic {:.2f}x the mean core bound by throughput, {:.2f}x bound by "
                  "latency (medians){}",
                  ct.speedup_over_mean_core.median, cl.speedup_over_mean_core.median,
+                 // two cores of their own give both about T x; hardware threads of one core measured
+                 // 1.33-1.56x against 1.95-1.96x (c8c417f's probe), two cores 2.5-2.6x against 1.99x
                  ct.speedup_over_mean_core.median < 0.75 * cl.speedup_over_mean_core.median
                      ? ": the CPUs share one core's arithmetic units (hardware threads of one core)"
                      : "");

@@ -231,7 +231,7 @@ unsigned threads_of_attempt(const std::vector<AttemptRow>& attempts, unsigned fa
 }
 }  // namespace
 
-double Manager::predict(const PlannedRun& p) {
+double Manager::predict(const PlannedRun& p, unsigned threads) {
   if (opts_.solver.empty()) return -1;
   const SolverInfo& info = solver_info(opts_.solver, p.plan.spec);
   if (info.rc != 0) return -1;
@@ -245,7 +245,7 @@ double Manager::predict(const PlannedRun& p) {
       stencil = w * w * w;
     }
     const double one_thread = steps * (cells * kCostPerCell + parts * (kCostPerParticle + kCostPerStencilCell * stencil));
-    return one_thread * cost_rates::thread_cost_factor(p.threads) + parts * kCostStartPerParticle;
+    return one_thread * cost_rates::thread_cost_factor(threads) + parts * kCostStartPerParticle;
   } catch (...) {
     return -1;
   }
@@ -294,7 +294,7 @@ std::vector<PlannedRun> Manager::plan() {
     // a finished run is predicted on the threads it ran on, so that the calibration below compares
     // like with like whatever --jobs this call has
     if (finished) p.threads = threads_of_attempt(db_->attempts(p.id), p.threads);
-    if (opts_.dry_run) p.predicted_core_s = predict(p);
+    if (opts_.dry_run) p.predicted_core_s = predict(p, p.threads);
     if (finished) {
       p.action = "done";
       if (opts_.until_error) {
@@ -422,7 +422,7 @@ std::optional<Manager::Prepared> Manager::prepare(const PlannedRun& p, int n_ext
     j.stderr_path = (fs::path(p.dir) / "stderr.log").string();
     j.stdout_path = (fs::path(p.dir) / "stdout.log").string();
     if (exec_->detached()) {  // for packing short runs together
-      const double core_s = predict(p);
+      const double core_s = predict(p, threads);  // on the threads this attempt gets
       j.predicted_wall_s = core_s > 0 ? core_s / threads : -1;
     }
     {

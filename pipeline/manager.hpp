@@ -72,11 +72,6 @@ class Manager {
   Db& db() { return *db_; }
   const CampaignPaths& paths() const { return paths_; }
 
-  // Threads a run gets: its run.threads, or with run.threads: 0 (executor_threads) the executor's
-  // share per run.
-  unsigned threads_for(const PlannedRun& p) const;
-  static bool executor_threads(const PlannedRun& p) { return p.plan.spec.at("run.threads") == "0"; }
-
  private:
   struct Active {
     std::string run_id, dir, command;
@@ -113,7 +108,12 @@ class Manager {
   // Returns true if the run should be queued again (extension).
   bool finish(const JobResult& r, Active a);
   void print_progress(std::size_t queued, bool final_line);
-  double predict(const PlannedRun& p);
+  // Core-seconds of run p on `threads` threads (the cost model); -1 if `slurry info` cannot say.
+  double predict(const PlannedRun& p, unsigned threads);
+  // Threads a run gets: its run.threads, or with run.threads: 0 (executor_threads) the executor's
+  // share per run.
+  unsigned threads_for(const PlannedRun& p) const;
+  static bool executor_threads(const PlannedRun& p) { return p.plan.spec.at("run.threads") == "0"; }
 };
 
 // Sends stop requests to a running manager's loop (signal handler side).
