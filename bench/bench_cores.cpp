@@ -6,11 +6,13 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <memory>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -129,6 +131,45 @@ std::function<double()> compute_rate(bool latency, bool quick) {
   };
 }
 
+// One-way time for a cache line to pass between the first two CPUs (ns): a ping-pong of one atomic
+// counter, each side waiting for the other's value. The particles in the base-case box pass stencils,
+// plane lists, phi and forces between the cores every step (its 12 planes give each thread 6, and
+// half the stencils reach the other thread's planes), so their 2-thread speedup follows this: on
+// 2026-12-17 the development VM gave 76-90 ns (base box 1.75-1.91x) where earlier sessions had
+// estimated ~250 ns from the time of the shared stencil lines (1.49-1.63x). One sample per call.
+Stats cache_line_transfer_ns(const Affinity& aff, int reps, bool quick) {
+  const int rounds = quick ? 4000 : 22000, warm = 2000;  // 20000 timed: ~4 ms at 100 ns
+  std::vector<double> ns;
+  for (int r = 0; r < reps; ++r) {
+    alignas(64) std::atomic<int> line{0};
+    bool pinned_b = false;  // a failed pin answers the first ping with -1 and stops
+    std::thread b([&] {
+      pinned_b = Affinity::pin(aff.cpus[1]);
+      for (int i = 0; i < rounds; ++i) {
+        while (line.load(std::memory_order_acquire) != 2 * i + 1) {}
+        line.store(pinned_b ? 2 * i + 2 : -1, std::memory_order_release);
+        if (!pinned_b) return;
+      }
+    });
+    const bool pinned_a = Affinity::pin(aff.cpus[0]);
+    auto t0 = Clock::now();
+    bool ok = true;
+    for (int i = 0; i < rounds && ok; ++i) {
+      if (i == warm) t0 = Clock::now();  // the first rounds wait for b to start and settle on its CPU
+      line.store(2 * i + 1, std::memory_order_release);
+      int v;
+      while ((v = line.load(std::memory_order_acquire)) != 2 * i + 2 && v != -1) {}
+      ok = v != -1;
+    }
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    b.join();
+    if (!pinned_a || !pinned_b || !ok || !aff.release())
+      throw std::runtime_error(fmt::format("cannot pin to CPUs {} and {}", aff.cpus[0], aff.cpus[1]));
+    ns.push_back(seconds / (2.0 * (rounds - warm)) * 1e9);
+  }
+  return stats(ns);
+}
+
 }  // namespace
 
 std::string core_scaling_json(int threads, int reps, bool quick, const std::vector<int>& lattice_sizes) {
@@ -158,8 +199,17 @@ std::string core_scaling_json(int threads, int reps, bool quick, const std::vect
   };
   struct LatticeScaling { int size; Scaling single, coupled; };
   Scaling sp, sp_large, ct, cl;
+  Stats transfer;
   std::vector<LatticeScaling> sl;
   try {
+    transfer = cache_line_transfer_ns(aff, reps, quick);
+    // 76-90 ns and 236-263 ns were the two states of the development VM on 2026-12-17, minutes apart
+    spdlog::info("bench: core scaling: a cache line passes between CPUs {} and {} in {:.0f} ns (median){}", aff.cpus[0],
+                 aff.cpus[1], transfer.median,
+                 transfer.median > 150 ? ": slowly, as between cores that share no cache; the particles of the "
+                                         "base-case box, which pass stencils between the threads every step, then "
+                                         "scale worse (1.5-1.6x there against 1.75-1.9x at 80-90 ns)"
+                                       : "");
     ct = measure(aff, threads, reps, compute_rate(false, quick));
     cl = measure(aff, threads, reps, compute_rate(true, quick));
     spdlog::info("bench: core scaling: arithmetic {:.2f}x the mean core bound by throughput, {:.2f}x bound by "
@@ -216,10 +266,10 @@ std::string core_scaling_json(int threads, int reps, bool quick, const std::vect
                  sp_large.speedup_over_mean_core.median, sp_large.efficiency.median);
     large = scaling_json(aff, sp_large, "updates_per_s");
   }
-  return fmt::format("\"core_scaling\": {{\"threads\": {},\n    \"compute\": {{\"throughput_bound\": {},\n"
+  return fmt::format("\"core_scaling\": {{\"threads\": {},\n    \"cache_line_transfer_ns\": {},\n    \"compute\": {{\"throughput_bound\": {},\n"
                      "      \"latency_bound\": {}}},\n    \"particles\": {},\n    \"particles_box_x2\": {},\n    "
                      "\"lattice\": [{}]}}",
-                     threads, scaling_json(aff, ct, "ops_per_s"), scaling_json(aff, cl, "ops_per_s"),
+                     threads, json(transfer), scaling_json(aff, ct, "ops_per_s"), scaling_json(aff, cl, "ops_per_s"),
                      scaling_json(aff, sp, "updates_per_s"), large, lattice_json);
 }
 

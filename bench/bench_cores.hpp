@@ -10,10 +10,11 @@
 
 namespace slurry::bench {
 
-// JSON member "core_scaling" for `threads` threads (> 1): particles (coupling + contacts at d = Delta,
-// lambda = 1.5 d, in the base-case box and, unless quick, in one twice as large per side) and, for
-// each of `lattice_sizes` (cells per side), the lattice step single phase and coupled (phi_c,
-// previous phi_c, force field). These are the figures for
+// JSON member "core_scaling" for `threads` threads (> 1): the one-way time of a cache line between
+// the first two CPUs (ns), two arithmetic probes (see bench_cores.cpp), particles (coupling +
+// contacts at d = Delta, lambda = 1.5 d, in the base-case box and, unless quick, in one twice as
+// large per side) and, for each of `lattice_sizes` (cells per side), the lattice step single phase
+// and coupled (phi_c, previous phi_c, force field). These are the figures for
 // "T threads against 1 thread": same-moment ratios, unlike the ratio of the per-thread-count
 // medians, which are measured minutes apart while the machine's bandwidth drifts.
 std::string core_scaling_json(int threads, int reps, bool quick, const std::vector<int>& lattice_sizes);
