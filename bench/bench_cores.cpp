@@ -208,7 +208,7 @@ std::string core_scaling_json(int threads, int reps, bool quick, const std::vect
                  aff.cpus[1], transfer.median,
                  transfer.median > 150 ? ": slowly, as between cores that share no cache; the particles of the "
                                          "base-case box, which pass stencils between the threads every step, then "
-                                         "scale worse (1.5-1.6x there against 1.75-1.9x at 80-90 ns)"
+                                         "scale worse (on the development VM 1.5-1.6x, against 1.75-1.9x at 80-90 ns)"
                                        : "");
     ct = measure(aff, threads, reps, compute_rate(false, quick));
     cl = measure(aff, threads, reps, compute_rate(true, quick));
