@@ -134,9 +134,10 @@ std::function<double()> compute_rate(bool latency, bool quick) {
 // One-way time for a cache line to pass between the first two CPUs (ns): a ping-pong of one atomic
 // counter, each side waiting for the other's value. The particles in the base-case box pass stencils,
 // plane lists, phi and forces between the cores every step (its 12 planes give each thread 6, and
-// half the stencils reach the other thread's planes), so their 2-thread speedup follows this: on
-// 2026-12-17 the development VM gave 76-90 ns (base box 1.75-1.91x) where earlier sessions had
-// estimated ~250 ns from the time of the shared stencil lines (1.49-1.63x). One sample per call.
+// half the stencils reach the other thread's planes), so their 2-thread speedup follows this. On
+// 2026-12-17 the development VM switched within minutes between 76-90 ns (base box 1.75-1.91x the
+// mean core) and 234-276 ns (1.54-1.60x); kSlowTransferNs lies between the two. One sample per rep.
+constexpr double kSlowTransferNs = 150;
 Stats cache_line_transfer_ns(const Affinity& aff, int reps, bool quick) {
   const int rounds = quick ? 4000 : 22000, warm = 2000;  // 20000 timed: ~4 ms at 100 ns
   std::vector<double> ns;
@@ -203,13 +204,9 @@ std::string core_scaling_json(int threads, int reps, bool quick, const std::vect
   std::vector<LatticeScaling> sl;
   try {
     transfer = cache_line_transfer_ns(aff, reps, quick);
-    // 76-90 ns and 236-263 ns were the two states of the development VM on 2026-12-17, minutes apart
     spdlog::info("bench: core scaling: a cache line passes between CPUs {} and {} in {:.0f} ns (median){}", aff.cpus[0],
                  aff.cpus[1], transfer.median,
-                 transfer.median > 150 ? ": slowly, as between cores that share no cache; the particles of the "
-                                         "base-case box, which pass stencils between the threads every step, then "
-                                         "scale worse (on the development VM 1.5-1.6x, against 1.75-1.9x at 80-90 ns)"
-                                       : "");
+                 transfer.median > kSlowTransferNs ? ": slowly, as between cores that share no cache" : "");
     ct = measure(aff, threads, reps, compute_rate(false, quick));
     cl = measure(aff, threads, reps, compute_rate(true, quick));
     spdlog::info("bench: core scaling: arithmetic {:.2f}x the mean core bound by throughput, {:.2f}x bound by "
@@ -258,8 +255,11 @@ std::string core_scaling_json(int threads, int reps, bool quick, const std::vect
                                 lattice_json.empty() ? "" : ",", l.size, scaling_json(aff, l.single, "mlups"),
                                 scaling_json(aff, l.coupled, "mlups"));
   }
-  spdlog::info("bench: core scaling: particles {:.2f}x the mean core (efficiency {:.2f}), median",
-               sp.speedup_over_mean_core.median, sp.efficiency.median);
+  // the base-case box passes stencils between the threads every step: its speedup is read against
+  // this run's transfer time, not a number measured elsewhere
+  spdlog::info("bench: core scaling: particles {:.2f}x the mean core (efficiency {:.2f}), median, with a cache line "
+               "passing between the cores in {:.0f} ns",
+               sp.speedup_over_mean_core.median, sp.efficiency.median, transfer.median);
   std::string large = "null";
   if (!quick) {
     spdlog::info("bench: core scaling: particles, box x2: {:.2f}x the mean core (efficiency {:.2f}), median",
