@@ -23,8 +23,9 @@ endif()
 
 # `slurry bench --quick` produces well-formed JSON with the documented keys, core_scaling covering
 # the lattice at every --sizes entry, both arithmetic probes and the cache-line transfer time (no
-# timing is asserted).
-add_test(NAME BenchSmoke COMMAND sh -c "$<TARGET_FILE:slurry> bench --json --quick --sizes 16 --repetitions 1 2>/dev/null | python3 -c \"import json,sys; d=json.load(sys.stdin); assert [r['threads'] for r in d]==[1,2]; [r[k] for r in d for k in ('roofline_mlups','lattice_mlups','lattice_coupled_mlups','bytes_per_update','particle_updates_per_second')]; c=d[1]['core_scaling']; assert c is None or ([l['cells_per_side'] for l in c['lattice']]==[16] and all(l[v]['speedup_over_mean_core']['median'] > 0 for l in c['lattice'] for v in ('single_phase','coupled')) and all(c['compute'][v]['speedup_over_mean_core']['median'] > 0 and len(c['compute'][v]['one_thread_per_core'])==2 for v in ('throughput_bound','latency_bound')) and c['cache_line_transfer_ns']['median'] > 0)\"")
+# timing is asserted). core_scaling may be null only where the test may use fewer than 2 CPUs (the
+# bench needs one per thread); with 2, a failure to pin the threads fails the test.
+add_test(NAME BenchSmoke COMMAND sh -c "$<TARGET_FILE:slurry> bench --json --quick --sizes 16 --repetitions 1 2>/dev/null | python3 -c \"import json,os,sys; d=json.load(sys.stdin); assert [r['threads'] for r in d]==[1,2]; [r[k] for r in d for k in ('roofline_mlups','lattice_mlups','lattice_coupled_mlups','bytes_per_update','particle_updates_per_second')]; c=d[1]['core_scaling']; assert c is not None or len(os.sched_getaffinity(0)) < 2, 'core_scaling is null on 2 CPUs'; assert c is None or ([l['cells_per_side'] for l in c['lattice']]==[16] and all(l[v]['speedup_over_mean_core']['median'] > 0 for l in c['lattice'] for v in ('single_phase','coupled')) and all(c['compute'][v]['speedup_over_mean_core']['median'] > 0 and len(c['compute'][v]['one_thread_per_core'])==2 for v in ('throughput_bound','latency_bound')) and c['cache_line_transfer_ns']['median'] > 0)\"")
 set_tests_properties(BenchSmoke PROPERTIES LABELS unit)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/slurm/CMakeLists.txt)  # label slurm: a real single-node Slurm (root)
   add_subdirectory(slurm)
