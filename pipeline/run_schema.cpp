@@ -116,8 +116,11 @@ std::string RunSchema::check_text(const std::string& path, const std::string& te
   double x = 0;
   if (k.type == "number_or_inf" && (text == "inf" || text == ".inf" || text == "Inf" || text == "infinity"))
     return "inf";
+  if (k.type == "number_or_auto" && text == "auto") return "auto";
   if (!parse_double(text, x))
-    throw bad(k.type == "number_or_inf" ? "is not a number or 'inf'" : "is not a " + k.type);
+    throw bad(k.type == "number_or_inf"    ? "is not a number or 'inf'"
+              : k.type == "number_or_auto" ? "is not a number or 'auto'"
+                                           : "is not a " + k.type);
   if (k.type == "integer" && x != std::floor(x)) throw bad("is not an integer");
   std::string range = fmt::format("{}{}, {}{}", k.min_exclusive ? "(" : "[",
                                   k.min ? canonical_number(*k.min) : "-inf",

@@ -55,12 +55,19 @@ keys:
     unit: "-"
     doc: "Mapping-kernel half width over diameter (eq. 9); 'inf' selects uniform mapping (Appendix A)."
   numerics.u_inf_lattice:
-    type: number
-    default: 0.02
+    type: number_or_auto
+    default: auto
     min: 0.001
     max: 0.1
     unit: "Delta/Delta_t"
-    doc: "u_inf in lattice units: the speed/accuracy (Mach-number) knob. Smaller is more accurate (overlap, compressibility) and costs more steps per d/u_inf."
+    doc: "u_inf in lattice units: the speed/accuracy (Mach-number) knob. Smaller is more accurate (overlap, compressibility) and costs more steps per d/u_inf. auto: the largest value, capped at 0.05, that meets every stability limit below and numerics.overlap_target (slurry info prints the value and the limit that chose it, u_inf_lattice_limit). An explicit value outside the stable window is refused with the window."
+  numerics.overlap_target:
+    type: number
+    default: 0.01
+    min: 0.001
+    max: 0.2
+    unit: "d"
+    doc: "The largest contact overlap that numerics.u_inf_lattice: auto aims for (the paper's figure is below 1e-2 d). Estimated as 2.3 x the overlap under one particle's net weight plus 0.24 u_inf t_c / (pi d) (a collision at 0.24 u_inf), fitted to the base case's peak overlap at u_inf_lattice 0.02, 0.01 and 0.005 (docs: issue 21); slurry info prints the estimate (expected_peak_overlap_d), the time series the measured max_overlap_d. A larger target trades overlap for fewer steps."
   numerics.trt_magic:
     type: number
     default: 0.1875
@@ -136,7 +143,13 @@ keys:
     values: [liquid_impulse, none]
     default: liquid_impulse
     unit: "-"
-    doc: "Remedy for the momentum drift of local mapping (PHYSICS.md Sec. 5): liquid_impulse adds to the liquid body force whatever keeps the box's total momentum at zero; none leaves the drift."
+    doc: "Remedy for the momentum drift of local mapping (PHYSICS.md Sec. 5): liquid_impulse adds to the liquid body force whatever keeps the box's total momentum at zero; none leaves the drift. The time series' momentum_correction_x is the impulse applied in the row's steps."
+  physics.mass_remedy:
+    type: enum
+    values: [uniform_density, none]
+    default: uniform_density
+    unit: "-"
+    doc: "Remedy for the liquid-mass drift of local mapping (the discrete mass source of eqs. 3-4 does not match the lattice's link-wise flux: sum phi_c rho drifts by +0.5-2.5% over 150 d/u_inf at the base case): uniform_density adds to every cell, at rest, the relative density that brings the liquid mass back to its initial value, every step (logged as mass_correction); none leaves the drift. No effect with uniform mapping (no mass source)."
   physics.max_solids_fraction_cell:
     type: number
     default: 0.9

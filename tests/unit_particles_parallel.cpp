@@ -149,10 +149,9 @@ TEST(ParallelCoupling, PlaneOwnerSpreadingIsThreadCountIndependent) {
 }
 
 // Lubrication gives the same bytes for 1 and 2 threads, with start-of-step velocities apart from
-// the current ones and aliased to them (the serial overload, which sweeps in the given order). The
-// result depends on the pair order (each pair sees the velocities the earlier pairs left): the
-// reversed order gives other bytes. The scene's coloured sweep is another order, tested below. The physics of the
-// sweep (exact pairwise decay, momentum) is checked in unit_contacts.cpp.
+// the current ones and aliased to them (the pair-list overload). All lubricated pairs are solved
+// together (particles/lubrication.hpp), so the pair order enters only through rounding: order
+// independence itself is checked in unit_lubrication.cpp, the physics in unit_contacts.cpp.
 TEST(ParallelLubrication, SameBytesForOneAndTwoThreadsInPairOrder) {
   ThreadGuard guard;
   const Particles p0 = dense_particles(24, 12, 12, 2310, 5);
@@ -165,12 +164,10 @@ TEST(ParallelLubrication, SameBytesForOneAndTwoThreadsInPairOrder) {
   const double nu = 0.05, dt = 1.0;
   const Lubrication lub{nu};
   omp_set_num_threads(1);
-  Particles ref = p0, ref_alias = p0, reversed = p0;
+  Particles ref = p0, ref_alias = p0;
   lub(ref, pairs, dt, u0x, u0y, u0z);
   lub(ref_alias, pairs, dt);
-  lub(reversed, std::vector<Pair>(pairs.rbegin(), pairs.rend()), dt, u0x, u0y, u0z);
   ASSERT_FALSE(same_bytes(ref.ux, p0.ux));
-  ASSERT_FALSE(same_bytes(reversed.ux, ref.ux));  // the pair order matters
   for (int th : {1, 2}) {
     omp_set_num_threads(th);
     Particles q = p0, qa = p0;
@@ -213,47 +210,6 @@ TEST(ParallelLubrication, LayerRangesTouchTwoLayersAndSlabsOfAColourAreDisjoint)
             EXPECT_TRUE(owner[k] == -1 || owner[k] == s) << "particle " << k << " in slabs " << owner[k] << " and " << s;
             owner[k] = s;
           }
-    }
-  }
-}
-
-// The coloured sweep of the search's pairs (the scene's): the same bytes for 1 and 2 threads, equal to
-// the serial sweep of the colour order written out plainly (z layers of search cells in S = 2 (L / 4)
-// slabs; the pairs of slabs 0, 2, ... in pair order, then those of 1, 3, ...), which differs from
-// the plain pair order; a box of fewer than 8 layers falls back to the plain pair order.
-TEST(ParallelLubrication, ColouredSweepFollowsTheColourOrderForOneAndTwoThreads) {
-  ThreadGuard guard;
-  const double nu = 0.05, dt = 1.0;
-  const Lubrication lub{nu};
-  for (auto box : {std::vector<double>{24, 12, 12}, std::vector<double>{12, 12, 26}, std::vector<double>{24, 12, 6}}) {
-    const std::size_t n = static_cast<std::size_t>(0.3 * box[0] * box[1] * box[2] / (M_PI / 6.0));
-    Particles p0 = dense_particles(box[0], box[1], box[2], n, 5);
-    NeighbourSearch ns(1.1);
-    const std::vector<Pair> pairs = ns.find_pairs(p0);
-    const std::vector<std::size_t> layer = ns.layer_pair_start();
-    const int L = int(std::floor(box[2] / 1.1)), S = 2 * (L / 4);
-    ASSERT_EQ(layer.size(), std::size_t(L + 1));
-    std::vector<double> u0x = p0.ux, u0y = p0.uy, u0z = p0.uz;
-    for (std::size_t k = 0; k < p0.size(); ++k) u0x[k] *= 0.7, u0y[k] += 1e-5;
-    std::vector<Pair> colour_order;
-    if (S >= 4) {
-      for (int colour = 0; colour < 2; ++colour)
-        for (int s = colour; s < S; s += 2)
-          colour_order.insert(colour_order.end(), pairs.begin() + layer[s * L / S], pairs.begin() + layer[(s + 1) * L / S]);
-      ASSERT_EQ(colour_order.size(), pairs.size());
-    } else {
-      colour_order = pairs;
-    }
-    Particles ref = p0, plain = p0;
-    lub(ref, colour_order, dt, u0x, u0y, u0z);
-    lub(plain, pairs, dt, u0x, u0y, u0z);
-    if (S >= 4) EXPECT_FALSE(same_bytes(ref.ux, plain.ux)) << "the colour order is another order";
-    for (int th : {1, 2}) {
-      omp_set_num_threads(th);
-      Particles q = p0;
-      lub(q, ns, dt, u0x, u0y, u0z);
-      EXPECT_TRUE(same_bytes(q.ux, ref.ux) && same_bytes(q.uy, ref.uy) && same_bytes(q.uz, ref.uz))
-          << th << " threads, box z " << box[2] << ", S " << S;
     }
   }
 }

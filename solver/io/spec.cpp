@@ -127,6 +127,7 @@ YAML::Node check_value(const KeySchema& k, const YAML::Node& v, const std::strin
   double x;
   if (k.type == "number_or_inf" && (text == "inf" || text == ".inf" || text == "infinity"))
     return YAML::Node("inf");
+  if (k.type == "number_or_auto" && text == "auto") return YAML::Node("auto");
   if (k.type == "integer") {
     long long i;
     std::size_t pos = 0;
@@ -136,7 +137,7 @@ YAML::Node check_value(const KeySchema& k, const YAML::Node& v, const std::strin
   } else {
     std::size_t pos = 0;
     try { x = std::stod(text, &pos); } catch (...) {
-      throw bad_type(k.type == "number_or_inf" ? "a number or inf" : "a number");
+      throw bad_type(k.type == "number_or_inf" ? "a number or inf" : k.type == "number_or_auto" ? "a number or auto" : "a number");
     }
     if (pos != text.size() || !std::isfinite(x))
       throw bad_type(k.type == "number_or_inf" ? "a number or inf" : "a finite number");
@@ -260,7 +261,7 @@ std::string schema_markdown() {
     } else if (ks.type == "boolean") {
       allowed = "true, false";
     } else {
-      allowed = range_text(s) + (ks.type == "number_or_inf" ? " or inf" : "");
+      allowed = range_text(s) + (ks.type == "number_or_inf" ? " or inf" : ks.type == "number_or_auto" ? " or auto" : "");
     }
     out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k, ks.type, s["default"].as<std::string>(), allowed,
                        ks.unit, s["doc"] ? s["doc"].as<std::string>() : "");
@@ -315,7 +316,9 @@ RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::stri
   r.d_over_nx = num("suspension.d_over_nx");
   r.d_over_dx = num("numerics.d_over_dx");
   r.lambda_over_d = num("numerics.lambda_over_d");
-  r.u_inf_lattice = num("numerics.u_inf_lattice");
+  r.u_inf_auto = val["numerics.u_inf_lattice"].as<std::string>() == "auto";
+  if (!r.u_inf_auto) r.u_inf_lattice = num("numerics.u_inf_lattice");
+  r.overlap_target = num("numerics.overlap_target");
   r.trt_magic = num("numerics.trt_magic");
   r.min_tau_margin = num("numerics.min_tau_margin");
   r.speed_guard = num("numerics.speed_guard");
@@ -327,6 +330,7 @@ RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::stri
   r.lubrication = val["physics.lubrication"].as<bool>();
   r.rotation = val["physics.rotation"].as<bool>();
   r.momentum_remedy = val["physics.momentum_remedy"].as<std::string>() == "liquid_impulse";
+  r.mass_remedy = val["physics.mass_remedy"].as<std::string>() == "uniform_density";
   r.contact_time_steps = num("physics.contact_time_steps");
   r.max_solids_fraction_cell = num("physics.max_solids_fraction_cell");
   r.duration = num("run.duration");

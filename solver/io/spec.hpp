@@ -22,11 +22,14 @@ struct RunSpec {
   double d_over_dx = 1.0, lambda_over_d = 1.5;  // lambda_over_d = +inf: uniform mapping
   double u_inf_lattice = 0.02, trt_magic = 0.1875, min_tau_margin = 0.002, speed_guard = 0.25;
   double max_weight_overlap = 0.05, max_lubrication_damping = 3.0;
+  bool u_inf_auto = true;        // numerics.u_inf_lattice: auto (u_inf_lattice then holds a placeholder)
+  double overlap_target = 0.01;  // d: the peak contact overlap auto aims for
   // physics
   double drag_beta = 2.65;
   bool drag_superficial_re = false;  // physics.drag.reynolds == superficial
   bool contacts = true, lubrication = true, rotation = false;
   bool momentum_remedy = true;  // liquid_impulse
+  bool mass_remedy = true;      // uniform_density
   double contact_time_steps = 10.0, max_solids_fraction_cell = 0.9;
   // run
   double duration = 50.0, sample_every = 0.1, restart_every = 10.0, snapshot_every = 0.0;

@@ -99,7 +99,9 @@ struct Collision {
   double body[3];
   const double *fx, *fy, *fz;        // per-cell force, or null
   const double *phic, *phic_prev;    // phi_c now and before, or null
+  double mass_correction;            // with phi_c: f_q += mass_correction w_q rho before the collision
   double *rho, *ux, *uy, *uz;        // macroscopic fields of the collision, from the row's start
+  double* source;                    // with phi_c: the mass source S of each cell, from the row's start
 };
 
 // Collides cells x0 <= x < x1 of the row starting at cell index `row`. The phi_c neighbours along
@@ -122,6 +124,8 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
   double* __restrict ux_out = c.ux;
   double* __restrict uy_out = c.uy;
   double* __restrict uz_out = c.uz;
+  double* __restrict src_out = c.source;
+  const double mcorr = c.mass_correction;
 #pragma GCC ivdep  // each cell reads and writes its own 19 locations: no loop-carried dependence
   for (int x = x0; x < x1; ++x) {
     const std::int64_t i = row + x;
@@ -130,6 +134,8 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
     for (int q = 0; q < Q; ++q) f[q] = A[rd[q] + x];
     double r0, jx, jy, jz;
     moments(f, r0, jx, jy, jz);
+    double dm = 0.0;  // the remedy's mass, spread as w_q dm over the populations (no momentum)
+    if constexpr (kPhi) dm = mcorr * r0, r0 += dm;
     double Fx = bx, Fy = by, Fz = bz;
     if constexpr (kForce) Fx += fxp[i], Fy += fyp[i], Fz += fzp[i];
     const double inv = 1.0 / r0;
@@ -149,7 +155,8 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
     const double base = rho * (1.0 - 1.5 * usq);  // rho (1 - u^2 / (2 cs^2))
     const double se0 = kPhi ? S - 3.0 * uF : -(3.0 * uF);  // even Guo part + source, without w_q, c terms
     // rest population: no odd part
-    A[wr[0] + x] = f[0] - op * (f[0] - w[0] * base) + kp * (w[0] * se0);
+    const double f0 = kPhi ? f[0] + w[0] * dm : f[0];
+    A[wr[0] + x] = f0 - op * (f0 - w[0] * base) + kp * (w[0] * se0);
     // The 9 pairs (q, q + 1) = (q, opposite q). With f^+- = (f_q +- f_qb)/2, per pair:
     //   even = kp w (se0 + 9 cu cF) - op (f^+ - w (base + 4.5 rho cu^2))
     //   odd  = km w (3 cF + 3 S cu) - om (f^- - 3 w rho cu)
@@ -169,12 +176,14 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
     for (int q = 1; q < Q; q += 2) {
       const int k = q < 7 ? 0 : 1;
       const double cu = cdot(q, ux, uy, uz), cF = cdot(q, Fx, Fy, Fz);
-      const double fa = A[rd[q] + x], fb = A[rd[q + 1] + x];  // read again, not kept from above: fewer spills
+      double fa = A[rd[q] + x], fb = A[rd[q + 1] + x];  // read again, not kept from above: fewer spills
+      if constexpr (kPhi) fa += w[q] * dm, fb += w[q] * dm;
       const double even = E[k] + cu * (a[k] * cF + b[k] * cu) - hp * (fa + fb);
       const double odd = cc[k] * cF + d[k] * cu - hm * (fa - fb);
       A[wr[q] + x] = fa + even + odd;
       A[wr[q + 1] + x] = fb + even - odd;
     }
+    if constexpr (kPhi) src_out[x] = S;
     rho_out[x] = rho;
     ux_out[x] = ux;
     uy_out[x] = uy;
@@ -186,16 +195,19 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
 // weights phi_c and field forces from the row's cell index. Four partial sums, cell x into lane
 // x % 4 (the tail into lane 0), combined pairwise: the order is written here, not left to the
 // vectoriser, so the bytes do not depend on where the row lies in memory (fields or buffer).
-template <bool kWeights, bool kForce>
+template <bool kWeights, bool kForce, bool kSource>
 void add_row_cells(LatticeSums& s, int nx, const double* __restrict rho, const double* __restrict ux,
                    const double* __restrict uy, const double* __restrict uz, const double* __restrict phic,
                    const double* __restrict fx, const double* __restrict fy, const double* __restrict fz,
-                   const double b[3]) {
+                   const double* __restrict src, const double b[3]) {
   constexpr int L = 4;
   const double bx = b[0], by = b[1], bz = b[2];
   double m[L] = {}, mx[L] = {}, my[L] = {}, mz[L] = {}, u2[L] = {};
   auto cell = [&](int x, int l) {
-    const double p = kWeights ? phic[x] : 1.0, w = p * rho[x];
+    const double p = kWeights ? phic[x] : 1.0;
+    // rho + S/2 and F + S u: the post-collision mass, and the collision's rho u plus the halves of the
+    // force and of the source's momentum S u that it does not carry
+    const double h = kSource ? 0.5 * src[x] : 0.0, w = p * (rho[x] + h);
     const double Fx = kForce ? bx + fx[x] : bx, Fy = kForce ? by + fy[x] : by, Fz = kForce ? bz + fz[x] : bz;
     m[l] += w;
     mx[l] += w * ux[x] + 0.5 * p * Fx;
@@ -213,16 +225,20 @@ void add_row_cells(LatticeSums& s, int nx, const double* __restrict rho, const d
   s.max_speed_sq = std::max({s.max_speed_sq, u2[0], u2[1], u2[2], u2[3]});
 }
 
+// S: the row's mass source (from the row's start), or null where there is none.
 void add_row(LatticeSums& s, int nx, std::int64_t row, const double* rho, const double* ux, const double* uy,
-             const double* uz, const LatticeSources& src) {
+             const double* uz, const double* S, const LatticeSources& src) {
   const double* phic = src.liquid_fraction ? src.liquid_fraction + row : nullptr;
   const bool force = src.force_x != nullptr;
   const double *fx = force ? src.force_x + row : nullptr, *fy = force ? src.force_y + row : nullptr;
   const double* fz = force ? src.force_z + row : nullptr;
-  if (phic && force) add_row_cells<true, true>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, src.body_force);
-  else if (phic) add_row_cells<true, false>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, src.body_force);
-  else if (force) add_row_cells<false, true>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, src.body_force);
-  else add_row_cells<false, false>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, src.body_force);
+  const double* b = src.body_force;
+  if (S && force) add_row_cells<true, true, true>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, S, b);
+  else if (S) add_row_cells<true, false, true>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, S, b);
+  else if (phic && force) add_row_cells<true, true, false>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, S, b);
+  else if (phic) add_row_cells<true, false, false>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, S, b);
+  else if (force) add_row_cells<false, true, false>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, S, b);
+  else add_row_cells<false, false, false>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, S, b);
 }
 
 LatticeSums combine(const std::vector<LatticeSums>& planes) {
@@ -325,7 +341,7 @@ LatticeSums Lattice::field_sums(const LatticeSources& src) const {
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y) {
       const std::int64_t row = grid_.index(0, y, z);
-      add_row(planes[z], nx, row, &rho_[row], &ux_[row], &uy_[row], &uz_[row], src);
+      add_row(planes[z], nx, row, &rho_[row], &ux_[row], &uy_[row], &uz_[row], nullptr, src);  // no step: no source
     }
   return combine(planes);
 }
@@ -367,6 +383,7 @@ void Lattice::step(const LatticeSources& s, bool write_fields) {
   for (int a = 0; a < 3; ++a) c.body[a] = s.body_force[a];
   c.fx = s.force_x, c.fy = s.force_y, c.fz = s.force_z;
   c.phic = s.liquid_fraction, c.phic_prev = s.liquid_fraction_prev;
+  c.mass_correction = s.mass_correction, c.source = nullptr;
   c.rho = rho_.data(), c.ux = ux_.data(), c.uy = uy_.data(), c.uz = uz_.data();  // + row per row
   const bool field_force = s.force_x != nullptr, phi = s.liquid_fraction != nullptr && s.mass_source;
   auto run = field_force ? (phi ? &collide<true, true> : &collide<true, false>)
@@ -377,7 +394,8 @@ void Lattice::step(const LatticeSources& s, bool write_fields) {
   // Without the fields, a row's rho, u go to a per-thread buffer that stays in L1 for add_row.
   // With phi_c, each row's phi_c is copied there with one ghost cell at each end (the x wrap).
   const std::size_t fields_part = write_fields ? 0 : 4 * std::size_t(nx);
-  if (!write_fields || phi) row_buffer_.resize(omp_get_max_threads(), fields_part + (phi ? std::size_t(nx) + 2 : 0));
+  // and the row's mass source S after it (the sums add the half of it the collision's rho lacks).
+  if (!write_fields || phi) row_buffer_.resize(omp_get_max_threads(), fields_part + (phi ? 2 * std::size_t(nx) + 2 : 0));
 
   // The thread's planes by the lattice's own split (WorkSplit::lattice()), adapted to the cores'
   // streaming speeds measured here; the planes differ from those of its particles only near the
@@ -389,6 +407,7 @@ void Lattice::step(const LatticeSources& s, bool write_fields) {
   const double t0 = omp_get_wtime();
   double* buffer = write_fields ? nullptr : row_buffer_.row(omp_get_thread_num());
   double* ghost = phi ? row_buffer_.row(omp_get_thread_num()) + fields_part : nullptr;
+  double* source = phi ? ghost + nx + 2 : nullptr;
   std::int64_t z0, z1;
   my_range(nz, z0, z1, split);
   for (int z = int(z0); z < int(z1); ++z) {
@@ -397,6 +416,7 @@ void Lattice::step(const LatticeSources& s, bool write_fields) {
       std::int64_t rd[Q], wr[Q], erd[Q], ewr[Q];
       const std::int64_t row = grid_.index(0, y, z);
       Collision cr = c;  // the row's outputs: the fields, or the buffer
+      cr.source = source;  // the row's S, from its start (as rho_out)
       if (buffer) cr.rho = buffer, cr.ux = buffer + nx, cr.uy = buffer + 2 * nx, cr.uz = buffer + 3 * nx;
       else cr.rho += row, cr.ux += row, cr.uy += row, cr.uz += row;
       const std::int64_t rym = grid_.index(0, wrap(y - 1, ny), z), ryp = grid_.index(0, wrap(y + 1, ny), z);
@@ -418,7 +438,7 @@ void Lattice::step(const LatticeSources& s, bool write_fields) {
           if (nx == 1) break;
         }
       }
-      add_row(plane, nx, row, cr.rho, cr.ux, cr.uy, cr.uz, s);
+      add_row(plane, nx, row, cr.rho, cr.ux, cr.uy, cr.uz, source, s);
     }
     plane_sums_[z] = plane;
   }

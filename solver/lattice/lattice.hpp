@@ -24,11 +24,17 @@ struct LatticeSources {
   const double* liquid_fraction = nullptr;       // phi_c at this step (weights of LatticeSums; 1 if null)
   const double* liquid_fraction_prev = nullptr;  // phi_c at the previous step (backward Euler d phi_c/dt)
   bool mass_source = true;  // false: phi_c only weighs the sums (uniform mapping: d phi_c/dt = 0 exactly)
+  // With the mass source: every cell's streamed populations gain mass_correction times its density
+  // at rest (f_q += mass_correction w_q rho, momentum unchanged) before the collision: the scene's
+  // liquid-mass remedy (periodic_settling.cpp), folded into the step's one pass over the populations.
+  double mass_correction = 0.0;
 };
 
-// Liquid totals at the end of a step, from the rho, u of its collision: mass sum phi_c rho, momentum
-// sum phi_c (rho u + F/2) (the other half of the step's Guo force, F = body + field force), and the
-// largest |u|^2 (unweighted). Summed per row in four fixed lanes (lattice.cpp), the rows of a z plane
+// Liquid totals at the end of a step, those of its post-collision populations: mass sum phi_c (rho +
+// S/2) and momentum sum phi_c (rho u + F/2 + S u/2), with rho, u those of the collision (which carry
+// half of the step's Guo force F = body + field force and half of its mass source S): the other
+// halves are added here, so the sums are what the populations hold (sum_q f*_q, sum_q c_q f*_q, each
+// weighted by phi_c). And the largest |u|^2 (unweighted). Summed per row in four fixed lanes (lattice.cpp), the rows of a z plane
 // in y order, then the planes in z order: the same bytes for any thread count.
 struct LatticeSums {
   double mass = 0, momentum[3] = {0, 0, 0}, max_speed_sq = 0;

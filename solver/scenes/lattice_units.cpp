@@ -94,10 +94,64 @@ VelocityWindow window_from(const RunSpec& s, const LatticeUnits& lu) {
 }
 }  // namespace
 
-VelocityWindow stable_u_inf_window(const RunSpec& s) { return window_from(s, derive_unchecked(s)); }
+namespace {
+// numerics.u_inf_lattice: auto picks at most this (u_inf at Mach 0.087; the suspension's speeds stay
+// well below u_inf, and the speed guard watches the real maximum).
+constexpr double kAutoCeiling = 0.05;
+// The overlap model (fitted to the base case, d = Delta, lambda 1.5 d: peak max_overlap_d 0.031-0.036
+// at u_inf_lattice 0.02, 0.012 at 0.01, 0.005 at 0.005, over 20-150 d/u_inf): a stack of ~2.3 net
+// weights, and head-on collisions at ~0.24 u_inf, which overlap by v t_c / pi.
+constexpr double kStackedWeights = 2.3, kCollisionSpeed = 0.24;
 
-LatticeUnits derive_lattice_units(const RunSpec& s) {
-  const LatticeUnits lu = derive_unchecked(s);
+// auto: the largest u_inf meeting every limit; names the binding one. Throws when none does.
+double choose_u_inf(const RunSpec& s, std::string& limit) {
+  RunSpec r = s;
+  r.u_inf_auto = false, r.u_inf_lattice = 0.02;  // evaluate the u-scaling limits at a reference
+  const LatticeUnits ref = derive_unchecked(r);
+  const VelocityWindow w = window_from(r, ref);
+  double u = kAutoCeiling;
+  limit = "ceiling";
+  auto cap = [&](double hi, const char* name) {
+    if (hi < u) u = hi, limit = name;
+  };
+  if (s.contacts) {
+    cap(r.u_inf_lattice * std::sqrt(s.max_weight_overlap / ref.weight_overlap), "max_weight_overlap");
+    // peak(u) = a u^2 + b u = target, a and b from the reference
+    const double a = kStackedWeights * ref.weight_overlap / (0.02 * 0.02);
+    const double b = kCollisionSpeed * s.contact_time_steps / (M_PI * ref.d);
+    cap((-b + std::sqrt(b * b + 4 * a * s.overlap_target)) / (2 * a), "overlap_target");
+  }
+  if (s.lubrication) cap(r.u_inf_lattice * s.max_lubrication_damping / ref.lubrication_damping, "max_lubrication_damping");
+  double lo = 0, hi = INFINITY;
+  if (schema_range("numerics.u_inf_lattice", lo, hi)) cap(hi, "schema_max");
+  if (u < w.lo)
+    throw SpecError(fmt::format(
+        "numerics.u_inf_lattice = auto: no value meets every limit here: tau - 1/2 >= numerics.min_tau_margin = {} "
+        "needs u_inf_lattice >= {:.3g}, and {} allows at most {:.3g}; raise numerics.d_over_dx or relax {}",
+        s.min_tau_margin, w.lo, limit, u, limit == "overlap_target" ? "numerics.overlap_target" : "that limit"));
+  return u;
+}
+}  // namespace
+
+double expected_peak_overlap(const RunSpec& s, const LatticeUnits& lu, double u) {
+  if (!s.contacts) return 0.0;
+  const double k = u / lu.u_inf;
+  return kStackedWeights * lu.weight_overlap * k * k + kCollisionSpeed * u * s.contact_time_steps / (M_PI * lu.d);
+}
+
+VelocityWindow stable_u_inf_window(const RunSpec& spec) {
+  RunSpec s = spec;
+  if (s.u_inf_auto) s.u_inf_lattice = 0.02;  // the window does not depend on the value it is evaluated at
+  return window_from(s, derive_unchecked(s));
+}
+
+LatticeUnits derive_lattice_units(const RunSpec& spec) {
+  RunSpec s = spec;
+  std::string limit = "given";
+  if (spec.u_inf_auto) s.u_inf_lattice = choose_u_inf(spec, limit);
+  LatticeUnits lu = derive_unchecked(s);
+  lu.u_inf_limit = limit;
+  lu.expected_peak_overlap = expected_peak_overlap(s, lu, lu.u_inf);
   const VelocityWindow win = window_from(s, lu);
   auto advice = [&] {
     if (win.lo > win.hi)
@@ -129,14 +183,16 @@ std::string lattice_units_json(const RunSpec& s, const LatticeUnits& lu) {
   if (s.lubrication) modules += ", \"lubrication\"";
   if (s.rotation) modules += ", \"rotation\"";
   if (s.momentum_remedy) modules += ", \"momentum_remedy\"";
+  if (s.mass_remedy && !std::isinf(s.lambda_over_d)) modules += ", \"mass_remedy\"";
   return fmt::format(
       "{{\"scene\": \"{}\", \"cells\": [{}, {}, {}], \"n_cells\": {}, \"particles\": {}, "
       "\"solids_fraction_actual\": {:.6f}, \"d_lattice\": {}, \"lambda_lattice\": {}, \"tau\": {:.6f}, "
       "\"nu_lattice\": {:.6g}, \"g_lattice\": {:.6g}, \"u_inf_lattice\": {}, \"steps_per_d_over_u_inf\": {:.6g}, "
-      "\"total_steps\": {}, \"contact_stiffness_lattice\": {:.6g}, \"weight_overlap_d\": {:.4g}, \"lubrication_damping\": {:.4g}, \"memory_bytes\": {:.0f}, \"modules\": [{}]}}",
+      "\"total_steps\": {}, \"contact_stiffness_lattice\": {:.6g}, \"weight_overlap_d\": {:.4g}, \"expected_peak_overlap_d\": {:.4g}, \"u_inf_lattice_limit\": \"{}\", \"lubrication_damping\": {:.4g}, \"memory_bytes\": {:.0f}, \"modules\": [{}]}}",
       s.scene, lu.nx, lu.ny, lu.nz, lu.n_cells, lu.n_particles, lu.solids_fraction, lu.d,
       std::isinf(lu.lambda) ? std::string("\"inf\"") : fmt::format("{}", lu.lambda), lu.tau, lu.nu, lu.g, lu.u_inf,
-      lu.steps_per_time_unit, lu.total_steps, lu.contact_stiffness, lu.weight_overlap, lu.lubrication_damping, lu.memory_bytes, modules);
+      lu.steps_per_time_unit, lu.total_steps, lu.contact_stiffness, lu.weight_overlap, lu.expected_peak_overlap,
+      lu.u_inf_limit, lu.lubrication_damping, lu.memory_bytes, modules);
 }
 
 }  // namespace slurry

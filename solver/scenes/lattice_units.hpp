@@ -35,7 +35,13 @@ struct LatticeUnits {
   // particle has moved 0.49 skin, and after each spatial re-sort)
   double neighbour_cutoff = 0, neighbour_skin = 0;
   double memory_bytes = 0;      // estimate of the run's allocation
+  double expected_peak_overlap = 0;  // d: the overlap model of numerics.overlap_target at this u_inf
+  std::string u_inf_limit = "given";  // what chose u_inf: given, or auto's binding limit (lattice_units.cpp)
 };
+
+// numerics.overlap_target's model of a run's peak contact overlap / d: stacked weight plus a
+// collision (fitted to the base case, schemas/run_spec.yaml), at lattice velocity u.
+double expected_peak_overlap(const RunSpec& spec, const LatticeUnits& at_spec_u, double u);
 
 // Throws SpecError when the domain is not a whole even number of cells or tau leaves the stable region.
 LatticeUnits derive_lattice_units(const RunSpec& spec);

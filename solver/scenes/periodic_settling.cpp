@@ -29,6 +29,17 @@ PeriodicSettling::PeriodicSettling(const RunSpec& spec, const LatticeUnits& lu)
   liquid_body_force_ = lu.g * phi * (lu.rho_s - 1.0);
 }
 
+void PeriodicSettling::shift_velocity(double vx, double vy, double vz) {
+  lattice_.initialise(1.0, vx, vy, vz);
+  std::fill(p_.ux.begin(), p_.ux.end(), vx), std::fill(p_.uy.begin(), p_.uy.end(), vy);
+  std::fill(p_.uz.begin(), p_.uz.end(), vz);
+  const LatticeSums sums = lattice_.field_sums(lattice_sources(last_body_));
+  measure_momentum(sums, momentum_, liquid_mass0_);
+  for (int a = 0; a < 3; ++a) momentum0_[a] = prev_momentum_[a] = momentum_[a];
+  liquid_mass_ = liquid_mass0_;
+  max_speed_ = max_speed(sums);
+}
+
 void PeriodicSettling::initialise() {
   build_random_packing(p_, static_cast<std::size_t>(lu_.n_particles), spec_.seed);
   if (spec_.rotation) {
@@ -53,6 +64,7 @@ LatticeSources PeriodicSettling::lattice_sources(const double body[3]) const {
   src.liquid_fraction = coupling_.liquid_fraction().data();  // weighs the liquid sums
   src.mass_source = !coupling_.uniform();  // uniform mapping: phi_c constant, the mass source vanishes exactly
   if (src.mass_source) src.liquid_fraction_prev = coupling_.liquid_fraction_prev().data();
+  if (src.mass_source && spec_.mass_remedy) src.mass_correction = mass_correction_;
   return src;
 }
 
@@ -119,7 +131,7 @@ void PeriodicSettling::step(bool keep_fields) {
   const double body[3] = {liquid_body_force_ + correction_[0], correction_[1], correction_[2]};
   coupling_.apply_drag(p_, drag_, 1.0, body);           // eq. 5 with F_h = F_D (eq. 8), implicit
   clock.lap(Module::drag);
-  if (lubrication_) (*lubrication_)(p_, *neighbours_, 1.0, u0x_, u0y_, u0z_);  // radial, exact per pair
+  if (lubrication_) (*lubrication_)(p_, *neighbours_, 1.0, u0x_, u0y_, u0z_);  // radial, all lubricated pairs together (implicit, order-free)
   clock.lap(Module::lubrication);
   coupling_.spread_drag();                              // -F_D to the lattice (eq. 4)
   clock.lap(Module::spread_force);
@@ -145,6 +157,15 @@ void PeriodicSettling::step(bool keep_fields) {
 
   double mom[3], lm;
   measure_momentum(lattice_.sums(), mom, lm);
+  if (spec_.mass_remedy && !coupling_.uniform()) {
+    // Liquid mass (issue 21): the discrete mass source (backward-Euler d phi_c/dt, central grad phi_c)
+    // does not match the link-wise streaming flux, and sum phi_c rho drifts (+0.5-2.5% over 150
+    // d/u_inf at the base case). The next step adds to every cell the density that brings the sum back
+    // to its initial value (a uniform relative density change at rest: no momentum, a uniform pressure
+    // shift of ~1e-6 a step); what this step added is logged.
+    mass_correction_since_row_ += mass_correction_;  // this step's: relative to the liquid mass
+    mass_correction_ = liquid_mass0_ / lm - 1.0;
+  }
   if (spec_.momentum_remedy) {
     // The liquid body force is whatever keeps the box momentum at zero (PHYSICS.md Sec. 5): the
     // impulse c of the coming step cancels the momentum now and the drift expected over the step,
@@ -152,16 +173,17 @@ void PeriodicSettling::step(bool keep_fields) {
     // would always leave one step of drift behind.
     double liquid_volume = 0;
     for (double v : coupling_.liquid_fraction()) liquid_volume += v;
+    // the impulse this step's correction gave the liquid: its force density on this step's liquid volume
+    correction_since_row_ += correction_[0] * liquid_volume;
     for (int a = 0; a < 3; ++a) {
-      const double applied = correction_[a] * last_liquid_volume_;
+      const double applied = correction_[a] * liquid_volume;
       const double d = mom[a] - prev_momentum_[a] - applied;
       drift_[a] = have_drift_ ? drift_[a] + 0.1 * (d - drift_[a]) : d;
-      correction_[a] = (-mom[a] - drift_[a]) / liquid_volume;
+      correction_[a] = (momentum0_[a] - mom[a] - drift_[a]) / liquid_volume;
       prev_momentum_[a] = mom[a];
     }
     have_drift_ = true;
     last_liquid_volume_ = liquid_volume;
-    correction_since_row_ += correction_[0] * liquid_volume;
   }
   for (int a = 0; a < 3; ++a) momentum_[a] = mom[a];
   liquid_mass_ = lm;
@@ -245,13 +267,14 @@ Sample PeriodicSettling::sample() {
   s.us_seen = (1.0 - phi) * std::abs(seen / N - mpx) / U;
   s.mean_ux = mux / U, s.mean_upx = mpx / U;
   // momentum, liquid mass and the largest speed were measured at the end of the step
-  for (int a = 0; a < 3; ++a) s.momentum[a] = momentum_[a] / (total_mass_ * U);
+  for (int a = 0; a < 3; ++a) s.momentum[a] = (momentum_[a] - momentum0_[a]) / (total_mass_ * U);
   s.momentum_correction_x = correction_since_row_ / (total_mass_ * U);
+  s.mass_correction = mass_correction_since_row_;
   s.liquid_mass = liquid_mass_ / liquid_mass0_;
   s.max_u_lattice = max_speed_;
   s.max_overlap_d = max_overlap_since_row_;
   s.clipped_cells = clipped_since_row_;
-  correction_since_row_ = 0, max_overlap_since_row_ = 0, clipped_since_row_ = 0;
+  correction_since_row_ = 0, max_overlap_since_row_ = 0, clipped_since_row_ = 0, mass_correction_since_row_ = 0;
   return s;
 }
 
@@ -270,6 +293,8 @@ void PeriodicSettling::save(io::H5Writer& w) const {
   w.put("remedy", {prev_momentum_[0], prev_momentum_[1], prev_momentum_[2], drift_[0], drift_[1], drift_[2],
                    last_liquid_volume_, have_drift_ ? 1.0 : 0.0, last_body_[0], last_body_[1], last_body_[2]});
   w.put_i64("clipped_since_row", {clipped_since_row_});
+  w.put("mass_remedy", {mass_correction_, mass_correction_since_row_});
+  w.put("momentum0", std::vector<double>(momentum0_, momentum0_ + 3));
   w.put_i64("pid", p_.id);  // storage order of the particle arrays above
   if (neighbours_ && !neighbours_->searched_x().empty()) {  // the Verlet list: its search positions
     w.put("neighbour_x", neighbours_->searched_x()), w.put("neighbour_y", neighbours_->searched_y());
@@ -325,6 +350,14 @@ void PeriodicSettling::load(const io::H5Reader& r) {
   for (int a = 0; a < 3; ++a) last_body_[a] = rem[8 + a];
   for (int a = 0; a < 3; ++a) prev_momentum_[a] = rem[a], drift_[a] = rem[3 + a];
   last_liquid_volume_ = rem[6], have_drift_ = rem[7] != 0.0;
+  if (r.has("mass_remedy")) {  // files written before the mass remedy have none: no correction pending
+    auto mr = expect(r.get_f64("mass_remedy"), 2, "mass_remedy");
+    mass_correction_ = mr[0], mass_correction_since_row_ = mr[1];
+  }
+  if (r.has("momentum0")) {  // older files: the box started at rest
+    auto m0 = expect(r.get_f64("momentum0"), 3, "momentum0");
+    std::copy(m0.begin(), m0.end(), momentum0_);
+  }
   // the pair list of the run's last search, in its order (files without one: a search next step)
   if (neighbours_ && r.has("neighbour_x"))
     neighbours_->restore(p_, expect(r.get_f64("neighbour_x"), N, "neighbour_x"),

@@ -24,6 +24,7 @@ struct Sample {
   double t; std::int64_t step;
   double us, us_seen, ux, uy, uz, upx, upy, upz, mean_ux, mean_upx;
   double momentum[3], momentum_correction_x, liquid_mass, max_u_lattice, max_overlap_d;
+  double mass_correction;  // relative liquid mass the mass remedy added since the last row (dimensionless)
   std::int64_t clipped_cells;
 };
 
@@ -53,6 +54,9 @@ class PeriodicSettling {
   PeriodicSettling(const RunSpec& spec, const LatticeUnits& lu);
   // Builds the initial packing (seeded) and puts liquid and particles at rest.
   void initialise();
+  // Right after initialise(): liquid and particles move together at (vx, vy, vz) (lattice units), a
+  // Galilean shift; the momentum remedy then keeps the total momentum at that initial value.
+  void shift_velocity(double vx, double vy, double vz);
   // keep_fields: also write the liquid's rho, u fields (sample(), snapshots); without it the step
   // moves 32 B a cell less. The populations, particles and sums are the same either way.
   void step(bool keep_fields = true);
@@ -107,8 +111,11 @@ class PeriodicSettling {
   double net_gravity_ = 0;        // -(rho_s - rho_m) g V_p on each particle
   double liquid_body_force_ = 0;  // g (rho_m - rho), per unit liquid volume (PHYSICS.md Sec. 5)
   double correction_[3] = {0, 0, 0};       // remedy: uniform force density on the liquid next step
-  double correction_since_row_ = 0;        // momentum added by the remedy since the last row (x)
+  double correction_since_row_ = 0;        // momentum the remedy added since the last row (x), as applied
+  double mass_correction_ = 0;             // mass remedy: relative density added to every cell next step
+  double mass_correction_since_row_ = 0;   // its relative corrections applied since the last row
   double prev_momentum_[3] = {0, 0, 0}, drift_[3] = {0, 0, 0}, last_liquid_volume_ = 0;
+  double momentum0_[3] = {0, 0, 0};  // the total momentum the remedy keeps (the initial one: 0 at rest)
   bool have_drift_ = false;
   double last_body_[3] = {0, 0, 0};  // liquid body force of the last step
   double momentum_[3] = {0, 0, 0}, liquid_mass_ = 0, max_speed_ = 0;  // measured at the end of the step
