@@ -217,6 +217,7 @@ Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>&
     std::vector<std::string> key;
     FlatSpec spec;
     double cost = 0, us = 0, err2 = 0;
+    double u_inf = NAN;  // lattice velocity: the spec's, or for 'auto' the one the run took (below)
     int n = 0;
     std::string bench;
     double ref = NAN, ref_err = NAN, dev = NAN, dev_finest = NAN;
@@ -233,6 +234,11 @@ Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>&
       Setting ns;
       ns.key = key;
       ns.spec = r.spec;
+      ns.u_inf = num(r.spec, "numerics.u_inf_lattice");
+      if (std::isnan(ns.u_inf) && r.cost->cell_updates > 0) {  // auto: d / (steps per d/u_inf)
+        const double d = num(r.spec, "numerics.d_over_dx"), nx = d / num(r.spec, "numerics.d_over_nx");
+        ns.u_inf = d * r.cost->simulated * (nx * nx * nx / 4.0) / r.cost->cell_updates;
+      }
       settings.push_back(ns);
       it = settings.end() - 1;
     }
@@ -268,9 +274,9 @@ Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>&
     const Setting* best = nullptr;
     for (auto& o : settings) {
       if (group_of(o) != group_of(s)) continue;
-      double dx = num(o.spec, "numerics.d_over_dx"), u = num(o.spec, "numerics.u_inf_lattice");
+      double dx = num(o.spec, "numerics.d_over_dx"), u = o.u_inf;
       if (!best || dx > num(best->spec, "numerics.d_over_dx") ||
-          (dx == num(best->spec, "numerics.d_over_dx") && u < num(best->spec, "numerics.u_inf_lattice")))
+          (dx == num(best->spec, "numerics.d_over_dx") && u < best->u_inf))
         best = &o;
     }
     s.finest = best == &s;
@@ -289,13 +295,13 @@ Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>&
   Table t;
   t.columns = setting_keys;
   t.columns.insert(t.columns.end(), {"runs", "core_s_per_d_over_u_inf", "us", "us_err", "benchmark", "reference",
-                                     "err_vs_benchmark_pct", "err_vs_finest_pct", "finest", "pareto"});
+                                     "err_vs_benchmark_pct", "err_vs_finest_pct", "finest", "pareto", "u_inf_lattice_used"});
   for (auto& s : settings) {
     std::vector<std::string> row = s.key;
     row.insert(row.end(), {std::to_string(s.n), n4(s.cost), n4(s.us), n4(std::sqrt(s.err2)), s.bench, n4(s.ref),
                            std::isnan(s.dev) ? "" : fmt::format("{:+.1f}", s.dev),
                            std::isnan(s.dev_finest) ? "" : fmt::format("{:+.1f}", s.dev_finest), s.finest ? "yes" : "",
-                           s.pareto ? "yes" : ""});
+                           s.pareto ? "yes" : "", std::isnan(s.u_inf) ? "" : fmt::format("{:.4g}", s.u_inf)});
     t.add(row);
   }
   return t;

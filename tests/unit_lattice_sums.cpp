@@ -1,7 +1,9 @@
-// The liquid sums the lattice step computes (LatticeSums: mass, momentum with the half force, largest
-// |u|^2) and the steps that do not write the rho, u fields: the populations and the sums are the
-// same bytes with and without the fields, the sums agree with a plain sum over the fields, and they
-// do not depend on the thread count.
+// The liquid sums the lattice step computes (LatticeSums: mass and momentum of the post-collision
+// populations, with the halves of the force and of the mass source the collision's rho, u do not
+// carry; largest |u|^2) and the steps that do not write the rho, u fields: the populations and the
+// sums are the same bytes with and without the fields, the sums agree with a plain sum over the
+// populations they describe (and, without a mass source, over the fields), and they do not depend
+// on the thread count.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -10,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "lattice/d3q19.hpp"
 #include "lattice/lattice.hpp"
 
 using namespace slurry;
@@ -66,9 +69,40 @@ LatticeSums flat_sums(const Lattice& lat, const LatticeSources& s, LatticeSums& 
 }
 }  // namespace
 
+// With the mass source (and the remedy's mass correction): the sums are those of the post-collision
+// populations, sum phi_c sum_q f*_q and sum phi_c sum_q c_q f*_q, written out plainly here.
+TEST(LatticeSums, AgreeWithAPlainSumOverThePostCollisionPopulations) {
+  using namespace d3q19;
+  const Case c({10, 7, 6});
+  LatticeSources s = c.sources();
+  s.mass_correction = 3e-4;
+  Lattice lat(c.g, 0.6, kMagic);
+  lat.initialise_fields(c.rho, c.ux, c.uy, c.uz);
+  for (int t = 0; t < 5; ++t) lat.step(s);
+  const std::vector<double> f = lat.populations();
+  const std::size_t n = c.phic.size();
+  LatticeSums ref, mag;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double p = c.phic[i];
+    for (int q = 0; q < Q; ++q) {
+      const double v = p * f[q * n + i];
+      ref.mass += v, mag.mass += std::abs(v);
+      const int cq[3] = {cx[q], cy[q], cz[q]};
+      for (int a = 0; a < 3; ++a) ref.momentum[a] += cq[a] * v, mag.momentum[a] += std::abs(cq[a] * v);
+    }
+  }
+  // Another summation order and another (algebraically equal) grouping of the collision's terms:
+  // 420 cells x 19 terms, so ~1e4 eps of the magnitudes; 1e-12 leaves a factor 4 of margin, while
+  // the halves of the source the sums add (S ~ 1e-3 per cell here) are 1e-4 of the mass.
+  EXPECT_NEAR(lat.sums().mass, ref.mass, 1e-12 * mag.mass);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(lat.sums().momentum[a], ref.momentum[a], 1e-12 * mag.momentum[a]) << a;
+}
+
+// Without a mass source the sums are those of the collision's fields with the other half force.
 TEST(LatticeSums, AgreeWithAPlainSumOverTheFields) {
   const Case c({10, 7, 6});
-  const LatticeSources s = c.sources();
+  LatticeSources s = c.sources();
+  s.mass_source = false;
   Lattice lat(c.g, 0.6, kMagic);
   lat.initialise_fields(c.rho, c.ux, c.uy, c.uz);
   for (int t = 0; t < 5; ++t) lat.step(s);

@@ -1,5 +1,6 @@
 // Test 7: every corner of phi {0.3, 0.5} x Re_inf {0.1, 10} x d/Delta {0.75, 2} x lambda/d {1, 3}
-// either runs 5 d/u_inf with no NaN and inside the speed guard, or is refused up front with a
+// with the default numerics (u_inf_lattice: auto) either runs 30 d/u_inf (the fluctuations peak near
+// 10) with no NaN, inside the speed guard and near the overlap target, or is refused up front with a
 // message that names the knob to turn.
 #include <gtest/gtest.h>
 
@@ -29,17 +30,25 @@ TEST_P(StabilityCorner, RunsOrIsRefused) {
   }
   PeriodicSettling scene(spec, lu);
   scene.initialise();
-  const auto steps = std::llround(5 * lu.steps_per_time_unit);
-  double max_u = 0;
+  const auto steps = std::llround(30 * lu.steps_per_time_unit);
+  double max_u = 0, max_overlap = 0;
   for (long i = 1; i <= steps && scene.failure().empty(); ++i) {
-    scene.step();
-    if (i % lu.sample_interval == 0) max_u = std::max(max_u, scene.sample().max_u_lattice);
+    scene.step_as_scheduled();
+    if (i % lu.sample_interval == 0) {
+      const Sample s = scene.sample();
+      max_u = std::max(max_u, s.max_u_lattice), max_overlap = std::max(max_overlap, s.max_overlap_d);
+    }
   }
   EXPECT_TRUE(scene.failure().empty()) << scene.failure();
   EXPECT_LT(max_u, spec.speed_guard);
-  std::cout << fmt::format("ran 5 d/u_inf: tau = {:.4f}, max |u| = {:.4f} Delta/Delta_t (guard {})\n", lu.tau, max_u,
-                           spec.speed_guard);
-  RecordProperty("outcome", fmt::format("ran, tau {:.4f}, max_u {:.4f}", lu.tau, max_u));
+  // auto aims the peak overlap at numerics.overlap_target (1e-2 d) with a model fitted at the base
+  // case; at the corners it must hold to within 2x (the paper's figure is below 1e-2 d).
+  EXPECT_LT(max_overlap, 2 * spec.overlap_target);
+  std::cout << fmt::format("ran 30 d/u_inf: u_inf_lattice = {:.4g} ({}), tau = {:.4f}, max |u| = {:.4f} Delta/Delta_t "
+                           "(guard {}), max overlap {:.4f} d (expected {:.4f})\n", lu.u_inf, lu.u_inf_limit, lu.tau, max_u,
+                           spec.speed_guard, max_overlap, lu.expected_peak_overlap);
+  RecordProperty("outcome", fmt::format("ran, u_inf {:.4g}, tau {:.4f}, max_u {:.4f}, overlap {:.4f}", lu.u_inf, lu.tau,
+                                        max_u, max_overlap));
 }
 
 static std::vector<Corner> corners() {
@@ -58,10 +67,11 @@ INSTANTIATE_TEST_SUITE_P(Extremes, StabilityCorner, ::testing::ValuesIn(corners(
 });
 
 // A refused corner is not a dead end: the window the refusal quotes runs. phi = 0.3, Re_inf = 0.1,
-// d = 0.75 Delta, lambda = d (least smooth phi_c) at 95% of the largest accepted u_inf_lattice.
+// d = 0.75 Delta, lambda = d (least smooth phi_c), asked for at u_inf_lattice 0.02 (an explicit value
+// outside the window is refused), run at 95% of the largest accepted u_inf_lattice.
 TEST(StabilityWindow, RefusedCornerRunsInsideTheQuotedWindow) {
   auto probe = test::spec_with({"suspension.solids_fraction=0.3", "suspension.re_inf=0.1", "numerics.d_over_dx=0.75",
-                                "numerics.lambda_over_d=1"});
+                                "numerics.lambda_over_d=1", "numerics.u_inf_lattice=0.02"});
   EXPECT_THROW(derive_lattice_units(probe), SpecError);
   const VelocityWindow w = stable_u_inf_window(probe);
   ASSERT_LT(w.lo, w.hi);

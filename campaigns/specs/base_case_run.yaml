@@ -9,7 +9,7 @@ suspension:
 numerics:
   d_over_dx: 1.0
   lambda_over_d: 1.5
-  u_inf_lattice: 0.02
+
 physics:
   drag:
     beta: 2.65

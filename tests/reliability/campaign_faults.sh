@@ -169,6 +169,7 @@ name: div
 root: $D/root
 base:
   suspension: {d_over_nx: 0.125}
+  numerics: {u_inf_lattice: 0.02}   # the speeds the guard of 0.015 trips at
   run: {duration: 4, sample_every: 0.1, restart_every: 1, threads: 1, progress_every: 1000}
 sweep:
   numerics.speed_guard: [0.015, 0.25]
