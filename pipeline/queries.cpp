@@ -234,9 +234,10 @@ Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>&
       Setting ns;
       ns.key = key;
       ns.spec = r.spec;
-      ns.u_inf = num(r.spec, "numerics.u_inf_lattice");
+      const FlatSpec full = resolve(r.spec);  // the schema's defaults for the keys the run left out
+      ns.u_inf = num(full, "numerics.u_inf_lattice");
       if (std::isnan(ns.u_inf) && r.cost->cell_updates > 0) {  // auto: d / (steps per d/u_inf)
-        const double d = num(r.spec, "numerics.d_over_dx"), nx = d / num(r.spec, "numerics.d_over_nx");
+        const double d = num(full, "numerics.d_over_dx"), nx = d / num(full, "suspension.d_over_nx");
         ns.u_inf = d * r.cost->simulated * (nx * nx * nx / 4.0) / r.cost->cell_updates;
       }
       settings.push_back(ns);
@@ -274,9 +275,9 @@ Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>&
     const Setting* best = nullptr;
     for (auto& o : settings) {
       if (group_of(o) != group_of(s)) continue;
-      double dx = num(o.spec, "numerics.d_over_dx"), u = o.u_inf;
-      if (!best || dx > num(best->spec, "numerics.d_over_dx") ||
-          (dx == num(best->spec, "numerics.d_over_dx") && u < best->u_inf))
+      double dx = num(resolve(o.spec), "numerics.d_over_dx"), u = o.u_inf;
+      if (!best || dx > num(resolve(best->spec), "numerics.d_over_dx") ||
+          (dx == num(resolve(best->spec), "numerics.d_over_dx") && u < best->u_inf))
         best = &o;
     }
     s.finest = best == &s;
