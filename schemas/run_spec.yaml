@@ -67,7 +67,7 @@ keys:
     min: 0.001
     max: 0.2
     unit: "d"
-    doc: "The largest contact overlap that numerics.u_inf_lattice: auto aims for (the paper's figure is below 1e-2 d). Estimated as 2.3 x the overlap under one particle's net weight plus 0.24 u_inf t_c / (pi d) (a collision at 0.24 u_inf), fitted to the base case's peak overlap at u_inf_lattice 0.02, 0.01 and 0.005 (docs: issue 21); slurry info prints the estimate (expected_peak_overlap_d), the time series the measured max_overlap_d. A larger target trades overlap for fewer steps."
+    doc: "The largest contact overlap that numerics.u_inf_lattice: auto aims for (the paper's figure is below 1e-2 d). Estimated as 2.0 x the overlap under one particle's net weight plus 0.39 u_inf t_c / (pi d) (a collision at 0.39 u_inf), fitted to the base case's peak overlap over 150 d/u_inf at u_inf_lattice 0.02 and 0.0086 (solver/scenes/lattice_units.cpp); slurry info prints the estimate (expected_peak_overlap_d), the time series the measured max_overlap_d. A larger target trades overlap for fewer steps."
   numerics.trt_magic:
     type: number
     default: 0.1875

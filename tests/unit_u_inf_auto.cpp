@@ -20,9 +20,10 @@ TEST(UInfAuto, BaseCaseIsSetByTheOverlapTargetAndMeetsEveryLimit) {
   EXPECT_EQ(lu.u_inf_limit, "overlap_target");
   EXPECT_NEAR(lu.expected_peak_overlap, spec.overlap_target, 1e-9);
   EXPECT_GT(expected_peak_overlap(spec, lu, 1.01 * lu.u_inf), spec.overlap_target);
-  // the value: 0.0085 (2.35x the steps of 0.02; PHYSICS.md Sec. 6 found ~0.02 from the weight alone)
-  EXPECT_GT(lu.u_inf, 0.008);
-  EXPECT_LT(lu.u_inf, 0.009);
+  // the value: 0.0067 (3x the steps of 0.02; PHYSICS.md Sec. 6 found ~0.02 from the weight alone,
+  // but the peak overlap comes from collisions as much as from stacked weight)
+  EXPECT_GT(lu.u_inf, 0.0062);
+  EXPECT_LT(lu.u_inf, 0.0072);
   EXPECT_LE(lu.weight_overlap, spec.max_weight_overlap);
   EXPECT_LE(lu.lubrication_damping, spec.max_lubrication_damping);
   EXPECT_GE(lu.tau - 0.5, spec.min_tau_margin);

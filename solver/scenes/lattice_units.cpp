@@ -98,10 +98,12 @@ namespace {
 // numerics.u_inf_lattice: auto picks at most this (u_inf at Mach 0.087; the suspension's speeds stay
 // well below u_inf, and the speed guard watches the real maximum).
 constexpr double kAutoCeiling = 0.05;
-// The overlap model (fitted to the base case, d = Delta, lambda 1.5 d: peak max_overlap_d 0.031-0.036
-// at u_inf_lattice 0.02, 0.012 at 0.01, 0.005 at 0.005, over 20-150 d/u_inf): a stack of ~2.3 net
-// weights, and head-on collisions at ~0.24 u_inf, which overlap by v t_c / pi.
-constexpr double kStackedWeights = 2.3, kCollisionSpeed = 0.24;
+// The overlap model, fitted to the base case's peak max_overlap_d over 150 d/u_inf (d = Delta,
+// lambda/d 1-3, seeds 1-3; bench/model_ab.sh): 0.028-0.040 at u_inf_lattice 0.02 (largest 0.040) and
+// 0.0117-0.0134 at 0.0086: a stack of ~2 net weights, and collisions at ~0.39 u_inf, which overlap
+// by v t_c / pi. At the runs' own lengths it also bounds the shorter runs at 0.01 (0.012 in 22
+// d/u_inf) and 0.005 (0.005 in 12).
+constexpr double kStackedWeights = 2.0, kCollisionSpeed = 0.39;
 
 // auto: the largest u_inf meeting every limit; names the binding one. Throws when none does.
 double choose_u_inf(const RunSpec& s, std::string& limit) {
