@@ -79,7 +79,8 @@ void Lubrication::solve(Particles& p, const std::vector<Pair>& pairs, const int*
   const int B = (P + kBlock - 1) / kBlock;
   w.partial.assign(B, 0.0);
   // Compact copies: the pairs' normals and ends, and per involved particle its lubricated pairs in
-  // pair order (CSR; entry k + 1 where the particle is j, -(k + 1) where it is i).
+  // pair order (CSR: the pair's index, and +1 where the particle is j, -1 where it is i, as a
+  // factor: a branch on the sign would be mispredicted half the time).
   w.nx.resize(P), w.ny.resize(P), w.nz.resize(P), w.end_i.resize(P), w.end_j.resize(P);
   w.cstart.assign(M + 1, 0);
   for (int k = 0; k < P; ++k) {
@@ -89,13 +90,17 @@ void Lubrication::solve(Particles& p, const std::vector<Pair>& pairs, const int*
     ++w.cstart[w.end_i[k] + 1], ++w.cstart[w.end_j[k] + 1];
   }
   for (int a = 0; a < M; ++a) w.cstart[a + 1] += w.cstart[a];
-  w.centry.resize(2 * std::size_t(P));
+  w.centry.resize(2 * std::size_t(P)), w.csign.resize(2 * std::size_t(P));
   w.cfill.assign(w.cstart.begin(), w.cstart.end() - 1);
-  for (int k = 0; k < P; ++k) w.centry[w.cfill[w.end_i[k]]++] = -(k + 1), w.centry[w.cfill[w.end_j[k]]++] = k + 1;
+  for (int k = 0; k < P; ++k) {
+    const int a = w.cfill[w.end_i[k]]++, b = w.cfill[w.end_j[k]]++;
+    w.centry[a] = k, w.csign[a] = -1.0, w.centry[b] = k, w.csign[b] = 1.0;
+  }
   const int* const end_i = w.end_i.data();
   const int* const end_j = w.end_j.data();
   const int* const cstart = w.cstart.data();
   const int* const centry = w.centry.data();
+  const double* const csign = w.csign.data();
   const double *const nx = w.nx.data(), *const ny = w.ny.data(), *const nz = w.nz.data();
   double *const Ux = w.ux.data(), *const Uy = w.uy.data(), *const Uz = w.uz.data();
 
@@ -105,8 +110,8 @@ void Lubrication::solve(Particles& p, const std::vector<Pair>& pairs, const int*
     for (int a = 0; a < M; ++a) {
       double sx = 0, sy = 0, sz = 0;
       for (int q = cstart[a]; q < cstart[a + 1]; ++q) {
-        const int e = centry[q], k = (e > 0 ? e : -e) - 1;
-        const double s = e > 0 ? v[k] : -v[k];
+        const int k = centry[q];
+        const double s = csign[q] * v[k];
         sx += s * nx[k], sy += s * ny[k], sz += s * nz[k];
       }
       Ux[a] = sx, Uy[a] = sy, Uz[a] = sz;

@@ -71,6 +71,7 @@ struct Lubrication {
     std::vector<double> inv_beta, rhs, x, r, z, d, Ad;  // per lubricated pair
     std::vector<double> nx, ny, nz;                    // per lubricated pair: its normal
     std::vector<int> cstart, centry, cfill;            // per involved particle: its lubricated pairs (CSR)
+    std::vector<double> csign;                         // per CSR entry: +1 (the particle is j) or -1 (i)
     std::vector<int> involved;                         // particles with a lubricated pair, in index order
     std::vector<int> pos;                              // per particle: its index in involved, or -1
     std::vector<int> end_i, end_j;                     // per lubricated pair: its particles' indices in involved
