@@ -93,14 +93,23 @@ SeriesStats window_stats(const std::vector<double>& x, std::size_t start, double
   double mean = 0;
   for (std::size_t i = s.start; i < x.size(); ++i) mean += x[i];
   mean /= s.n;
-  double var = 0;
-  for (std::size_t i = s.start; i < x.size(); ++i) var += (x[i] - mean) * (x[i] - mean);
+  double var = 0, largest = 0;
+  for (std::size_t i = s.start; i < x.size(); ++i)
+    var += (x[i] - mean) * (x[i] - mean), largest = std::max(largest, std::abs(x[i]));
   var = s.n > 1 ? var / (s.n - 1) : 0;
   s.mean = mean;
-  s.tau_int = tau_int_sokal(x, s.start);
-  s.n_eff = s.n / s.tau_int;
-  s.err = std::sqrt(var / s.n_eff);
-  s.err_batch = batch_means_error(x, s.start);
+  if (std::sqrt(var) <= kConstantRelSpread * largest) {
+    // Constant to the resolution of series.csv: what spread there is, is round-off of the mean
+    // (~1e-17), and the two error estimates would compare round-off with round-off.
+    s.tau_int = 1;
+    s.n_eff = static_cast<double>(s.n);
+    s.err = s.err_batch = 0;
+  } else {
+    s.tau_int = tau_int_sokal(x, s.start);
+    s.n_eff = s.n / s.tau_int;
+    s.err = std::sqrt(var / s.n_eff);
+    s.err_batch = batch_means_error(x, s.start);
+  }
   if (s.n_eff < min_n_eff) s.flags.push_back("not_steady");
   if (s.n < 40 || s.n < 50 * s.tau_int) s.flags.push_back("short_window");  // tau itself is uncertain
   if (s.err > 0 && std::isfinite(s.err_batch) && (s.err_batch > 2 * s.err || s.err_batch < 0.5 * s.err))

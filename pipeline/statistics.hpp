@@ -8,6 +8,11 @@
 
 namespace slurry::pipe {
 
+// A window whose standard deviation is at most this fraction of its largest |value| is constant:
+// series.csv holds 10 significant digits ({:.9e}, solver/io/series.cpp), so a smaller spread cannot
+// be a measured fluctuation. Its err and err_batch are 0 and it carries no err_mismatch flag.
+inline constexpr double kConstantRelSpread = 1e-9;
+
 struct SeriesStats {
   double mean = 0, err = 0, err_batch = 0;
   double tau_int = 1;     // statistical inefficiency g = 1 + 2 sum rho(k), in samples

@@ -88,3 +88,22 @@ TEST(Statistics, MserFindsAStepChange) {
   EXPECT_GE(d, 150u);
   EXPECT_LE(d, 160u);
 }
+
+TEST(Statistics, ConstantSeriesHasZeroErrorAndNoMismatch) {
+  // A uniform-mapping run: the value is the same in every sample, up to the last bit of the
+  // mean's round-off (before kConstantRelSpread, err came out ~1e-17 and err_mismatch was set).
+  std::vector<double> x(4000, 0.1523);
+  for (std::size_t i = 0; i < x.size(); i += 3) x[i] = std::nextafter(0.1523, 1.0);
+  SeriesStats s = analyse(x);
+  EXPECT_EQ(s.err, 0.0);
+  EXPECT_EQ(s.err_batch, 0.0);
+  EXPECT_NEAR(s.mean, 0.1523, 1e-12);  // the sum of 4000 terms rounds at ~n eps |x|
+  EXPECT_EQ(s.flags_text().find("err_mismatch"), std::string::npos) << s.flags_text();
+  EXPECT_EQ(s.flags_text().find("not_steady"), std::string::npos) << s.flags_text();
+  // Values that differ only in series.csv's 10th digit are constant too; a spread of 1e-6 is not.
+  std::vector<double> y(4000);
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = 0.1523 * (1 + 3e-10 * ((i * 7919) % 3 - 1.0));
+  EXPECT_EQ(window_stats(y, 0).err, 0.0);
+  auto z = synth(4000, 0.1523, 0, 0, 0.0, 1e-6, 4);
+  EXPECT_GT(window_stats(z, 0).err, 0.0);
+}
