@@ -22,6 +22,7 @@
 #include "queries.hpp"
 #include "report.hpp"
 #include "util.hpp"
+#include "views.hpp"
 
 namespace fs = std::filesystem;
 using namespace slurry::pipe;
@@ -213,9 +214,9 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", g.verbose, "Debug logging");
   app.add_flag("-q,--quiet", g.quiet, "Warnings and errors only");
 
-  std::string spec, camp, run_arg, where, format = "table", bench, out_dir, until;
+  std::string spec, camp, run_arg, where, format = "table", bench, out_dir, until, columns;
   int jobs = 1, lines = 0;
-  bool dry = false, watch = false, failed = false, diverged = false;
+  bool dry = false, watch = false, failed = false, diverged = false, all_columns = false;
   std::vector<std::string> cancel_runs;
   double progress_every = 2.0;
 
@@ -262,7 +263,9 @@ int main(int argc, char** argv) {
   auto* results = app.add_subcommand("results", "One row per run: swept keys, observables (mean, err, n_eff), cost");
   results->add_option("campaign", camp, "Campaign name or spec")->required();
   results->add_option("--where", where, "Filter, e.g. 'numerics.d_over_dx=1 and status=done'");
-  results->add_option("--format", format, "table|csv|json|md");
+  results->add_option("--format", format, "table (the few columns below; default), csv|json (every column), md");
+  auto* columns_opt = results->add_option("--columns", columns, "Only these columns, by their stable names (e.g. run,us,us_err,tau_int_us)");
+  results->add_flag("--all", all_columns, "Every column (the stable names of CSV/JSON)")->excludes(columns_opt);
 
   auto* compare = app.add_subcommand("compare", "Each run against the benchmark values matching its parameters");
   compare->add_option("campaign", camp, "Campaign name or spec")->required();
@@ -341,15 +344,15 @@ int main(int argc, char** argv) {
             spdlog::warn("campaign {}: job states not refreshed: {}", n, e.what());
           }
           auto v = load_views(db, n);
-          std::map<std::string, int> counts;
-          for (auto& r : v) {
-            counts[r.row.state]++;
-            if (r.row.state != "done" && r.row.state != "not_steady") ++unfinished;
-          }
-          std::string summary;
-          for (auto& [s, k] : counts) summary += fmt::format(" {} {}", k, s);
-          if (format == "table" || format == "md") out += fmt::format("# campaign {} ({} runs):{}\n", n, v.size(), summary);
-          out += status_table(v).render(format);
+          int here = 0;
+          for (auto& r : v)
+            if (r.row.state != "done" && r.row.state != "not_steady") ++here;
+          unfinished += here;
+          if (format == "table" || format == "md") out += fmt::format("# campaign {}: {}\n", n, state_counts(v));
+          Table st = status_table(v);
+          if (format == "table") st = drop_empty_columns(st, {"job", "job_state", "steps_per_s", "eta_s", "reason"});
+          out += st.render(format);
+          if (format == "table") out += status_hint(n, v) + "\n";
         }
         if (watch && ::isatty(1)) std::cout << "\033[H\033[2J";
         std::cout << out << std::flush;
@@ -452,16 +455,29 @@ int main(int argc, char** argv) {
       Db db(l.db);
       auto v = load_views(db, l.name);
       if (*results) {
-        std::cout << filter_rows(results_table(v), where).render(format);
+        Table full = filter_rows(results_table(v), where);
+        if (!columns.empty()) std::cout << select_columns(full, columns).render(format);
+        else if (all_columns || format == "csv" || format == "json") std::cout << full.render(format);
+        else std::cout << results_view(full, v).render(format) << (format == "table" ? "\n" + results_legend() : "");
         return kOk;
       }
       auto b = load_benchmarks(bench_dir());
+      const auto keys = swept_keys(v);
       if (*compare) {
-        std::cout << filter_rows(compare_table(v, b, bench), where).render(format == "table" ? "md" : format);
+        Table full = filter_rows(compare_table(v, b, bench), where);
+        if (format != "table") std::cout << full.render(format);
+        else std::cout << compare_headline(full) << "\n" << compare_view(full, keys).render("table")
+                       << "\nvalue, reference: / u_inf (dimensionless) ± one standard error; dev_%: (value - reference) / reference\n"
+                          "in %; z: the deviation over the combined error. Source and every column: --format md|csv|json.\n";
         return kOk;
       }
       if (*cost) {
-        std::cout << cost_table(v, b, bench).render(format == "table" ? "md" : format);
+        Table full = cost_table(v, b, bench);
+        if (format != "table") std::cout << full.render(format);
+        else std::cout << cost_headline(full) << "\n" << cost_view(full).render("table")
+                       << "\ncore_s per d/u_inf: CPU core-seconds per unit of simulated time; us / u_inf ± one standard error.\n"
+                          "err_%: against the benchmark named; vs_finest_%: against the finest resolution of the same other keys;\n"
+                          "pareto: no other setting is both cheaper and more accurate. Every column: --format md|csv|json.\n";
         return kOk;
       }
       if (out_dir.empty()) out_dir = (fs::path(l.db).parent_path() / "report").string();

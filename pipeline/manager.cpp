@@ -665,31 +665,28 @@ void Manager::print_progress(std::size_t queued, bool final_line) {
   std::size_t done = 0, total = planned_.size();
   for (auto& p : planned_)
     if (auto row = db_->run(p.id); row && (row->state == "done" || row->state == "not_steady")) ++done;
-  std::string line = fmt::format("[campaign {}] {}/{} done, {} running, {} queued", spec_.name, done, total,
-                                 active_.size(), queued);
-  double eta = 0;
+  std::string head = fmt::format("[campaign {}] {}/{} done, {} running, {} queued, {} elapsed", spec_.name, done, total,
+                                 active_.size(), queued, human_duration(now_unix() - started_));
+  std::vector<std::string> lines;
   for (auto& a : active_) {
     auto pr = read_progress((fs::path(a.dir) / "progress.json").string());
+    std::string l = run_progress_line(a.run_id, a.command, pr);
     if (!a.job_id.empty()) {
       auto st = exec_->states();
       auto it = st.find(a.job_id);
-      line += fmt::format(" | {} job {} {}", a.run_id.substr(0, 8), a.job_id, it == st.end() ? "" : it->second.state);
-      if (pr) line += fmt::format(" {:.0f}/{:.0f}", pr->step, pr->total_steps);
-      if (pr) eta = std::max(eta, pr->eta_s);
-      continue;
+      l += fmt::format("  ({} job {} {})", exec_->name(), a.job_id, it == st.end() ? "" : it->second.state);
     }
-    if (!pr) {
-      line += fmt::format(" | {} starting", a.run_id.substr(0, 8));
-      continue;
-    }
-    double pct = pr->total_steps > 0 ? 100.0 * pr->step / pr->total_steps : 0;
-    line += fmt::format(" | {} {} {:.0f}/{:.0f} ({:.0f}%) {:.0f} steps/s ETA {:.0f}s", a.run_id.substr(0, 8), a.command,
-                        pr->step, pr->total_steps, pct, pr->steps_per_s, pr->eta_s);
-    eta = std::max(eta, pr->eta_s);
+    lines.push_back(l);
   }
-  if (!active_.empty()) line += fmt::format(" | ETA(active) {:.0f}s", eta);
-  if (::isatty(2)) fmt::print(stderr, "\r\033[K{}{}", line, final_line ? "\n" : "");
-  else fmt::print(stderr, "{}\n", line);
+  if (live_on_) {  // a terminal: the block is redrawn in place by run()'s loop
+    live_text_.clear();
+    if (final_line) return;
+    live_text_ = head + "\n";
+    for (auto& l : lines) live_text_ += "  " + l + "\n";
+    return;
+  }
+  fmt::print(stderr, "{}\n", head);
+  for (auto& l : lines) fmt::print(stderr, "[campaign {}]   {}\n", spec_.name, l);
   std::fflush(stderr);
 }
 
@@ -709,12 +706,15 @@ int Manager::run() {
       spdlog::warn("run {}: {}", p.id, p.note);
     else if (p.action == "running" && !p.note.empty() && !p.note.starts_with("held by") && !p.note.starts_with(exec_->name() + " "))
       spdlog::warn("run {}: in {}; follow it with `campaign status` or the executor that holds it", p.id, p.note);
+  started_ = now_unix();
+  live_on_ = opts_.progress_every > 0 && ::isatty(2);
   collect();  // jobs already in the batch system: followed like the ones submitted now
   std::size_t qi = 0;
   double last_beat = now_unix(), last_progress = 0, last_wait_note = 0;
   bool stopping = false;
   const bool detached = exec_->detached();
   while (true) {
+    if (live_on_) live_.clear();  // log lines of this pass go where the progress block was
     if (stop_requested() && !stopping) {
       stopping = true;
       if (detached) {
@@ -786,8 +786,10 @@ int Manager::run() {
       last_progress = now;
     }
     if (finished) break;
+    if (live_on_ && !live_text_.empty()) live_.draw(live_text_);
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
+  if (live_on_) live_.clear();
   int bad = 0;
   std::size_t nsteady = 0, held = 0;
   for (auto& p : planned_) {
@@ -802,6 +804,13 @@ int Manager::run() {
                  held, exec_->name(), spec_.name, spec_.name);
   if (nsteady) spdlog::warn("{} run(s) not steady by their end (see `campaign status`)", nsteady);
   if (bad) spdlog::warn("{} of {} run(s) not finished", bad, planned_.size());
+  if (!(detached && !opts_.wait) && spdlog::should_log(spdlog::level::info)) {
+    std::map<std::string, int> counts;
+    for (auto& p : planned_)
+      if (auto row = db_->run(p.id)) counts[row->state]++;
+    fmt::print(stderr, "{}", submit_summary(spec_.name, counts, now_unix() - started_, paths_.root, paths_.db));
+    std::fflush(stderr);
+  }
   return bad ? kRunsFailed : kOk;
 }
 

@@ -10,6 +10,7 @@
 #include "campaign_spec.hpp"
 #include "database.hpp"
 #include "executor.hpp"
+#include "progress_view.hpp"
 #include "series.hpp"
 #include "statistics.hpp"
 
@@ -94,6 +95,10 @@ class Manager {
   std::vector<Active> active_;
   std::string host_;
   long long pid_;
+  double started_ = 0;        // when run() began (unix s)
+  bool live_on_ = false;      // stderr is a terminal: the progress block is redrawn in place
+  LiveBlock live_{stderr};
+  std::string live_text_;     // the block's text, refreshed every --progress-every s
 
   // Claims a run and prepares its attempt (input, command); nullopt if it is not to run now.
   std::optional<Prepared> prepare(const PlannedRun& p, int n_extend, int n_resubmit);

@@ -15,6 +15,7 @@
 
 #include "series.hpp"
 #include "util.hpp"
+#include "views.hpp"
 
 namespace fs = std::filesystem;
 
@@ -138,6 +139,42 @@ std::string md_escape_cols(const Table& t, const std::vector<std::string>& keep)
   return s.render("md");
 }
 
+// Cost against accuracy per setting (cost table rows): x core-seconds per d/u_inf, y the error of
+// us in % against the benchmark named in the row (else the finest setting), with error bars of one
+// standard error; the dashed line is the benchmark itself. Pareto settings are filled.
+bool cost_accuracy_plot(const Table& cost, const fs::path& dir) {
+  std::vector<std::string> keys;
+  for (auto& c : cost.columns) {
+    if (c == "runs") break;
+    keys.push_back(c);
+  }
+  auto at = [&](const std::vector<std::string>& r, const std::string& c) { return r[cost.col(c)]; };
+  auto dbl = [](const std::string& x) { return x.empty() ? NAN : std::stod(x); };
+  std::ofstream f(dir / "cost_accuracy.dat");
+  f << "# core_s_per_d_over_u_inf err_pct err_err_pct pareto label\n";
+  int n = 0;
+  for (auto& r : cost.rows) {
+    double dev = dbl(at(r, "err_vs_benchmark_pct")), us = dbl(at(r, "us")), ue = dbl(at(r, "us_err")), ref = dbl(at(r, "reference"));
+    if (std::isnan(dev)) dev = dbl(at(r, "err_vs_finest_pct")), ref = us;
+    if (std::isnan(dev) || !(us > 0)) continue;
+    std::string label;
+    for (auto& k : keys) label += (label.empty() ? "" : ",") + k.substr(k.rfind('.') + 1) + "=" + at(r, k);
+    f << fmt::format("{} {} {} {} \"{}\"\n", at(r, "core_s_per_d_over_u_inf"), dev, 100 * ue / ref, at(r, "pareto") == "yes" ? 1 : 0,
+                     label.empty() ? "all" : label);
+    ++n;
+  }
+  f.close();  // gnuplot reads it next
+  if (n == 0) return false;
+  std::string body = fmt::format(
+      "set logscale x\nset xlabel 'core-seconds per d/u_inf (CPU time)'\nset ylabel 'error of us / %'\nset key top right\n"
+      "set grid\nset offsets graph 0.1, graph 0.3, graph 0.1, graph 0.1\n"
+      "plot 0 w l lc rgb 'gray' dt 2 t 'benchmark', "
+      "'cost_accuracy.dat' u 1:2:3 w yerrorbars pt 6 lc rgb 'black' t 'setting (± 1 standard error)', "
+      "'' u 1:($4 > 0 ? $2 : NaN) w p pt 7 ps 1.5 lc rgb 'red' t 'Pareto front', "
+      "'' u 1:2:5 w labels offset 0,1.2 font ',8' notitle\n");
+  return gnuplot(dir, "cost_accuracy", body, "900,560");
+}
+
 }  // namespace
 
 std::string write_report(const std::string& campaign, const std::vector<RunView>& v, const std::vector<BenchmarkSet>& b,
@@ -146,7 +183,25 @@ std::string write_report(const std::string& campaign, const std::vector<RunView>
   fs::create_directories(dir);
   auto keys = swept_keys(v);
   std::vector<std::string> pngs;
-  std::string md = fmt::format("# Campaign `{}`\n\nGenerated {} by `campaign report`. {} runs.\n\n", campaign, now_iso(), v.size());
+  std::string md = fmt::format("# Campaign `{}`\n\n{}. Generated {} by `campaign report {}`.\n\n", campaign, state_counts(v),
+                               now_iso(), campaign);
+  // The answer first: each run against its benchmarks, then cost against accuracy.
+  Table cmp = compare_table(v, b, "");
+  Table cost = cost_table(v, b, "");
+  md += "## Against the benchmarks\n\n";
+  for (auto& l : split(compare_headline(cmp), '\n'))
+    if (!l.empty()) md += "- " + l + "\n";
+  md += "\n" + compare_view(cmp, keys).render("md") +
+        "\n`value`, `reference`: / u_inf (dimensionless) ± one standard error; `dev_%`: (value - reference) / reference; "
+        "`z`: the deviation over the combined error.\n\n";
+  md += "## Cost against accuracy\n\n";
+  for (auto& l : split(cost_headline(cost), '\n'))
+    if (!l.empty()) md += "- " + l + "\n";
+  if (cost_accuracy_plot(cost, dir))
+    md += "\n![cost against accuracy](cost_accuracy.png)\n\nEach point is a setting (swept keys without `run.seed`); error bars: one "
+          "standard error of `us` in % of the reference; red: the Pareto front (no other setting is both cheaper and more "
+          "accurate). Reproduce: `campaign report " + campaign + "`; the data is `cost_accuracy.dat`.\n";
+  md += "\n# Detail\n\n";
   std::map<std::string, int> counts;
   for (auto& r : v) counts[r.row.state]++;
   md += "| state | runs |\n|---|---|\n";
@@ -217,8 +272,12 @@ std::string write_report(const std::string& campaign, const std::vector<RunView>
     if (!v.empty())
       for (auto& set : b)
         for (auto& ref : references_for(set, v.front().spec))
-          if (ref.observable == "us" && (set.name == "paper_resolved" || set.kind == "correlation"))
+          if (ref.observable == "us" && (set.name == "paper_resolved" || set.kind == "correlation")) {
+            if (ref.error > 0)  // the benchmark's band: reference ± its error
+              refs += fmt::format("'+' u 1:({}):({}) w filledcurves fs transparent solid 0.15 noborder lc rgb 'gray' t '{} ± {}', ",
+                                  ref.value - ref.error, ref.value + ref.error, set.name, fmt_num(ref.error, 2));
             refs += fmt::format("{} w l dt 4 t '{} {}', ", ref.value, set.name, fmt_num(ref.value, 3));
+          }
     FlatSpec uni = v.empty() ? FlatSpec{} : v.front().spec;
     if (!uni.empty()) {
       uni["numerics.lambda_over_d"] = "inf";
@@ -280,7 +339,6 @@ std::string write_report(const std::string& campaign, const std::vector<RunView>
                  "n_eff", "core_seconds", "flags"})
     cols.push_back(c);
   md += "## Results\n\n" + md_escape_cols(res, cols) + "\n";
-  Table cmp = compare_table(v, b, "");
   std::vector<std::string> ccols{"run"};
   ccols.insert(ccols.end(), keys.begin(), keys.end());
   for (auto c : {"benchmark", "observable", "value", "err", "reference", "ref_err", "deviation_pct", "z", "note"}) ccols.push_back(c);
@@ -288,7 +346,7 @@ std::string write_report(const std::string& campaign, const std::vector<RunView>
   md += "## Cost and accuracy\n\nCore-seconds per d/u_inf simulated; error against the benchmark (paper_resolved where it "
         "applies, else eq. A3, else Garside & Al-Dibouni) and against the finest setting (largest d/Delta) of the same "
         "lambda/d; `pareto` marks the settings no other setting beats in both cost and error.\n\n" +
-        cost_table(v, b, "").render("md") + "\n";
+        cost.render("md") + "\n";
   md += "## Plots\n\n" + plots_md;
   if (!pngs.empty()) {
     md += "### Time series (dashed line: start of the detected quasi-steady window)\n\n";

@@ -29,6 +29,12 @@ std::string csv_cell(const std::string& s) {
 }
 }  // namespace
 
+std::size_t display_width(const std::string& s) {
+  std::size_t n = 0;
+  for (unsigned char c : s) n += (c & 0xC0) != 0x80;  // count UTF-8 lead bytes, not continuation bytes
+  return n;
+}
+
 int Table::col(const std::string& name) const {
   auto it = std::find(columns.begin(), columns.end(), name);
   return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
@@ -79,15 +85,20 @@ std::string Table::render(const std::string& format) const {
   } else if (format == "table") {
     std::vector<std::size_t> w(columns.size());
     for (std::size_t i = 0; i < columns.size(); ++i) {
-      w[i] = columns[i].size();
-      for (auto& r : rows) w[i] = std::max(w[i], cell(r, i).size());
+      w[i] = display_width(columns[i]);
+      for (auto& r : rows) w[i] = std::max(w[i], display_width(cell(r, i)));
     }
-    for (std::size_t i = 0; i < columns.size(); ++i) o << (i ? "  " : "") << fmt::format("{:<{}}", columns[i], w[i]);
-    o << "\n";
-    for (auto& r : rows) {
-      for (std::size_t i = 0; i < columns.size(); ++i) o << (i ? "  " : "") << fmt::format("{:<{}}", cell(r, i), w[i]);
-      o << "\n";
-    }
+    // Padded by display width (a '±' is one column but two bytes); no trailing blanks.
+    auto line = [&](auto&& text_of) {
+      std::string l;
+      for (std::size_t i = 0; i < columns.size(); ++i) {
+        std::string c = text_of(i);
+        l += (i ? "  " : "") + c + std::string(w[i] - display_width(c), ' ');
+      }
+      o << l.substr(0, l.find_last_not_of(' ') + 1) << "\n";
+    };
+    line([&](std::size_t i) { return columns[i]; });
+    for (auto& r : rows) line([&](std::size_t i) { return cell(r, i); });
   } else {
     throw UsageError("unknown format '" + format + "' (table, csv, json, md)");
   }

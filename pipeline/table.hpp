@@ -5,6 +5,9 @@
 
 namespace slurry::pipe {
 
+// Columns a string takes on a terminal (UTF-8 code points; no wide characters are used).
+std::size_t display_width(const std::string& s);
+
 struct Table {
   std::vector<std::string> columns;
   std::vector<std::vector<std::string>> rows;

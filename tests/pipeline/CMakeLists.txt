@@ -20,6 +20,7 @@ endforeach()
 find_program(PIPE_PYTHON3 python3)
 if(PIPE_PYTHON3)
   pipeline_test(pipe_integration pipeline)
+  pipeline_test(pipe_views pipeline)
   if(TARGET slurry)
     add_dependencies(pipe_integration slurry)  # the real-solver test runs $<TARGET_FILE:slurry>
   endif()
