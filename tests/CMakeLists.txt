@@ -38,3 +38,14 @@ add_subdirectory(fuzz)  # seed-corpus replay in every build; libFuzzer targets w
 # Every shipped campaign is accepted by the campaign manager and by the solver (slurry info per run).
 add_test(NAME ShippedCampaignsAreValid COMMAND sh -c "d=$(mktemp -d) && cd $d && for f in ${CMAKE_SOURCE_DIR}/campaigns/*.yaml; do SLURRY_BIN=$<TARGET_FILE:slurry> $<TARGET_FILE:campaign> -q submit $f --dry-run > /dev/null || { echo \"refused: $f\"; exit 1; }; done; rm -rf $d")
 set_tests_properties(ShippedCampaignsAreValid PROPERTIES LABELS pipeline)
+
+# docs/spec.md is what scripts/gen_spec_doc.sh generates from schemas/run_spec.yaml (`slurry keys`).
+add_test(NAME SpecDocIsCurrent COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/gen_spec_doc.sh $<TARGET_FILE:slurry> --check)
+set_tests_properties(SpecDocIsCurrent PROPERTIES LABELS unit)
+# Every command of the README's tutorial (```bash tutorial blocks) exits 0, on short campaigns.
+add_test(NAME ReadmeTutorial COMMAND bash ${CMAKE_SOURCE_DIR}/tests/docs/readme_tutorial.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(ReadmeTutorial PROPERTIES LABELS pipeline TIMEOUT 600)
+# The quick campaign (the README's main job) ends with every run done; a few minutes on 2 cores.
+add_test(NAME QuickCampaignEndsDone COMMAND bash ${CMAKE_SOURCE_DIR}/tests/pipeline/quick_campaign_done.sh
+         ${CMAKE_SOURCE_DIR} $<TARGET_FILE:slurry> $<TARGET_FILE:campaign>)
+set_tests_properties(QuickCampaignEndsDone PROPERTIES LABELS long TIMEOUT 1200)
