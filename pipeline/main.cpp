@@ -1,5 +1,5 @@
 // campaign: the campaign manager (specs -> runs -> database -> tables and reports).
-// Data goes to stdout, logs to stderr; exit codes in util.hpp and pipeline/README.md.
+// Data goes to stdout, logs to stderr; exit codes in util.hpp and docs/campaigns.md.
 #include <signal.h>
 #include <unistd.h>
 

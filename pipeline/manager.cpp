@@ -199,10 +199,10 @@ Manager::Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<E
 // mapping). The three rates (schemas/cost_rates.hpp, shared with `slurry bench --scaling`) are fitted
 // to finished runs on the 2-core development machine. kCostPerCell is all the per-cell work of a
 // step (lattice step, bare velocity, coupling fields, diagnostics). When a kernel changes, rerun the
-// bench and the quick.yaml check of pipeline/README.md and keep the rates that predict finished runs
+// bench and the quick.yaml check of docs/campaigns.md and keep the rates that predict finished runs
 // (2026-12-16, spatially sorted particles: refitted to the core-seconds of the 17 finished runs of
 // base_case.yaml and quick.yaml; again that evening, after the faster wide stencils, to the 15 runs
-// of base_case.yaml: pipeline/README.md). kCostStartPerParticle: packing and set-up
+// of base_case.yaml: docs/campaigns.md). kCostStartPerParticle: packing and set-up
 // (CPU time of a 0.02 d/u_inf base-case run / particles). The stepping term is for 1 thread; a run
 // given T threads costs cost_rates::thread_cost_factor(T) times as much (parallel efficiency, chosen
 // from measurements at T = 2). Calibrated below against finished runs.

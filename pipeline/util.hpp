@@ -6,7 +6,7 @@
 
 namespace slurry::pipe {
 
-// Exit codes of `campaign` (documented in pipeline/README.md).
+// Exit codes of `campaign` (documented in docs/campaigns.md).
 enum Exit : int {
   kOk = 0,
   kUsage = 1,        // bad command line, unknown campaign/run

@@ -3,7 +3,7 @@
 // CostModel), which compares them with a fresh 1-thread fit. Core-seconds per step on 1 thread:
 //   cells * kPerCell + particles * (kPerParticle + kPerStencilCell * W^3),
 // W = floor(2 lambda / Delta) + 2 (no stencil term for uniform mapping). Fitted to finished runs on the
-// 2-core development machine; how and when: pipeline/README.md (cost model).
+// 2-core development machine; how and when: docs/campaigns.md (cost model).
 #pragma once
 
 namespace slurry::cost_rates {
@@ -12,7 +12,7 @@ inline constexpr double kPerParticle = 0.232e-6;     // s per particle and step:
 inline constexpr double kPerStencilCell = 2.69e-9;   // s per particle, stencil cell and step: map, interpolate, spread
 // A run on T threads costs T / S(T) times the core-seconds of one on 1 thread, with the speedup
 // S(T) = 1 + kSpeedupPerExtraThread (T - 1): S(2) = 1.3, a middle value of the 1.03-1.62x the 2-core
-// development VM gave (why, and what it predicts: pipeline/README.md, Cost model). Only T = 2 has
+// development VM gave (why, and what it predicts: docs/campaigns.md, Cost model). Only T = 2 has
 // been measured.
 inline constexpr double kSpeedupPerExtraThread = 0.3;
 inline constexpr double thread_cost_factor(unsigned threads) {

@@ -188,7 +188,7 @@ keys:
     max: 1024
     unit: "-"
     physics: false
-    doc: "OpenMP threads (0 = OMP_NUM_THREADS or all cores; in a campaign, the CPUs over --jobs). Every sum that feeds back into the dynamics has a fixed order, so the results are the same bytes for any count (tested for 1 and 2). The campaign dry run predicts a run's core-seconds for its count (pipeline/README.md, Cost model)."
+    doc: "OpenMP threads (0 = OMP_NUM_THREADS or all cores; in a campaign, the CPUs over --jobs). Every sum that feeds back into the dynamics has a fixed order, so the results are the same bytes for any count (tested for 1 and 2). The campaign dry run predicts a run's core-seconds for its count (docs/campaigns.md, Cost model)."
   run.progress_every:
     type: number
     default: 2.0
