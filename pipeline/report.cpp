@@ -228,13 +228,23 @@ std::string write_report(const std::string& campaign, const std::vector<RunView>
     }
     std::string title;
     for (auto& k : keys) title += fmt::format("{}={} ", k.substr(k.rfind('.') + 1), r.spec.at(k));
+    // The paper's resolved us, with its error as a band, where it applies to this run.
+    std::string ref_band;
+    for (auto& set : b)
+      if (set.name == "paper_resolved")
+        for (auto& ref : references_for(set, r.spec))
+          if (ref.observable == "us")
+            ref_band = fmt::format("'+' u 1:({}):({}) w filledcurves fs transparent solid 0.2 noborder lc rgb 'gray' "
+                                   "t 'paper_resolved {} ± {}', ",
+                                   ref.value - ref.error, ref.value + ref.error, fmt_num(ref.value, 3), fmt_num(ref.error, 2));
     std::string body = fmt::format(
         "set title '{} {}'\nset xlabel 't u_inf/d'\nset ylabel 'velocity / u_inf'\nset key outside right\n"
         "set arrow from {},graph 0 to {},graph 1 nohead dt 2 lc rgb 'black'\n"
-        "set label 'window' at {},graph 0.95 offset 1,0\n"
-        "plot '{}' u 1:2 w l lw 1.5 t 'us', '' u 1:3 w l t 'us_seen', '' u 1:4 w l t \"u'x\", '' u 1:5 w l t \"u'px\", "
-        "{} w l dt 3 lc rgb 'black' t 'mean us'\n",
-        r.row.id.substr(0, 8), title, us->window_start, us->window_start, us->window_start, dat.filename().string(), us->mean);
+        "set label 'window' at {},graph 0.95 offset 1,0\nset xrange [0:{}]\n"
+        "plot {}'{}' u 1:2 w l lw 1.5 t 'us', '' u 1:3 w l t 'us_seen', '' u 1:4 w l t \"u'x\", '' u 1:5 w l t \"u'px\", "
+        "{} w l dt 3 lc rgb 'black' t 'mean us {}'\n",
+        r.row.id.substr(0, 8), title, us->window_start, us->window_start, us->window_start, s.data["t"].back(), ref_band,
+        dat.filename().string(), us->mean, value_pm(us->mean, us->err));
     if (gnuplot(dir, "ts_" + r.row.id, body, "800,400")) pngs.push_back("ts_" + r.row.id + ".png"), ++nts;
   }
 
@@ -309,7 +319,10 @@ std::string write_report(const std::string& campaign, const std::vector<RunView>
       std::sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) {
         return num(a->spec, "suspension.solids_fraction") < num(b->spec, "suspension.solids_fraction");
       });
-      f << "# phi us us_err us_seen us_seen_err ux ux_err upx upx_err garside rz\n";
+      double g_rel = 0;  // Garside & Al-Dibouni's own uncertainty, drawn as a band
+      for (auto& set : b)
+        if (set.model == "garside_al_dibouni") g_rel = set.rel_error;
+      f << "# phi us us_err us_seen us_seen_err ux ux_err upx upx_err garside rz garside_lo garside_hi\n";
       for (auto* r : sorted) {
         double phi = num(r->spec, "suspension.solids_fraction");
         f << phi;
@@ -317,8 +330,12 @@ std::string write_report(const std::string& campaign, const std::vector<RunView>
           auto* s = r->stat(o);
           f << " " << (s ? s->mean : NAN) << " " << (s ? s->err : NAN);
         }
-        f << " " << garside_al_dibouni(phi, re) << " " << std::pow(1 - phi, richardson_zaki_n(re)) << "\n";
+        double g = garside_al_dibouni(phi, re);
+        f << " " << g << " " << std::pow(1 - phi, richardson_zaki_n(re)) << " " << g * (1 - g_rel) << " " << g * (1 + g_rel) << "\n";
       }
+      if (g_rel > 0)
+        p += fmt::format("'{0}' u 1:12:13 w filledcurves fs transparent solid 0.15 noborder lc {1} t 'Garside-Al-Dibouni ± {2}%', ",
+                         name, k, fmt_num(100 * g_rel, 2));
       p += fmt::format("'{0}' u 1:2:3 w yerrorlines lc {1} t 'us, Re_inf={2}', '{0}' u 1:10 w l dt 2 lc {1} t 'Garside-Al-Dibouni', "
                        "'{0}' u 1:11 w l dt 3 lc {1} t 'Richardson-Zaki', ",
                        name, k, re);
