@@ -350,7 +350,7 @@ int main(int argc, char** argv) {
           unfinished += here;
           if (format == "table" || format == "md") out += fmt::format("# campaign {}: {}\n", n, state_counts(v));
           Table st = status_table(v);
-          if (format == "table") st = drop_empty_columns(st, {"job", "job_state", "steps_per_s", "eta_s", "reason"});
+          if (format == "table") st = terminal_names(drop_empty_columns(st, {"job", "job_state", "steps_per_s", "eta_s", "reason"}));
           out += st.render(format);
           if (format == "table") out += status_hint(n, v) + "\n";
         }

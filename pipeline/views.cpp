@@ -296,3 +296,16 @@ Table drop_empty_columns(const Table& t, const std::vector<std::string>& candida
 }
 
 }  // namespace slurry::pipe
+
+namespace slurry::pipe {
+
+Table terminal_names(Table t) {
+  int run = t.col("run");
+  for (auto& r : t.rows)
+    if (run >= 0 && static_cast<std::size_t>(run) < r.size()) r[run] = r[run].substr(0, 8);
+  for (auto& c : t.columns)
+    if (c.find('.') != std::string::npos) c = short_key(c);
+  return t;
+}
+
+}  // namespace slurry::pipe

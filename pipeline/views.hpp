@@ -30,6 +30,10 @@ Table select_columns(const Table& full, const std::string& columns);
 // of a local campaign).
 Table drop_empty_columns(const Table& t, const std::vector<std::string>& candidates);
 
+// For a terminal: run ids cut to 8 characters (a unique prefix for `campaign show`), dotted
+// column names to their last component.
+Table terminal_names(Table t);
+
 // "2 runs: 2 done" / "3 runs: 1 done, 1 not_steady, 1 failed": the counts by state, worst last.
 std::string state_counts(const std::vector<RunView>& v);
 

@@ -46,6 +46,10 @@ TEST(Views, ResultsFitATerminalForEveryShippedCampaign) {
     EXPECT_LE(widest_line(out), 160u) << name << ":\n" << out;
     EXPECT_EQ(first_line(out).rfind("run  ", 0), 0u) << out;
     EXPECT_NE(out.find(" ± "), std::string::npos) << out;
+    ASSERT_EQ(sh(campaign(d, "status " + name + " > status.txt")), 0) << name;
+    std::string st = read_file(d.path + "/status.txt");
+    EXPECT_LE(widest_line(st), 160u) << name << ":\n" << st;
+    EXPECT_EQ(first_line(st).rfind("# campaign " + name + ": ", 0), 0u) << st;
     // --all is the full table: the stable columns, far wider than a terminal.
     ASSERT_EQ(sh(campaign(d, "results " + name + " --all > all.txt")), 0);
     EXPECT_NE(read_file(d.path + "/all.txt").find("tau_int_us"), std::string::npos);
