@@ -158,7 +158,7 @@ bool cost_accuracy_plot(const Table& cost, const fs::path& dir) {
     if (std::isnan(dev)) dev = dbl(at(r, "err_vs_finest_pct")), ref = us;
     if (std::isnan(dev) || !(us > 0)) continue;
     std::string label;
-    for (auto& k : keys) label += (label.empty() ? "" : ",") + k.substr(k.rfind('.') + 1) + "=" + at(r, k);
+    for (auto& k : keys) label += fmt::format("{}{}={}", label.empty() ? "" : ",", k.substr(k.rfind('.') + 1), at(r, k));
     f << fmt::format("{} {} {} {} \"{}\"\n", at(r, "core_s_per_d_over_u_inf"), dev, 100 * ue / ref, at(r, "pareto") == "yes" ? 1 : 0,
                      label.empty() ? "all" : label);
     ++n;
