@@ -8,8 +8,9 @@ base:
   physics:
     drag: {beta: 2.65, reynolds: interstitial}
   # 200 d/u_inf: the quasi-steady window starts 25-70 d/u_inf in and tau_int is 5-8 d/u_inf, so
-  # 100 d/u_inf left most runs not steady (n_eff < 20); about 7 min on 2 cores with --jobs 2
-  # (measured 2026-12-17: 6 min 28 s wall, 752 core-s; the dry run predicts 790 core-s).
+  # 100 d/u_inf left most runs not steady (n_eff < 20). At u_inf_lattice 0.02 it took 6 min 28 s on
+  # 2 cores (2026-12-17, 752 core-s); with the default auto (0.0067 at d = Delta: 3x the steps) and the
+  # coupled lubrication the dry run predicts 2180 core-s, ~30 min with --jobs 2.
   run: {duration: 200.0, sample_every: 0.1, restart_every: 10.0, snapshot_every: 200.0, seed: 1}
 sweep:
   numerics.d_over_dx: [2.0, 1.0, 0.75]
