@@ -32,6 +32,17 @@ double blocked_sum(const std::vector<double>& partial) {
 }
 }  // namespace
 
+std::size_t Lubrication::bytes() const {
+  const Work& w = work_;
+  std::size_t b = 0;
+  for (const auto* v : {&w.inv_beta, &w.rhs, &w.x, &w.r, &w.z, &w.d, &w.Ad, &w.ux, &w.uy, &w.uz, &w.partial,
+                        &w.partial_b, &w.nx, &w.ny, &w.nz, &w.csign})
+    b += v->capacity() * sizeof(double);
+  for (const auto* v : {&w.lub, &w.involved, &w.pos, &w.end_i, &w.end_j, &w.cstart, &w.centry, &w.cfill})
+    b += v->capacity() * sizeof(int);
+  return b;
+}
+
 void Lubrication::operator()(Particles& p, const std::vector<Pair>& pairs, double dt) const {
   const std::vector<double> u0x = p.ux, u0y = p.uy, u0z = p.uz;
   (*this)(p, pairs, dt, u0x, u0y, u0z);

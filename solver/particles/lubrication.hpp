@@ -63,6 +63,7 @@ struct Lubrication {
     double residual = 0;
   };
   const Stats& stats() const { return work_.stats; }
+  std::size_t bytes() const;  // scratch held (capacities)
 
  private:
   // Scratch reused from step to step (not part of the model's state: restart files do not need it).

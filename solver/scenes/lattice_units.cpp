@@ -71,12 +71,14 @@ LatticeUnits derive_unchecked(const RunSpec& s) {
   // 6 phi pairs per particle within 1.1 d (2.05 at phi = 0.35), times (1 + skin / cut-off)^3 for
   // the Verlet list's radius, each kept in the pair list and a thread buffer (40 B each, 1.5 for
   // vector growth), twice in the incidence lists and once in the active list (4 B); lubrication:
-  // start velocities (3).
+  // start velocities (3), and the pair system's scratch: per pair within the cut-off (6 phi per
+  // particle) 12 doubles and 5 ints (96 + 20 B: 7 CG vectors, normal, CSR sign twice; index, ends, CSR entry twice),
+  // per particle 3 doubles and 4 ints (28 B: B^T v, slot, CSR start and fill).
   const double W = std::isinf(lu.lambda) ? 0.0 : std::floor(2.0 * lu.lambda) + 2.0;
   const double pairs = 6.0 * lu.solids_fraction * std::pow(1.0 + lu.neighbour_skin / lu.neighbour_cutoff, 3);
   double per_particle = 9 * 8.0 + (s.rotation ? 48.0 : 0.0) + (8.0 + 16.0 + 8.0 + 8.0) + 7 * 8.0 + (W > 0 ? 44.0 * W + 12.0 : 0.0);
   if (s.contacts || s.lubrication) per_particle += 32.0 + 4.0 + 4.0 + 24.0 + pairs * (2 * 40.0 * 1.5 + 3 * 4.0);
-  if (s.lubrication) per_particle += 3 * 8.0;
+  if (s.lubrication) per_particle += 3 * 8.0 + 6.0 * lu.solids_fraction * (12 * 8.0 + 5 * 4.0) + 3 * 8.0 + 4 * 4.0;
   lu.memory_bytes = per_cell * double(lu.n_cells) + per_particle * double(lu.n_particles);
   return lu;
 }

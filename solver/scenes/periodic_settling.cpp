@@ -211,6 +211,7 @@ PeriodicSettling::Memory PeriodicSettling::memory() const {
   particles += double(coupling_.particle_bytes()) + bytes(u0x_) + bytes(u0y_) + bytes(u0z_);
   particles += double(p_.id.capacity() * sizeof(std::int64_t) + order_.bytes());
   if (neighbours_) particles += double(neighbours_->bytes());
+  if (lubrication_) particles += double(lubrication_->bytes());
   m.per_particle = particles / N;
   m.pairs_per_particle = neighbours_ ? double(neighbours_->pairs().size()) / N : 0.0;
   return m;
