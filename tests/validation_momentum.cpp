@@ -103,3 +103,32 @@ TEST(Momentum, DriftIsThereWithoutTheMomentumRemedy) {
   EXPECT_LT(off.final_momentum_x, -0.1);
   EXPECT_LT(off.max_mass_drift, 1e-4);  // the mass remedy does not depend on the momentum's
 }
+
+// The logged correction is the one applied: a row of one step logs the impulse of that step's body
+// force beyond eq. 5's g phi (rho_s - rho), on that step's liquid volume (sum phi_c), over total mass
+// x u_inf. Before the fix it logged the correction computed for the next step.
+TEST(Momentum, LoggedCorrectionIsTheImpulseAppliedInTheStep) {
+  auto spec = test::spec_with({"run.sample_every=0.0001"});  // a row every step
+  auto lu = derive_lattice_units(spec);
+  ASSERT_EQ(lu.sample_interval, 1);
+  PeriodicSettling scene(spec, lu);
+  scene.initialise();
+  double liquid0 = 0;
+  for (double v : scene.coupling().liquid_fraction()) liquid0 += v;
+  const double M = liquid0 + scene.particles().mass * double(scene.particles().size());
+  const double eq5 = lu.g * lu.solids_fraction * (lu.rho_s - 1.0);
+  int nonzero = 0;
+  for (int i = 0; i < 300; ++i) {
+    scene.step();
+    double volume = 0;
+    for (double v : scene.coupling().liquid_fraction_prev()) volume += v;  // this step's phi_c
+    const double applied = (scene.last_body_force()[0] - eq5) * volume / (M * lu.u_inf);
+    const Sample s = scene.sample();
+    // (eq5 + c) - eq5 recovers c to a few ulps of eq5 (c is ~1e-7 of it); the next step's correction,
+    // which the former code logged, differs from this one by ~1e-8 of eq5
+    const double ulps = 8e-16 * eq5 * volume / (M * lu.u_inf);
+    ASSERT_NEAR(s.momentum_correction_x, applied, ulps) << "step " << i + 1;
+    nonzero += applied != 0.0;
+  }
+  EXPECT_GT(nonzero, 290);  // the remedy acts every step but the first
+}

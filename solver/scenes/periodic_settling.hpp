@@ -77,6 +77,8 @@ class PeriodicSettling {
   const Lattice& lattice() const { return lattice_; }
   const Coupling& coupling() const { return coupling_; }
   const LatticeUnits& units() const { return lu_; }
+  // The uniform liquid body force of the last step (the remedy's correction included), per unit volume.
+  const double* last_body_force() const { return last_body_; }
   const ModuleTimings& timings() const { return timings_; }
   std::string timing_report() const;  // share of the step's wall time per module
   // Bytes the scene holds, counted from its containers' capacities (`slurry bench` "memory"; the
