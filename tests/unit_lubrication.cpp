@@ -38,6 +38,17 @@ struct ThreadGuard {
   int saved = omp_get_max_threads();
   ~ThreadGuard() { omp_set_num_threads(saved); }
 };
+// The base case's packing (2310 spheres in 24 x 12 x 12 d, phi 0.35) with random velocities O(1e-3).
+Particles moving_packing(unsigned seed) {
+  Particles p;
+  p.diameter = 1.0, p.mass = 0.5;
+  p.box[0] = 24, p.box[1] = p.box[2] = 12;
+  build_random_packing(p, 2310, seed);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+  for (std::size_t k = 0; k < p.size(); ++k) p.ux[k] = u(rng), p.uy[k] = u(rng), p.uz[k] = u(rng);
+  return p;
+}
 bool same_bytes(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
@@ -85,13 +96,8 @@ TEST(Lubrication, ThreeSphereChainMatchesTheSchemesExactSolutionSymmetrically) {
 // CG run to 1e-14 of |rhs| different orders change only the sums' rounding, so 1e-15 (1e-12 of the
 // velocities) would flag any real order dependence (the sweep differed by ~1e-4).
 TEST(Lubrication, ReversedAndShuffledPairOrdersGiveTheSameVelocities) {
-  Particles p0;
-  p0.diameter = 1.0, p0.mass = 0.5;
-  p0.box[0] = 24, p0.box[1] = p0.box[2] = 12;
-  build_random_packing(p0, 2310, 5);
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-1e-3, 1e-3);
-  for (std::size_t k = 0; k < p0.size(); ++k) p0.ux[k] = u(rng), p0.uy[k] = u(rng), p0.uz[k] = u(rng);
+  const Particles p0 = moving_packing(5);
   std::vector<double> u0x = p0.ux, u0y = p0.uy, u0z = p0.uz;
   for (std::size_t k = 0; k < p0.size(); ++k) u0x[k] *= 0.7, u0y[k] += 1e-5, u0z[k] -= 2e-5;
   NeighbourSearch ns(1.1);
@@ -123,13 +129,7 @@ TEST(Lubrication, ReversedAndShuffledPairOrdersGiveTheSameVelocities) {
 // threads, and the same velocities as the plain pair list to round-off.
 TEST(Lubrication, SearchPathGivesTheSameBytesForOneAndTwoThreads) {
   ThreadGuard guard;
-  Particles p0;
-  p0.diameter = 1.0, p0.mass = 0.5;
-  p0.box[0] = 24, p0.box[1] = p0.box[2] = 12;
-  build_random_packing(p0, 2310, 7);
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-1e-3, 1e-3);
-  for (std::size_t k = 0; k < p0.size(); ++k) p0.ux[k] = u(rng), p0.uy[k] = u(rng), p0.uz[k] = u(rng);
+  const Particles p0 = moving_packing(7);
   const std::vector<double> u0x(p0.size(), 0.0), u0y = u0x, u0z = u0x;
   Lubrication lub{0.05};
   lub.tolerance = 1e-14;  // the plain list below drops no pair but is another list: compare at round-off

@@ -246,23 +246,28 @@ Sample PeriodicSettling::sample() {
   double w = 0, sx = 0, sxx = 0, syy = 0, szz = 0;
   // The liquid statistics need the fields of the last collision: the driver keeps them on the steps
   // it samples. A row taken after any other step (the last row of a diverged run) has NaN there.
+  // Fluctuations about the mean in two passes (centred): a uniform field gives 0 to round-off of the
+  // mean, not the ~1e-8 u_inf that sqrt(<u^2> - <u>^2) leaves.
   if (!lattice_.fields_current()) w = sx = sxx = syy = szz = NAN;
-  else for (std::int64_t i = 0; i < lu_.n_cells; ++i) {  // liquid averages weighted by phi_c
-    w += phic[i], sx += phic[i] * ux[i];
-    sxx += phic[i] * ux[i] * ux[i], syy += phic[i] * uy[i] * uy[i], szz += phic[i] * uz[i] * uz[i];
+  else {
+    for (std::int64_t i = 0; i < lu_.n_cells; ++i) w += phic[i], sx += phic[i] * ux[i];  // weighted by phi_c
+    const double m = sx / w;
+    for (std::int64_t i = 0; i < lu_.n_cells; ++i)
+      sxx += phic[i] * (ux[i] - m) * (ux[i] - m), syy += phic[i] * uy[i] * uy[i], szz += phic[i] * uz[i] * uz[i];
   }
   const double U = lu_.u_inf, phi = lu_.solids_fraction;
   const double mux = sx / w;
-  s.ux = std::sqrt(std::max(0.0, sxx / w - mux * mux)) / U;
+  s.ux = std::sqrt(sxx / w) / U;
   s.uy = std::sqrt(syy / w) / U, s.uz = std::sqrt(szz / w) / U;
   const double N = double(p_.size());
   double px = 0, pxx = 0, pyy = 0, pzz = 0, seen = 0;
   for (std::size_t k = 0; k < p_.size(); ++k) {
-    px += p_.ux[k], pxx += p_.ux[k] * p_.ux[k], pyy += p_.uy[k] * p_.uy[k], pzz += p_.uz[k] * p_.uz[k];
+    px += p_.ux[k], pyy += p_.uy[k] * p_.uy[k], pzz += p_.uz[k] * p_.uz[k];
     seen += coupling_.u_seen_x.empty() ? 0.0 : coupling_.u_seen_x[k];
   }
   const double mpx = px / N;
-  s.upx = std::sqrt(std::max(0.0, pxx / N - mpx * mpx)) / U;
+  for (std::size_t k = 0; k < p_.size(); ++k) pxx += (p_.ux[k] - mpx) * (p_.ux[k] - mpx);
+  s.upx = std::sqrt(pxx / N) / U;
   s.upy = std::sqrt(pyy / N) / U, s.upz = std::sqrt(pzz / N) / U;
   s.us = (1.0 - phi) * std::abs(mux - mpx) / U;
   s.us_seen = (1.0 - phi) * std::abs(seen / N - mpx) / U;

@@ -142,9 +142,11 @@ done
 # ---------------------------------------------------------------------------------------------
 F=$WORK/fault; mkdir -p "$F"
 cat >"$F/tiny.yaml" <<'EOF'
-# 12x6x6 cells, 289 particles, 300 steps; a restart file every 25 steps.
+# 12x6x6 cells, 289 particles, 300 steps; a restart file every 25 steps (u_inf_lattice pinned).
 suspension:
   d_over_nx: 0.083333333333333333
+numerics:
+  u_inf_lattice: 0.02
 run:
   duration: 6
   restart_every: 0.5
