@@ -7,7 +7,9 @@
 #   label slurm  - the Slurm suite (another engineer's; .ci/run runs it on the normal build)
 #   the long physics validation runs, 15-20x slower under ASan -O1 than in Release:
 #   Momentum.* (~50 s each in Release), StabilityWindow.* (~45 s), Extremes/StabilityCorner.*
-#   (30-490 s each under ASan) and Corners/UniformMapping.* (30-240 s each under ASan). They step
+#   (30-490 s each under ASan), Corners/UniformMapping.* (30-240 s each under ASan), and the
+#   whole-campaign checks QuickCampaignEndsDone (~100 s in Release) and ReadmeTutorial (~50 s), whose
+#   solver runs are the same code as the campaign tests that stay in. They step
 #   the same lattice, coupling, contact and remedy code as the validation tests that stay in
 #   (ShearWave, LatticeSources, Restart, Packing), only for many more steps.
 set -euo pipefail
@@ -22,7 +24,7 @@ echo "sanitize: build $((SECONDS - T0)) s" >&2
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=0
 export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-EXCLUDE='^(Momentum\.|StabilityWindow\.|Extremes/StabilityCorner\.|Corners/UniformMapping\.)'
+EXCLUDE='^(Momentum\.|StabilityWindow\.|Extremes/StabilityCorner\.|Corners/UniformMapping\.|QuickCampaignEndsDone$|ReadmeTutorial$)'
 cd build-asan
 ctest --output-on-failure -j 2 --timeout 900 -LE slurm -E "$EXCLUDE" "$@"
 echo "sanitize: total $((SECONDS - T0)) s" >&2

@@ -167,7 +167,9 @@ TEST(Restart, EmptyScalarDatasetFallsBackToThePreviousFile) {
 TEST(Restart, BaseBoxTwoThreadsResumeAndSnapshotInIdOrder) {
   const fs::path base = fresh_dir("base2");
   fs::create_directories(base);
-  std::ofstream(base / "spec.yaml") << "scene: periodic_settling\nrun:\n  duration: 3\n  snapshot_every: 1\n"
+  // u_inf_lattice 0.02: 50 steps per d/u_inf, so the split and the snapshots land on whole steps
+  std::ofstream(base / "spec.yaml") << "scene: periodic_settling\nnumerics:\n  u_inf_lattice: 0.02\n"
+                                       "run:\n  duration: 3\n  snapshot_every: 1\n"
                                        "  restart_every: 1\n  progress_every: 1000\n  threads: 2\n";
   const std::string spec = (base / "spec.yaml").string();
   ASSERT_EQ(kFinished, run_new(spec, (base / "straight").string(), {}));
@@ -207,5 +209,24 @@ TEST(Restart, BaseBoxTwoThreadsResumeAndSnapshotInIdOrder) {
   EXPECT_EQ(sx, x_by_id);
   ASSERT_EQ(suy.size(), uy_by_id.size());
   for (std::size_t i = 0; i < suy.size(); ++i) EXPECT_NEAR(suy[i] * 0.02, uy_by_id[i], 1e-15) << "particle " << i;
+  fs::remove_all(base);
+}
+
+// numerics.u_inf_lattice: auto is chosen again on resume; a solver whose auto gives another value (a
+// later version's overlap model) must not continue the run at it: refused, the run left as it was.
+TEST(Restart, ResumeRefusesAnAutoVelocityOtherThanTheRunsOwn) {
+  const fs::path base = fresh_dir("auto");
+  const fs::path spec = write_spec(base);
+  const fs::path dir = base / "run";
+  ASSERT_EQ(kFinished, run_new(spec.string(), dir.string(), {"run.duration=1"}));
+  std::string text = slurp(dir / "spec.yaml");
+  const auto at = text.find("u_inf_lattice: 0.");  // the derived value (the spec's own line says auto)
+  ASSERT_NE(at, std::string::npos) << text;
+  ASSERT_NE(text.find("u_inf_lattice: auto"), std::string::npos);
+  text.replace(at, std::string("u_inf_lattice: 0.").size(), "u_inf_lattice: 0.9");  // as if started at 0.9...
+  std::ofstream(dir / "spec.yaml", std::ios::binary | std::ios::trunc) << text;
+  const std::string series = slurp(dir / "series.csv");
+  EXPECT_EQ(kBadSpec, run_resume(dir.string(), {"run.duration=2"}));
+  EXPECT_EQ(series, slurp(dir / "series.csv"));  // nothing written
   fs::remove_all(base);
 }

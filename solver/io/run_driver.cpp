@@ -275,6 +275,13 @@ int run_resume(const std::string& dir_s, const std::vector<std::string>& overrid
     if (!fs::exists(d.dir / "spec.yaml")) throw io::IoError(fmt::format("{}: no spec.yaml: not a run directory", dir_s));
     d.spec = load_run_spec((d.dir / "spec.yaml").string(), overrides);
     d.lu = derive_lattice_units(d.spec);
+    if (d.spec.u_inf_auto) {  // auto must give the velocity the run started with (another version may not)
+      const YAML::Node started = YAML::LoadFile((d.dir / "spec.yaml").string())["derived"]["u_inf_lattice"];
+      if (started && std::abs(started.as<double>() - d.lu.u_inf) > 1e-12 * d.lu.u_inf)
+        throw SpecError(fmt::format(
+            "numerics.u_inf_lattice = auto: the run started at {:.17g}, this solver's auto gives {:.17g} (another "
+            "version?); resume it with the solver that started it, or start a new run", started.as<double>(), d.lu.u_inf));
+    }
     set_threads(d.spec, d.threads);
     d.scene = std::make_unique<PeriodicSettling>(d.spec, d.lu);
     auto files = restart_files(d.dir);
