@@ -38,12 +38,13 @@ struct ThreadGuard {
   int saved = omp_get_max_threads();
   ~ThreadGuard() { omp_set_num_threads(saved); }
 };
-// The base case's packing (2310 spheres in 24 x 12 x 12 d, phi 0.35) with random velocities O(1e-3).
-Particles moving_packing(unsigned seed) {
+// The base case's packing (2310 spheres in 24 x 12 x 12 d, phi 0.35; scale 2: the box x 8, 18480
+// spheres) with random velocities O(1e-3).
+Particles moving_packing(unsigned seed, int scale = 1) {
   Particles p;
   p.diameter = 1.0, p.mass = 0.5;
-  p.box[0] = 24, p.box[1] = p.box[2] = 12;
-  build_random_packing(p, 2310, seed);
+  p.box[0] = 24.0 * scale, p.box[1] = p.box[2] = 12.0 * scale;
+  build_random_packing(p, std::size_t(2310) * scale * scale * scale, seed);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1e-3, 1e-3);
   for (std::size_t k = 0; k < p.size(); ++k) p.ux[k] = u(rng), p.uy[k] = u(rng), p.uz[k] = u(rng);
@@ -125,11 +126,12 @@ TEST(Lubrication, ReversedAndShuffledPairOrdersGiveTheSameVelocities) {
   }
 }
 
-// The scene's path (the search's active pairs and incidence lists): the same bytes for 1 and 2
-// threads, and the same velocities as the plain pair list to round-off.
+// The scene's path (the search's active pairs): the same bytes for 1 and 2 threads, and the same
+// velocities as the plain pair list to round-off. The box x 8 (~38,000 lubricated pairs), above the
+// size from which the solve runs in parallel (lubrication.cpp).
 TEST(Lubrication, SearchPathGivesTheSameBytesForOneAndTwoThreads) {
   ThreadGuard guard;
-  const Particles p0 = moving_packing(7);
+  const Particles p0 = moving_packing(7, 2);
   const std::vector<double> u0x(p0.size(), 0.0), u0y = u0x, u0z = u0x;
   Lubrication lub{0.05};
   lub.tolerance = 1e-14;  // the plain list below drops no pair but is another list: compare at round-off
@@ -140,6 +142,7 @@ TEST(Lubrication, SearchPathGivesTheSameBytesForOneAndTwoThreads) {
     Particles q = p0;
     ns.update(q, true);
     lub(q, ns, 1.0, u0x, u0y, u0z);
+    EXPECT_GT(lub.stats().pairs, 20000) << "the parallel path";
     out.push_back(q);
   }
   EXPECT_TRUE(same_bytes(out[0].ux, out[1].ux) && same_bytes(out[0].uy, out[1].uy) && same_bytes(out[0].uz, out[1].uz));

@@ -9,6 +9,11 @@ namespace slurry {
 
 namespace {
 constexpr int kBlock = 256;  // pairs per partial sum of a dot product: fixed, so any thread count gives the same bytes
+// Below this many lubricated pairs the solve runs on one thread: a CG iteration has 6 barriers
+// (~100 a step), which cost more than they save on small systems, and far more where the threads
+// share their cores with other work (ctest -j2 with 2 threads per test: a corner of the stability
+// test took 20 ms a step). The base-case box has ~4800; its box x 8 ~38,000.
+constexpr int kParallelPairs = 20000;
 
 // phi(g) = (1 - e^-g)/g, and the pair's 1/beta = phi/(1 - phi) and gamma/beta = (phi - e^-g)/(1 - phi)
 // (lubrication.hpp). Below g = 1e-4 the differences cancel: their Taylor series, to g^2 (error ~g^3).
@@ -142,7 +147,7 @@ void Lubrication::solve(Particles& p, const std::vector<Pair>& pairs, const int*
   double* const part = w.partial.data();
   w.partial_b.assign(B, 0.0);
   double* const part_b = w.partial_b.data();
-#pragma omp parallel
+#pragma omp parallel if (P >= kParallelPairs)
   {
     // right-hand side -(r1 + gamma/beta r0) and the diagonal 1/beta (+1 from K)
 #pragma omp for schedule(static)

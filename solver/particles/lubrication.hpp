@@ -31,7 +31,8 @@ namespace slurry {
 // matrix exponential gives 0.269 / 0.462 / 0.269 v (tests/unit_lubrication.cpp).
 //
 // Sums run in a fixed order (per particle over its pairs in pair order; dot products over fixed
-// blocks of pairs, the blocks in order), so any thread count gives the same bytes.
+// blocks of pairs, the blocks in order), so any thread count gives the same bytes. Systems of
+// fewer than 20,000 lubricated pairs are solved on one thread (lubrication.cpp).
 struct Lubrication {
   explicit Lubrication(double nu_ = 0.0, double rho_ = 1.0) : nu(nu_), rho(rho_) {}
   double nu, rho;
