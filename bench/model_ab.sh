@@ -16,7 +16,7 @@ for lam in ${LAMBDAS:-1.0 1.5 2.0 3.0 inf}; do
     "$bin" run "$spec" --out "$d" --set numerics.lambda_over_d=$lam --set run.seed=$seed \
       --set run.duration=${DURATION:-150} --set run.restart_every=50 "$@" > "$d.log" 2>&1
     t1=$(date +%s.%N)
-    u=$(python3 -c "import json;print(json.load(open('$d/spec.yaml'.replace('spec.yaml','progress.json'))).get('u_inf_lattice',''))" 2>/dev/null || true)
+    u=$(grep -o 'derived:.*' "$d/spec.yaml" | grep -o 'u_inf_lattice: [0-9.e-]*' | awk '{print $2}')  # the velocity it ran at
     "$bin" series "$d" --csv | python3 -c "
 import sys, csv
 rows = list(csv.DictReader(sys.stdin)); T = float(rows[-1]['t'])
