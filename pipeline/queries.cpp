@@ -217,7 +217,7 @@ Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>&
     std::vector<std::string> key;
     FlatSpec spec;
     double cost = 0, us = 0, err2 = 0;
-    double u_inf = NAN;  // lattice velocity: the spec's, or for 'auto' the one the run took (below)
+    double d_over_dx = NAN, u_inf = NAN;  // resolution; lattice velocity: the spec's, or for 'auto' the run's
     int n = 0;
     std::string bench;
     double ref = NAN, ref_err = NAN, dev = NAN, dev_finest = NAN;
@@ -235,9 +235,10 @@ Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>&
       ns.key = key;
       ns.spec = r.spec;
       const FlatSpec full = resolve(r.spec);  // the schema's defaults for the keys the run left out
+      ns.d_over_dx = num(full, "numerics.d_over_dx");
       ns.u_inf = num(full, "numerics.u_inf_lattice");
       if (std::isnan(ns.u_inf) && r.cost->cell_updates > 0) {  // auto: d / (steps per d/u_inf)
-        const double d = num(full, "numerics.d_over_dx"), nx = d / num(full, "suspension.d_over_nx");
+        const double d = ns.d_over_dx, nx = d / num(full, "suspension.d_over_nx");
         ns.u_inf = d * r.cost->simulated * (nx * nx * nx / 4.0) / r.cost->cell_updates;
       }
       settings.push_back(ns);
@@ -275,9 +276,7 @@ Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>&
     const Setting* best = nullptr;
     for (auto& o : settings) {
       if (group_of(o) != group_of(s)) continue;
-      double dx = num(resolve(o.spec), "numerics.d_over_dx"), u = o.u_inf;
-      if (!best || dx > num(resolve(best->spec), "numerics.d_over_dx") ||
-          (dx == num(resolve(best->spec), "numerics.d_over_dx") && u < best->u_inf))
+      if (!best || o.d_over_dx > best->d_over_dx || (o.d_over_dx == best->d_over_dx && o.u_inf < best->u_inf))
         best = &o;
     }
     s.finest = best == &s;

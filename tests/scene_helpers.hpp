@@ -15,6 +15,14 @@
 
 namespace slurry::test {
 
+// Restores the OpenMP thread count on leaving the scope; with an argument, sets it for the scope.
+struct ThreadGuard {
+  int saved = omp_get_max_threads();
+  ThreadGuard() = default;
+  explicit ThreadGuard(int threads) { omp_set_num_threads(threads); }
+  ~ThreadGuard() { omp_set_num_threads(saved); }
+};
+
 inline RunSpec spec_with(const std::vector<std::string>& overrides) {
   return parse_run_spec("scene: periodic_settling\n", overrides, "test");
 }

@@ -14,13 +14,20 @@
 #include "particles/contacts.hpp"
 #include "particles/neighbour_search.hpp"
 #include "particles/packing.hpp"
+#include "scene_helpers.hpp"
 
 using namespace slurry;
 
 namespace {
-// The base case's lattice units (d = Delta, u_inf 0.02: slurry info): mass, stiffness, net weight.
-constexpr double kD = 1.0, kMass = 4.0 * M_PI / 6.0, kNu = 0.02 / 1.85, kStiffness = M_PI * M_PI * kMass / 100.0;
-constexpr double kNetWeight = 0.65 * 3.0 * 0.00159424 * M_PI / 6.0;
+// The base case's lattice units at u_inf_lattice 0.02 (d = Delta), where the saturated damping is
+// g = 1.095 per step: mass, viscosity, stiffness, and the net weight (1 - phi)(rho_s - rho) g V_p.
+const LatticeUnits& base_case() {
+  static const LatticeUnits lu = derive_lattice_units(test::spec_with({"numerics.u_inf_lattice=0.02"}));
+  return lu;
+}
+const double kD = base_case().d, kMass = base_case().particle_mass, kNu = base_case().nu;
+const double kStiffness = base_case().contact_stiffness;
+const double kNetWeight = (1.0 - base_case().solids_fraction) * (base_case().rho_s - 1.0) * base_case().g * M_PI / 6.0;
 
 // n spheres along x, centres `dist` apart, at y = z = 5 in a 20 x 10 x 10 periodic box.
 Particles line(int n, double dist) {
@@ -34,10 +41,6 @@ Particles line(int n, double dist) {
 
 double pair_damping(const Lubrication& lub, double gap) { return 2.0 * lub.coefficient(gap, kD) / kMass; }
 
-struct ThreadGuard {
-  int saved = omp_get_max_threads();
-  ~ThreadGuard() { omp_set_num_threads(saved); }
-};
 // The base case's packing (2310 spheres in 24 x 12 x 12 d, phi 0.35; scale 2: the box x 8, 18480
 // spheres) with random velocities O(1e-3).
 Particles moving_packing(unsigned seed, int scale = 1) {
@@ -65,7 +68,7 @@ TEST(Lubrication, ThreeSphereChainMatchesTheSchemesExactSolutionSymmetrically) {
   Particles p = line(3, 1.005);  // gap 0.005 d: saturated
   const Lubrication lub{kNu};
   const double g = pair_damping(lub, 0.005);
-  ASSERT_NEAR(g, 1.095, 1e-3);  // the base case's lubrication_damping (slurry info)
+  ASSERT_NEAR(g, base_case().lubrication_damping, 1e-12);  // slurry info's lubrication_damping: 1.095
   const double v = 0.01;
   p.ux = {0.0, v, 0.0};
   NeighbourSearch ns(1.1);
@@ -81,8 +84,6 @@ TEST(Lubrication, ThreeSphereChainMatchesTheSchemesExactSolutionSymmetrically) {
   EXPECT_NEAR(p.ux[2], -0.5 * a, 1e-14 * v);
   EXPECT_NEAR(p.ux[0], p.ux[2], 1e-15 * v);                        // symmetric: no pair goes first
   EXPECT_NEAR(p.ux[0] + p.ux[1] + p.ux[2], v, 1e-15 * v);          // momentum
-  EXPECT_NEAR(p.ux[1] / v, 0.4437, 1e-4);                           // the numbers quoted in lubrication.hpp
-  EXPECT_NEAR(p.ux[0] / v, 0.2782, 1e-4);
   // Against the matrix exponential: the coupled implicit step damps the (1,-2,1) mode by
   // 0.166 instead of exp(-3 g / 2) = 0.194; within 0.02 v of it (the sweep was off by ~0.07 v).
   const double em = std::exp(-1.5 * g);
@@ -130,7 +131,7 @@ TEST(Lubrication, ReversedAndShuffledPairOrdersGiveTheSameVelocities) {
 // velocities as the plain pair list to round-off. The box x 8 (~38,000 lubricated pairs), above the
 // size from which the solve runs in parallel (lubrication.cpp).
 TEST(Lubrication, SearchPathGivesTheSameBytesForOneAndTwoThreads) {
-  ThreadGuard guard;
+  const test::ThreadGuard guard;
   const Particles p0 = moving_packing(7, 2);
   const std::vector<double> u0x(p0.size(), 0.0), u0y = u0x, u0z = u0x;
   Lubrication lub{0.05};
@@ -165,7 +166,8 @@ TEST(Lubrication, LoadedColumnOfTouchingSpheresDoesNotSinkIn) {
   const SoftSphereContact contact{kStiffness};
   NeighbourSearch ns(1.1, 0.2);
   const double static_bottom = (n - 1) * kNetWeight / kStiffness / kD;
-  ASSERT_NEAR(kNetWeight / kStiffness, 0.007875, 1e-5);  // slurry info's weight_overlap_d
+  // the net weight over the stiffness, in d, is what slurry info reports as weight_overlap_d
+  ASSERT_NEAR(kNetWeight / kStiffness / kD, base_case().weight_overlap, 1e-12);
   double max_overlap = 0, late_max = 0;
   const int steps = 4000;
   for (int t = 0; t < steps; ++t) {

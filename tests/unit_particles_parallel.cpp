@@ -179,41 +179,6 @@ TEST(ParallelLubrication, SameBytesForOneAndTwoThreadsInPairOrder) {
   }
 }
 
-// What the coloured sweep's disjointness rests on, checked from the positions (no threads, so no
-// race needs to show): the pairs of layer L's range have both particles in layers L or L + 1 (mod
-// the layer count), and the slabs of one colour touch disjoint sets of particles.
-TEST(ParallelLubrication, LayerRangesTouchTwoLayersAndSlabsOfAColourAreDisjoint) {
-  for (auto box : {std::vector<double>{24, 12, 12}, std::vector<double>{12, 12, 26}, std::vector<double>{10, 9, 9.5}}) {
-    const std::size_t n = static_cast<std::size_t>(0.3 * box[0] * box[1] * box[2] / (M_PI / 6.0));
-    Particles p = dense_particles(box[0], box[1], box[2], n, 9);
-    NeighbourSearch ns(1.1);
-    const std::vector<Pair>& pairs = ns.find_pairs(p);
-    const std::vector<std::size_t>& layer = ns.layer_pair_start();
-    const int L = int(std::floor(box[2] / 1.1)), S = 2 * (L / 4);
-    ASSERT_EQ(layer.size(), std::size_t(L + 1));
-    EXPECT_EQ(layer.front(), 0u);
-    EXPECT_EQ(layer.back(), pairs.size());
-    const double sz = L / box[2];  // the search's own expression for the layer
-    auto layer_of = [&](int k) { return std::min(L - 1, int(p.z[k] * sz)); };
-    for (int l = 0; l < L; ++l) {
-      ASSERT_LE(layer[l], layer[l + 1]);
-      for (std::size_t e = layer[l]; e < layer[l + 1]; ++e)
-        for (int k : {pairs[e].i, pairs[e].j})
-          EXPECT_TRUE(layer_of(k) == l || layer_of(k) == (l + 1) % L) << "pair " << e << " of layer " << l;
-    }
-    ASSERT_GE(S, 4) << "box z " << box[2];
-    for (int colour = 0; colour < 2; ++colour) {
-      std::vector<int> owner(p.size(), -1);
-      for (int s = colour; s < S; s += 2)
-        for (std::size_t e = layer[s * L / S]; e < layer[(s + 1) * L / S]; ++e)
-          for (int k : {pairs[e].i, pairs[e].j}) {
-            EXPECT_TRUE(owner[k] == -1 || owner[k] == s) << "particle " << k << " in slabs " << owner[k] << " and " << s;
-            owner[k] = s;
-          }
-    }
-  }
-}
-
 // Mapping: phi equals, to the bit, the volume added cell by cell in the canonical order written out
 // plainly (particles of the even z slabs, then the odd ones, then the last slab if the count is odd,
 // each slab in index order), for 1 to 4 slabs and 1 and 2 threads. lambda = 1.5 (4 cells along x),

@@ -81,14 +81,12 @@ TEST(SpatialOrder, ParticlesFilledByHandGetIdsAndModulesThatAreOffStayEmpty) {
   EXPECT_TRUE(p.wx.empty());  // no rotation: nothing allocated
 }
 
-// The base-case box (24 x 12 x 12 cells, contacts and lubrication on, 10 layers of search cells, so
-// the coloured lubrication sweep runs in parallel), 160 steps: 3 sorts after the first. 1 and 2
+// The base-case box (24 x 12 x 12 cells, contacts and lubrication on), 160 steps: 3 sorts after the first. 1 and 2
 // threads must give the same bytes: the storage order, the state, and the liquid.
 TEST(SpatialOrder, SceneGivesTheSameBytesForOneAndTwoThreads) {
   const RunSpec spec = test::spec_with({"physics.rotation=true"});
   const LatticeUnits lu = derive_lattice_units(spec);
   ASSERT_EQ(lu.nz, 12);
-  ASSERT_GE(int(std::floor(lu.nz / (lu.neighbour_cutoff + lu.neighbour_skin))), 8);  // search-cell layers: the coloured lubrication runs
   const test::SceneState one = test::run_scene(spec, 1, 160), two = test::run_scene(spec, 2, 160);
   ASSERT_TRUE(one.failure.empty()) << one.failure;
   EXPECT_EQ(one.ids, two.ids);

@@ -162,7 +162,6 @@ TEST(VerletList, RestoreFromTheSearchPositionsGivesTheSameList) {
   };
   EXPECT_TRUE(same_list(run.pairs(), resumed.pairs()));
   EXPECT_EQ(run.incident(), resumed.incident());
-  EXPECT_EQ(run.layer_pair_start(), resumed.layer_pair_start());
   const std::int64_t before = run.searches();
   for (int s = 0; s < 6; ++s) {
     jitter(p, g, 0.05);
@@ -177,17 +176,16 @@ void reference_lubrication(const Lubrication& lub, Particles& p, const Neighbour
   lub(p, ns.pairs(), 1.0, p.ux, p.uy, p.uz);
 }
 
-// The list, its active pairs (exactly the finite ones, in pair order) and their layer starts are
-// the same for 1 thread and for 2 threads at shares 1/2, 0.2/0.8, 0/1 and 1/0 (one thread's share
-// empty) and with the share boundary on a layer start (WorkSplit, as a slow core gets); and
-// lubrication through the index gives the bits of the former sweep over all listed pairs.
+// The list and its active pairs (exactly the finite ones, in pair order) are the same for 1 thread
+// and for 2 threads at shares 1/2, 0.2/0.8, 0/1 and 1/0 (one thread's share empty) and with the
+// share boundary on a pair in the skin (WorkSplit, as a slow core gets: the first share then ends
+// on an inactive pair); and lubrication through the index gives the velocities of the plain list.
 TEST(VerletList, SameListActivePairsAndLubricationForAnyThreadSplit) {
   const int saved = omp_get_max_threads();
   std::vector<std::vector<double>> splits = {{}, {}, {0.0, 0.2, 1.0}, {0.0, 0.0, 1.0}, {0.0, 1.0, 1.0}, {}};
   const int runs = static_cast<int>(splits.size());
   std::vector<std::vector<Pair>> lists(runs);
   std::vector<std::vector<int>> active(runs);
-  std::vector<std::vector<std::size_t>> starts(runs);
   std::vector<std::vector<double>> ux(runs);
   for (int run = 0; run < runs; ++run) {
     omp_set_num_threads(run == 0 ? 1 : 2);
@@ -198,26 +196,22 @@ TEST(VerletList, SameListActivePairsAndLubricationForAnyThreadSplit) {
     for (std::size_t k = 0; k < p.size(); ++k) p.ux[k] = u(g), p.uy[k] = u(g), p.uz[k] = u(g);
     NeighbourSearch list(kCutoff, kSkin);
     list.update(p, true);
-    if (run == runs - 1) {  // the share boundary on the start of layer 3 (list and pair index)
-      const double c = (double(list.layer_pair_start()[3]) + 0.5) / double(list.pairs().size());
+    if (run == runs - 1) {  // the share boundary just after a pair in the skin, a third of the way in
+      std::size_t e = list.pairs().size() / 3;
+      while (std::isfinite(list.pairs()[e].dist)) ++e;
+      const double c = (double(e) + 1.5) / double(list.pairs().size());
       splits[run] = {0.0, c, 1.0};
       WorkSplit::instance().set_shares(splits[run], true);
-      ASSERT_EQ(std::size_t(WorkSplit::instance().begin(1, 2, std::int64_t(list.pairs().size()))), list.layer_pair_start()[3]);
+      ASSERT_EQ(std::size_t(WorkSplit::instance().begin(1, 2, std::int64_t(list.pairs().size()))), e + 1);
     }
     for (int s = 0; s < 7; ++s) jitter(p, g, 0.02), list.update(p, false);
     ASSERT_EQ(list.searches(), 1);  // the last update was a refresh
     lists[run] = list.pairs();
     active[run].assign(list.active_pairs(), list.active_pairs() + list.active_pair_count());
-    starts[run] = list.layer_active_start();
     std::vector<int> finite;
     for (std::size_t e = 0; e < list.pairs().size(); ++e)
       if (std::isfinite(list.pairs()[e].dist)) finite.push_back(int(e));
     EXPECT_EQ(active[run], finite) << run;
-    ASSERT_EQ(starts[run].size(), list.layer_pair_start().size());  // the half shell: 9 layers of search cells
-    for (std::size_t L = 0; L < starts[run].size(); ++L) {  // layer L's first active pair: the first finite one from its start
-      const std::size_t first = std::lower_bound(finite.begin(), finite.end(), int(list.layer_pair_start()[L])) - finite.begin();
-      EXPECT_EQ(starts[run][L], first) << "run " << run << " layer " << L;
-    }
     Particles q = p;
     Lubrication lub{0.05};
     lub.tolerance = 1e-14;  // the two paths order the pairs alike but group the sums apart: converge to round-off
@@ -233,7 +227,6 @@ TEST(VerletList, SameListActivePairsAndLubricationForAnyThreadSplit) {
     ASSERT_EQ(lists[0].size(), lists[run].size());
     EXPECT_EQ(0, std::memcmp(lists[0].data(), lists[run].data(), lists[0].size() * sizeof(Pair))) << run;
     EXPECT_EQ(active[0], active[run]) << run;
-    EXPECT_EQ(starts[0], starts[run]) << run;
     EXPECT_EQ(0, std::memcmp(ux[0].data(), ux[run].data(), ux[0].size() * sizeof(double))) << run;
   }
 }

@@ -62,7 +62,7 @@ TEST(WorkSplit, SharesOfLargeWorkAdaptAtOnce) {
   EXPECT_NEAR(w.share(0), 0.25 + 1.0 / 3.0, 1e-12);
 }
 
-// The base-case box (all particle modules, the coloured lubrication, a sort every 50 steps): 2
+// The base-case box (all particle modules, a sort every 50 steps): 2
 // threads with particle shares 0.2/0.8 and 0.8/0.2, each with lattice shares 0.2/0.8 and 0.8/0.2
 // (a thread's lattice planes then differ from its particles' planes), and both adapting, give the
 // bytes of 1 thread after 120 steps.

@@ -160,8 +160,7 @@ TEST(Restart, EmptyScalarDatasetFallsBackToThePreviousFile) {
   fs::remove_all(base);
 }
 
-// The base-case box with 2 threads: the coloured parallel lubrication (9 layers of search cells)
-// and the spatial sort (every 50 steps; the split lands on step 100, a sort step) through a resume.
+// The base-case box with 2 threads: the parallel particle modules and the spatial sort (every 50 steps; the split lands on step 100, a sort step) through a resume.
 // The final snapshot lists particle id i in row i: it equals the restart file's arrays put in id
 // order by their `pid` (d = Delta here, so snapshot lengths / d are the lattice positions).
 TEST(Restart, BaseBoxTwoThreadsResumeAndSnapshotInIdOrder) {

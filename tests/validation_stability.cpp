@@ -9,11 +9,7 @@
 using namespace slurry;
 
 struct Corner { double phi, re_inf, d_over_dx, lambda_over_d; };
-struct ThreadsForTest {  // one OpenMP thread for the test's scope
-  int saved = omp_get_max_threads();
-  ThreadsForTest() { omp_set_num_threads(1); }
-  ~ThreadsForTest() { omp_set_num_threads(saved); }
-};
+
 class StabilityCorner : public ::testing::TestWithParam<Corner> {};
 
 TEST_P(StabilityCorner, RunsOrIsRefused) {
@@ -23,7 +19,7 @@ TEST_P(StabilityCorner, RunsOrIsRefused) {
   // (still 5 kernel widths at lambda = 3 d, about 600 particles) keeps 16 corners x 30 d/u_inf at
   // the default lattice velocity (337 steps per d/u_inf at Re_inf 0.1) to minutes. One thread: ctest
   // runs two tests at once on the two cores.
-  const ThreadsForTest one_thread;
+  const test::ThreadGuard one_thread(1);
   auto spec = test::spec_with({"suspension.d_over_nx=0.0625", fmt::format("suspension.solids_fraction={}", c.phi),
                                fmt::format("suspension.re_inf={}", c.re_inf),
                                fmt::format("numerics.d_over_dx={}", c.d_over_dx),

@@ -68,9 +68,6 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
   active_count_.resize(T + 1, 1);
   if (int(buffers_.size()) < T) buffers_.resize(T);
   ThreadBuffers* buffers = buffers_.data();
-  const int layer_cells = nc[0] * nc[1];
-  if (half_shell_) layer_pair_start_.resize(nc[2] + 1), layer_thread_.resize(nc[2]);
-  else layer_pair_start_.clear();
   // One parallel region: binning (serial, a counting sort keeps each cell in increasing index), then
   // the pair search over contiguous ranges of cells of about equal particle counts, each thread into
   // its own buffer, concatenated in range order: the list is the same for every thread count.
@@ -156,8 +153,6 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
       // Cells adjacent in x are adjacent in the sorted array (unless the row wraps), so a row of
       // three cells is one contiguous range: the same b in the same order, fewer loop starts.
       for (int c = c0; c < c1; ++c) {
-        if (c % layer_cells == 0)  // local position for now; made global after the concatenation
-          layer_pair_start_[c / layer_cells] = out.size(), layer_thread_[c / layer_cells] = t;
         const int* nb = &neighbour_cells_[neighbour_start_[c]];
         for (int a = cs[c]; a < cs[c + 1]; ++a) {
           if (nb[0] == c + 1) scan(a, a + 1, cs[c + 2]);
@@ -186,10 +181,6 @@ const std::vector<Pair>& NeighbourSearch::find_pairs(const Particles& p) {
       offsets_.assign(nth + 1, 0);
       for (int u = 0; u < nth; ++u) offsets_[u + 1] = offsets_[u] + buffers[u].pairs.size();
       pairs_.resize(offsets_[nth]);
-      if (half_shell_) {
-        for (int L = 0; L < nc[2]; ++L) layer_pair_start_[L] += offsets_[layer_thread_[L]];
-        layer_pair_start_[nc[2]] = offsets_[nth];
-      }
     }
     std::copy(out.begin(), out.end(), pairs_.begin() + offsets_[t]);
     build_incidence(N, out);
@@ -266,7 +257,7 @@ void NeighbourSearch::refresh(const Particles& p) {
 
 // Each thread counted the active pairs of its share [e0, e1) of the list (WorkSplit); one thread
 // turns the counts into offsets, then each writes its active indices (pair order within and across
-// the shares) and the layer starts that fall in its share (the last thread also those at the end).
+// the shares).
 // The parallel region's end is the barrier after it.
 void NeighbourSearch::index_active(std::int64_t e0, std::int64_t e1, std::int64_t m) {
   const int T = omp_get_num_threads(), t = omp_get_thread_num();
@@ -278,34 +269,24 @@ void NeighbourSearch::index_active(std::int64_t e0, std::int64_t e1, std::int64_
     for (int u = 0; u < T; ++u) active_count_.row(u + 1)[0] += active_count_.row(u)[0];
     n_active_ = static_cast<std::size_t>(active_count_.row(T)[0]);
     active_.resize(n_active_);
-    layer_active_start_.resize(layer_pair_start_.size());
   }
   std::int64_t w = active_count_.row(t)[0];
-  const std::vector<std::size_t>& L = layer_pair_start_;
-  std::size_t l = std::lower_bound(L.begin(), L.end(), std::size_t(e0)) - L.begin();
   // Branch-free up to the share's last active pair: every index is written at w, and w moves on
   // past the active ones, so an inactive one's slot is taken by the next active pair of this share
   // (past that last one it would be the next share's first slot: written by the other thread).
   std::int64_t last = e1 - 1;
   while (last >= e0 && !std::isfinite(pairs_[last].dist)) --last;
-  for (std::int64_t e = e0; e < e1; ++e) {
-    for (; l < L.size() && L[l] == std::size_t(e); ++l) layer_active_start_[l] = w;
-    if (e <= last) active_[w] = static_cast<int>(e), w += std::isfinite(pairs_[e].dist);
-  }
-  if (t == T - 1)
-    for (; l < L.size(); ++l) layer_active_start_[l] = w;  // starts at the end of the list
+  for (std::int64_t e = e0; e <= last; ++e) active_[w] = static_cast<int>(e), w += std::isfinite(pairs_[e].dist);
 }
 
 std::size_t NeighbourSearch::bytes() const {
-  std::size_t b = pairs_.capacity() * sizeof(Pair) +
-                  (offsets_.capacity() + layer_pair_start_.capacity()) * sizeof(std::size_t) +
-                  layer_thread_.capacity() * sizeof(int);
+  std::size_t b = pairs_.capacity() * sizeof(Pair) + offsets_.capacity() * sizeof(std::size_t);
   for (const auto& v : buffers_) b += v.pairs.capacity() * sizeof(Pair) + v.hits.capacity() * sizeof(int);
   for (const auto* v : {&neighbour_start_, &neighbour_cells_, &cell_of_, &cell_start_, &sorted_, &fill_, &incident_start_,
                          &incident_})
     b += v->capacity() * sizeof(int);
   b += incident_count_.bytes() + range_total_.bytes() + active_count_.bytes();
-  b += active_.capacity() * sizeof(int) + layer_active_start_.capacity() * sizeof(std::size_t);
+  b += active_.capacity() * sizeof(int);
   for (const auto* v : {&xs_, &ys_, &zs_, &ref_x_, &ref_y_, &ref_z_}) b += v->capacity() * sizeof(double);
   return b;
 }

@@ -30,7 +30,7 @@ class NeighbourSearch {
   // n = 0, where no pair force acts: the forces are those of a search at the cut-off, summed in the
   // list's order. Searches when `search` is true (the
   // scene re-sorted its storage), when there is no list, or when a particle moved further. The
-  // list, its order and its layers depend only on the positions at the search, for any thread count.
+  // list and its order depend only on the positions at the search, for any thread count.
   const std::vector<Pair>& update(const Particles& p, bool search);
   // Restart: the list the search at these positions (storage order of p) gave, refreshed to p's.
   void restore(const Particles& p, const std::vector<double>& x, const std::vector<double>& y,
@@ -49,16 +49,10 @@ class NeighbourSearch {
   // parallel in exactly the serial order.
   const std::vector<int>& incident_start() const { return incident_start_; }
   const std::vector<int>& incident() const { return incident_; }
-  // With the half shell (at least 3 cells per side): the pairs found from the cells of z layer L
-  // (cells of equal cz) are pairs()[layer_pair_start()[L] .. layer_pair_start()[L + 1]), and each
-  // touches particles of layers L and L + 1 (wrapped) only. Empty otherwise.
-  const std::vector<std::size_t>& layer_pair_start() const { return layer_pair_start_; }
   // The pairs a pair force can act on (finite dist, within the cut-off): their indices into pairs(),
-  // in pair order, and with the half shell where each layer's begin in that list (layer_pair_start()
-  // counted in it). Lubrication sweeps these, skipping the skin's pairs without a branch per pair.
+  // in pair order. Lubrication takes these, skipping the skin's pairs without a branch per pair.
   const int* active_pairs() const { return active_.data(); }
   std::size_t active_pair_count() const { return n_active_; }
-  const std::vector<std::size_t>& layer_active_start() const { return layer_active_start_; }
   // Bytes held (capacities): cell list, positions in cell order, pair list and thread buffers, incidence.
   std::size_t bytes() const;
 
@@ -70,10 +64,9 @@ class NeighbourSearch {
   void refresh(const Particles& p);  // n and dist of the listed pairs from the current positions
   std::vector<int> active_;
   std::size_t n_active_ = 0;
-  std::vector<std::size_t> layer_active_start_;
   ThreadRowsOf<std::int64_t> active_count_;  // per thread: its active pairs, then their prefix sum
   // By every thread of a parallel region, with its share [e0, e1) of the pairs and the m of them
-  // of finite dist, once every dist is final: fills active_ and layer_active_start_.
+  // of finite dist, once every dist is final: fills active_.
   void index_active(std::int64_t e0, std::int64_t e1, std::int64_t m);
   int ncell_ = -1, nc_[3] = {0, 0, 0};
   std::vector<int> neighbour_start_, neighbour_cells_;  // per cell: its unique neighbour cells
@@ -93,8 +86,6 @@ class NeighbourSearch {
   std::vector<int> incident_start_, incident_;
   ThreadRows incident_count_;  // per thread, a row of N: ends of its pairs, then fill positions
   ThreadRows range_total_;     // per thread: incidences of its particles (row t + 1; row 0 is 0)
-  std::vector<std::size_t> layer_pair_start_;
-  std::vector<int> layer_thread_;  // thread whose cell range holds the layer's first cell
   // Called by every thread of the search's parallel region, with its own pairs (see .cpp).
   void build_incidence(int N, const std::vector<Pair>& own);
 };

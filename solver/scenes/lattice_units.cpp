@@ -87,16 +87,17 @@ LatticeUnits derive_unchecked(const RunSpec& s) {
 // the lubrication damping as u (nu ~ u); so the window follows from the values at the spec's u.
 VelocityWindow window_from(const RunSpec& s, const LatticeUnits& lu) {
   const double u = s.u_inf_lattice;
-  VelocityWindow w{u * s.min_tau_margin / (lu.tau - 0.5), INFINITY};
-  if (s.contacts) w.hi = std::min(w.hi, u * std::sqrt(s.max_weight_overlap / lu.weight_overlap));
-  if (s.lubrication) w.hi = std::min(w.hi, u * s.max_lubrication_damping / lu.lubrication_damping);
+  VelocityWindow w{u * s.min_tau_margin / (lu.tau - 0.5), INFINITY, "none"};
+  auto cap = [&](double hi, const char* name) {
+    if (hi < w.hi) w.hi = hi, w.hi_limit = name;
+  };
+  if (s.contacts) cap(u * std::sqrt(s.max_weight_overlap / lu.weight_overlap), "max_weight_overlap");
+  if (s.lubrication) cap(u * s.max_lubrication_damping / lu.lubrication_damping, "max_lubrication_damping");
   double lo = 0, hi = INFINITY;  // clip to what the schema accepts
-  if (schema_range("numerics.u_inf_lattice", lo, hi)) w.lo = std::max(w.lo, lo), w.hi = std::min(w.hi, hi);
+  if (schema_range("numerics.u_inf_lattice", lo, hi)) w.lo = std::max(w.lo, lo), cap(hi, "schema_max");
   return w;
 }
-}  // namespace
 
-namespace {
 // numerics.u_inf_lattice: auto picks at most this (u_inf at Mach 0.087; the suspension's speeds stay
 // well below u_inf, and the speed guard watches the real maximum).
 constexpr double kAutoCeiling = 0.05;
@@ -106,28 +107,24 @@ constexpr double kAutoCeiling = 0.05;
 // by v t_c / pi. At the runs' own lengths it also bounds the shorter runs at 0.01 (0.012 in 22
 // d/u_inf) and 0.005 (0.005 in 12).
 constexpr double kStackedWeights = 2.0, kCollisionSpeed = 0.39;
+// auto evaluates the limits that scale with u_inf at this velocity (any value would do).
+constexpr double kReferenceU = 0.02;
 
 // auto: the largest u_inf meeting every limit; names the binding one. Throws when none does.
 double choose_u_inf(const RunSpec& s, std::string& limit) {
   RunSpec r = s;
-  r.u_inf_auto = false, r.u_inf_lattice = 0.02;  // evaluate the u-scaling limits at a reference
+  r.u_inf_auto = false, r.u_inf_lattice = kReferenceU;
   const LatticeUnits ref = derive_unchecked(r);
   const VelocityWindow w = window_from(r, ref);
   double u = kAutoCeiling;
   limit = "ceiling";
-  auto cap = [&](double hi, const char* name) {
-    if (hi < u) u = hi, limit = name;
-  };
-  if (s.contacts) {
-    cap(r.u_inf_lattice * std::sqrt(s.max_weight_overlap / ref.weight_overlap), "max_weight_overlap");
-    // peak(u) = a u^2 + b u = target, a and b from the reference
-    const double a = kStackedWeights * ref.weight_overlap / (0.02 * 0.02);
+  if (w.hi < u) u = w.hi, limit = w.hi_limit;
+  if (s.contacts) {  // peak(u) = a u^2 + b u = target, a and b from the reference
+    const double a = kStackedWeights * ref.weight_overlap / (kReferenceU * kReferenceU);
     const double b = kCollisionSpeed * s.contact_time_steps / (M_PI * ref.d);
-    cap((-b + std::sqrt(b * b + 4 * a * s.overlap_target)) / (2 * a), "overlap_target");
+    const double hi = (-b + std::sqrt(b * b + 4 * a * s.overlap_target)) / (2 * a);
+    if (hi < u) u = hi, limit = "overlap_target";
   }
-  if (s.lubrication) cap(r.u_inf_lattice * s.max_lubrication_damping / ref.lubrication_damping, "max_lubrication_damping");
-  double lo = 0, hi = INFINITY;
-  if (schema_range("numerics.u_inf_lattice", lo, hi)) cap(hi, "schema_max");
   if (u < w.lo)
     throw SpecError(fmt::format(
         "numerics.u_inf_lattice = auto: no value meets every limit here: tau - 1/2 >= numerics.min_tau_margin = {} "
@@ -145,7 +142,7 @@ double expected_peak_overlap(const RunSpec& s, const LatticeUnits& lu, double u)
 
 VelocityWindow stable_u_inf_window(const RunSpec& spec) {
   RunSpec s = spec;
-  if (s.u_inf_auto) s.u_inf_lattice = 0.02;  // the window does not depend on the value it is evaluated at
+  if (s.u_inf_auto) s.u_inf_lattice = kReferenceU;  // the window does not depend on the value it is evaluated at
   return window_from(s, derive_unchecked(s));
 }
 

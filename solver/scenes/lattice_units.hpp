@@ -48,7 +48,10 @@ LatticeUnits derive_lattice_units(const RunSpec& spec);
 
 // The window of numerics.u_inf_lattice that passes every stability limit of the spec (tau margin
 // from below; contact overlap under weight and lubrication damping from above). lo > hi: none.
-struct VelocityWindow { double lo, hi; };
+struct VelocityWindow {
+  double lo, hi;
+  const char* hi_limit;  // the key whose limit sets hi (max_weight_overlap, max_lubrication_damping, schema_max)
+};
 VelocityWindow stable_u_inf_window(const RunSpec& spec);
 
 // Schiller-Naumann correction 1 + 0.15 Re^0.687.

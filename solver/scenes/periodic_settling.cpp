@@ -33,9 +33,13 @@ void PeriodicSettling::shift_velocity(double vx, double vy, double vz) {
   lattice_.initialise(1.0, vx, vy, vz);
   std::fill(p_.ux.begin(), p_.ux.end(), vx), std::fill(p_.uy.begin(), p_.uy.end(), vy);
   std::fill(p_.uz.begin(), p_.uz.end(), vz);
+  measure_initial_state();
+  for (int a = 0; a < 3; ++a) momentum0_[a] = prev_momentum_[a] = momentum_[a];
+}
+
+void PeriodicSettling::measure_initial_state() {
   const LatticeSums sums = lattice_.field_sums(lattice_sources(last_body_));
   measure_momentum(sums, momentum_, liquid_mass0_);
-  for (int a = 0; a < 3; ++a) momentum0_[a] = prev_momentum_[a] = momentum_[a];
   liquid_mass_ = liquid_mass0_;
   max_speed_ = max_speed(sums);
 }
@@ -49,10 +53,7 @@ void PeriodicSettling::initialise() {
   lattice_.initialise(1.0, 0, 0, 0);
   coupling_.set_has_previous(false);
   coupling_.map_solids_fraction(p_);
-  const LatticeSums sums = lattice_.field_sums(lattice_sources(last_body_));
-  measure_momentum(sums, momentum_, liquid_mass0_);
-  liquid_mass_ = liquid_mass0_;
-  max_speed_ = max_speed(sums);
+  measure_initial_state();
   total_mass_ = liquid_mass0_ + p_.mass * double(p_.size());
   step_ = 0;
 }

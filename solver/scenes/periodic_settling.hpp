@@ -95,7 +95,8 @@ class PeriodicSettling {
   LatticeSources lattice_sources(const double body[3]) const;  // the coupling's fields for the lattice
   // Liquid (from the lattice sums) plus particle momentum, and the liquid mass.
   void measure_momentum(const LatticeSums& liquid, double out[3], double& liquid_mass) const;
-  double max_speed(const LatticeSums& liquid) const;  // largest liquid or particle speed, lattice units
+  double max_speed(const LatticeSums& liquid) const;
+  void measure_initial_state();  // liquid mass and momentum, largest speed, from the fields as set  // largest liquid or particle speed, lattice units
   void rotate();
   RunSpec spec_;
   LatticeUnits lu_;
