@@ -3,6 +3,7 @@
 #include "bench_particles.hpp"
 #include "bench_stats.hpp"
 #include "particle_workload.hpp"
+#include "roofline.hpp"
 
 #include <omp.h>
 
@@ -43,58 +44,16 @@ std::vector<double> time_calls(const std::function<void()>& f, int calls, int re
   return t;
 }
 
-// Roofline probe: streams 19 arrays in place, read and write, the way an in-place lattice step
-// moves its populations: 19 * 8 * 2 = 304 B per cell update. Laid out like the lattice's population
-// array (one huge-page buffer, the same padded stride between the 19 arrays), so the ratio compares
-// like with like; the sum is pairwise so that the probe is bound by memory, not by a chain of adds.
-struct RooflineProbe {
-  std::int64_t n, stride;
-  HugePageBuffer a;
-  explicit RooflineProbe(std::int64_t cells) : n(cells), stride(population_stride(cells)), a(19 * stride) {
-    double* p = a.data();
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i)
-      for (int q = 0; q < 19; ++q) p[q * stride + i] = 1.0 + 1e-3 * q;
-  }
-  // The cells are split between the threads by their measured streaming speed (a WorkSplit of the
-  // probe's own, adapted at every sweep), as the lattice splits its planes: an equal split would
-  // run at twice the slower core's speed, which is not what the memory can give when one core
-  // streams at 0.6 of the other.
-  static WorkSplit& split() {
-    static WorkSplit s;
-    return s;
-  }
-  void sweep() {
-    double* p[19];
-    for (int q = 0; q < 19; ++q) p[q] = a.data() + q * stride;
-    WorkSplit& w = split();
-    w.adapt(omp_get_max_threads());
-#pragma omp parallel
-    {
-      const double t0 = omp_get_wtime();
-      std::int64_t i0, i1;
-      my_range(n, i0, i1, w);
-      for (std::int64_t i = i0; i < i1; ++i) {
-        double s0 = 0, s1 = 0;
-        for (int q = 0; q < 18; q += 2) s0 += p[q][i], s1 += p[q + 1][i];
-        const double s = (s0 + s1 + p[18][i]) * (1.0 / 19.0);
-        for (int q = 0; q < 19; ++q) p[q][i] = 0.999 * p[q][i] + 0.001 * s;
-      }
-      w.record(omp_get_thread_num(), omp_get_wtime() - t0);
-    }
-  }
-  double sample() {  // MLUPS of one sample of 3 sweeps
-    const auto t0 = Clock::now();
-    for (int c = 0; c < 3; ++c) sweep();
-    return 3.0 * double(n) / std::chrono::duration<double>(Clock::now() - t0).count() * 1e-6;
-  }
-};
-
-Stats roofline_mlups(std::int64_t n, int reps) {
+// The probe and stream19's update-19 rebuilt (roofline.hpp), sampled alternately in one run; the
+// ratio of their medians says whether the probe reaches what the memory gives (it should: 0.95-1.05).
+struct RooflineResult { Stats probe, stream19; };
+RooflineResult roofline_mlups(std::int64_t n, int reps) {
   RooflineProbe probe(n);
-  auto t = time_calls([&] { probe.sweep(); }, 3, reps);
-  for (double& x : t) x = double(n) / x * 1e-6;
-  return stats(t);
+  StreamUpdate19 reference(n);
+  probe.sweep(), reference.sweep();  // warm up (page faults, huge-page promotion)
+  std::vector<double> a, b;
+  for (int r = 0; r < reps; ++r) a.push_back(probe.sample()), b.push_back(reference.sample());
+  return {stats(a), stats(b)};
 }
 
 // Bytes per cell update of the in-place (AA) lattice step as the scene runs it between samples:
@@ -105,7 +64,7 @@ Stats roofline_mlups(std::int64_t n, int reps) {
 constexpr double kLatticeBytes = 19 * 8 * 2;                    // 304
 constexpr double kLatticeBytesCoupled = kLatticeBytes + 5 * 8;  // 344
 
-struct LatticeResult { int size; Stats mlups, coupled_mlups, fraction, coupled_fraction; };
+struct LatticeResult { int size; Stats mlups, coupled_mlups, fraction, coupled_fraction; double lbm_ref = -1, lbm_ref_ext = -1; };
 
 // Each repetition times a roofline sample and then the lattice, single phase and coupled, back to
 // back, so every fraction of the roofline is a same-moment ratio; an even number of steps per
@@ -131,6 +90,23 @@ LatticeResult lattice_bench(int size, int reps, int steps, RooflineProbe& roof) 
     fr.push_back(a * kLatticeBytes / (R * 304.0)), frc.push_back(b * kLatticeBytesCoupled / (R * 304.0));
   }
   return {size, stats(m), stats(mc), stats(fr), stats(frc)};
+}
+
+// The median MLUPS that ../shared/tools/lbmperf/lbm_ref prints for `kernel size 20 3` at `threads`
+// threads (pinned as the README of lbmperf runs it), or a negative value if it did not run.
+double lbm_ref_mlups(const std::string& path, const std::string& kernel, int size, int threads) {
+  const std::string cmd = fmt::format("OMP_NUM_THREADS={} OMP_PROC_BIND=close OMP_PLACES=cores '{}' {} {} 20 3 2>/dev/null",
+                                      threads, path, kernel, size);
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return -1;
+  std::string text;
+  char buf[512];
+  while (fgets(buf, sizeof buf, pipe)) text += buf;
+  const int rc = pclose(pipe);
+  const auto at = text.find("MLUPS");
+  const auto med = at == std::string::npos ? at : text.find("med", at);
+  if (rc != 0 || med == std::string::npos) return -1;
+  return std::strtod(text.c_str() + med + 3, nullptr);
 }
 
 RunSpec spec_for(double d_over_dx, double lambda_over_d) {
@@ -172,13 +148,21 @@ std::string run(const Options& o) {
     const int th = o.threads[ti];
     omp_set_num_threads(th);
     spdlog::info("bench: {} thread(s): roofline probe ({} cells)", th, roof_cells);
-    const Stats roof = roofline_mlups(roof_cells, o.repetitions);
+    const RooflineResult roofs = roofline_mlups(roof_cells, o.repetitions);
+    const Stats& roof = roofs.probe;
+    spdlog::info("bench: {} thread(s): probe {:.1f} MLUPS, stream19 update-19 {:.1f} MLUPS (median; ratio {:.3f}, dimensionless)",
+                 th, roof.median, roofs.stream19.median, roof.median / roofs.stream19.median);
     std::vector<LatticeResult> lat;
     {
       RooflineProbe probe(roof_cells);
       for (int n : o.sizes) {
         spdlog::info("bench: {} thread(s): lattice {}^3", th, n);
         lat.push_back(lattice_bench(n, o.repetitions, n >= 192 ? std::max(1, steps / 2) : steps, probe));
+        if (!o.lbm_ref.empty()) {  // the independent kernels, right after ours
+          lat.back().lbm_ref = lbm_ref_mlups(o.lbm_ref, "aa", n, th);
+          lat.back().lbm_ref_ext = lbm_ref_mlups(o.lbm_ref, "aa_ext", n, th);
+          if (lat.back().lbm_ref <= 0) spdlog::warn("bench: --lbm-ref {} did not run (see ../shared/tools/lbmperf)", o.lbm_ref);
+        }
       }
     }
     if (ti == 0) first_lat = lat;
@@ -210,10 +194,16 @@ std::string run(const Options& o) {
         speedup = fmt::format(", \"speedup_vs_{}_threads\": {{\"single_phase\": {:.3f}, \"coupled\": {:.3f}}}",
                               o.threads[0], l.mlups.median / first_lat[li].mlups.median,
                               l.coupled_mlups.median / first_lat[li].coupled_mlups.median);
+      // with --lbm-ref: the plain AA kernels' MLUPS at this size, and ours over them (medians)
+      std::string ref;
+      if (l.lbm_ref > 0)
+        ref = fmt::format(",\n     \"lbm_ref_aa_mlups\": {:.4g}, \"lbm_ref_aa_ext_mlups\": {:.4g}, "
+                          "\"fraction_of_lbm_ref_aa\": {:.3f}, \"coupled_fraction_of_lbm_ref_aa_ext\": {:.3f}",
+                          l.lbm_ref, l.lbm_ref_ext, l.mlups.median / l.lbm_ref, l.coupled_mlups.median / l.lbm_ref_ext);
       lat_json += fmt::format("{}    {{\"cells_per_side\": {}, \"mlups\": {}, \"coupled_mlups\": {},\n"
-                              "     \"fraction_of_roofline\": {}, \"coupled_fraction_of_roofline\": {}{}}}",
+                              "     \"fraction_of_roofline\": {}, \"coupled_fraction_of_roofline\": {}{}{}}}",
                               lat_json.empty() ? "" : ",\n", l.size, json(l.mlups), json(l.coupled_mlups),
-                              json(l.fraction), json(l.coupled_fraction), speedup);
+                              json(l.fraction), json(l.coupled_fraction), speedup, ref);
     }
     for (const auto& r : part)
       part_json += fmt::format("{}    {{\"d_over_dx\": {}, \"lambda_over_d\": {}, \"stencil_cells\": {:.0f}, "
@@ -235,12 +225,13 @@ std::string run(const Options& o) {
       modules += fmt::format("{}\"{}\": {:.4g}", m ? ", " : "", kModuleNames[m], scene.timings().seconds[m] / base_steps);
     out += fmt::format(
         "  {{\"threads\": {}, \"roofline_mlups\": {}, \"roofline_bytes_per_update\": 304,\n"
+        "   \"stream19_update19_mlups\": {}, \"roofline_over_stream19\": {:.3f},\n"
         "   \"lattice_mlups\": {:.4g}, \"lattice_coupled_mlups\": {:.4g}, \"bytes_per_update\": {:.0f}, "
         "\"bytes_per_update_coupled\": {:.0f},\n   \"lattice\": [\n{}\n   ],\n"
         "   \"particle_updates_per_second\": {:.4g},\n   \"particles\": [\n{}\n   ],\n"
         "   \"base_case\": {{\"seconds_per_step\": {:.4g}, \"seconds_per_d_over_u_inf\": {:.4g}, "
         "\"seconds_per_step_by_module\": {{{}}}}},\n   {}}}{}\n",
-        th, json(roof), mid.mlups.median, mid.coupled_mlups.median, bytes, bytes_coupled, lat_json, combined,
+        th, json(roof), json(roofs.stream19), roof.median / roofs.stream19.median, mid.mlups.median, mid.coupled_mlups.median, bytes, bytes_coupled, lat_json, combined,
         part_json, per_step, per_step * lu.steps_per_time_unit, modules, particle_extra, ti + 1 < o.threads.size() ? "," : "");
   }
   return out + "]\n";

@@ -52,6 +52,8 @@ int main(int argc, char** argv) {
   bench->add_option("--sizes", bopt.sizes, "Lattice sizes, cells per side (default 64 128 192)");
   bench->add_option("--repetitions", bopt.repetitions, "Samples per measurement (min/median/max reported)");
   bench->add_flag("--scaling", bopt.scaling, "Also the scaling table: time per step against cells, particles and lambda/d, against the cost model");
+  bench->add_option("--lbm-ref", bopt.lbm_ref, "Path of a built lbm_ref (../shared/tools/lbmperf): its aa and aa_ext kernels run at each size, beside ours")
+      ->check(CLI::ExistingFile);
   bench->add_flag("--quick", bopt.quick, "Tiny sizes and few steps (a smoke test, not a measurement)");
   auto* keys = app.add_subcommand("keys", "List every run-spec key: type, default, allowed range, unit, meaning");
 

@@ -49,3 +49,4 @@ set_tests_properties(ReadmeTutorial PROPERTIES LABELS pipeline TIMEOUT 600)
 add_test(NAME QuickCampaignEndsDone COMMAND bash ${CMAKE_SOURCE_DIR}/tests/pipeline/quick_campaign_done.sh
          ${CMAKE_SOURCE_DIR} $<TARGET_FILE:slurry> $<TARGET_FILE:campaign>)
 set_tests_properties(QuickCampaignEndsDone PROPERTIES LABELS long TIMEOUT 1200)
+target_link_libraries(unit_roofline PRIVATE slurry_bench)  # the bench's roofline probe

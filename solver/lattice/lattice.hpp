@@ -8,6 +8,7 @@
 #include "parallel/thread_rows.hpp"
 
 namespace slurry {
+namespace lattice_rows { struct StepPlanes; }
 
 struct LatticeGrid {
   int nx, ny, nz;
@@ -49,6 +50,16 @@ class Lattice {
   Lattice(LatticeGrid grid, double tau, double trt_magic);
   const LatticeGrid& grid() const { return grid_; }
   double tau() const { return tau_plus_; }
+
+  // The row kernels each step parity runs (lattice_rows.hpp): the build's baseline (x86-64-v3, AVX2)
+  // or the same source built for AVX-512. Both give the same bytes; they differ in speed only. The
+  // default takes AVX-512 where the CPU has it for the local (parity-1) steps and the baseline for
+  // the shifted (parity-0) steps, whose streams start off a cache line (docs/performance.md);
+  // SLURRY_LATTICE_KERNELS=avx2 or avx512 in the environment sets both.
+  enum class Kernels { avx2, avx512 };
+  void select_kernels(Kernels parity0, Kernels parity1);  // throws where AVX-512 is not available
+  Kernels kernels(int parity) const { return kernel_kind_[parity]; }
+  static bool avx512_available();
 
   // One fused stream + collide step, in place (AA pattern: one population array). The result is the
   // same scheme as a two-array pull step. Always sets sums(); writes the rho/u fields of the
@@ -105,6 +116,9 @@ class Lattice {
   double* pop() { return f_.data() + kLead; }
   const double* pop() const { return f_.data() + kLead; }
   int parity_ = 0;
+  using RowKernels = void (*)(const lattice_rows::StepPlanes&, int, int);
+  RowKernels kernels_[2];
+  Kernels kernel_kind_[2];
   std::vector<double> rho_, ux_, uy_, uz_;
   bool fields_current_ = true;
   LatticeSums sums_;

@@ -1,0 +1,53 @@
+// The memory limit of the in-place lattice step, measured in the same run as the lattice (issue 25):
+// 19 arrays read and written back in place, 304 B per cell update, with no arithmetic to speak of.
+// Two programs, written differently, that must agree: the probe (the lattice's own layout) and an
+// equivalent of ../shared/tools/lbmperf/stream19's `update-19` (its layout, its loop, AVX2 moves).
+#pragma once
+#include <cstdint>
+
+#include "lattice/huge_page_buffer.hpp"
+
+namespace slurry::bench {
+
+// Every update multiplies each value by kUpdateFactor (as stream19 does), so both programs give the
+// same bytes (unit_roofline compares them).
+inline constexpr double kUpdateFactor = 1.0000001;
+
+// The roofline probe: the population array's layout (one huge-page buffer, population_stride between
+// the 19 arrays), cells split between the threads by their measured streaming speed (a WorkSplit of
+// its own, as the lattice splits its planes). Per block of 8 cells (one cache line per array) the 19
+// lines are updated in turn: 19 concurrent read and write streams, vector loads and stores.
+class RooflineProbe {
+ public:
+  explicit RooflineProbe(std::int64_t cells);
+  void sweep();                        // one in-place update of every cell
+  double sample(int sweeps = 3);       // MLUPS of `sweeps` sweeps
+  std::int64_t cells() const { return n_; }
+  std::int64_t stride() const { return stride_; }
+  double* array(int q) { return a_.data() + q * stride_; }
+
+ private:
+  std::int64_t n_, stride_;
+  HugePageBuffer a_;
+};
+
+// stream19's `update-19` rebuilt: its own arrays (2 MiB aligned, each padded by 576 B), a static
+// OpenMP split, 8 doubles per array per iteration as two 256-bit loads, multiplies and stores (the
+// original uses one 512-bit one: this build targets x86-64-v3).
+class StreamUpdate19 {
+ public:
+  explicit StreamUpdate19(std::int64_t cells);
+  ~StreamUpdate19();
+  StreamUpdate19(const StreamUpdate19&) = delete;
+  StreamUpdate19& operator=(const StreamUpdate19&) = delete;
+  void sweep();
+  double sample(int sweeps = 3);
+  std::int64_t cells() const { return n_; }
+  double* array(int q) { return base_ + q * stride_; }
+
+ private:
+  std::int64_t n_, stride_;
+  double* base_ = nullptr;
+};
+
+}  // namespace slurry::bench

@@ -1,0 +1,258 @@
+// The lattice step's row kernels (lattice.cpp): included by exactly two translation units, lattice.cpp
+// (the build's baseline, x86-64-v3: AVX2) and lattice_avx512.cpp (the same source for AVX-512,
+// 512-bit vectors), each defining SLURRY_PLANES as the name of its entry. Everything else here has
+// internal linkage, so the two copies never mix. The arithmetic is written out (no FMA contraction,
+// no reassociation, fixed lanes in the sums), so both give the same bytes (unit_lattice_isa).
+#include <algorithm>
+
+#include "lattice/d3q19.hpp"
+#include "lattice/lattice_rows.hpp"
+
+#ifndef SLURRY_PLANES
+#error "define SLURRY_PLANES before including lattice_rows.inc"
+#endif
+
+namespace slurry {
+using namespace d3q19;
+namespace {
+
+inline int wrap(int i, int n) { return i < 0 ? i + n : (i >= n ? i - n : i); }
+
+// Offsets such that cell x of row (y, z) reads f_q at A[rd[q] + x] and writes f*_q to A[wr[q] + x],
+// with s doubles per q-array; valid for every x when parity is 1, for 0 < x < nx - 1 when parity
+// is 0 (see end_offsets).
+void row_offsets(const LatticeGrid& g, std::int64_t s, int parity, int y, int z, std::int64_t rd[Q], std::int64_t wr[Q]) {
+  for (int q = 0; q < Q; ++q) {
+    const int qb = opposite[q];
+    if (parity == 0) {
+      rd[q] = q * s + g.index(0, wrap(y - cy[q], g.ny), wrap(z - cz[q], g.nz)) - cx[q];
+      wr[q] = qb * s + g.index(0, wrap(y + cy[q], g.ny), wrap(z + cz[q], g.nz)) + cx[q];
+    } else {
+      rd[q] = qb * s + g.index(0, y, z);
+      wr[q] = q * s + g.index(0, y, z);
+    }
+  }
+}
+
+// The parity-0 row offsets corrected for the single cell x of the row, with the periodic wrap in x
+// (a parity-1 step is local: its end cells need no correction, and both callers run it as one loop).
+void end_offsets(const LatticeGrid& g, int x, const std::int64_t rd_row[Q], const std::int64_t wr_row[Q],
+                 std::int64_t rd[Q], std::int64_t wr[Q]) {
+  for (int q = 0; q < Q; ++q) {
+    rd[q] = rd_row[q] + cx[q] + wrap(x - cx[q], g.nx) - x;
+    wr[q] = wr_row[q] - cx[q] + wrap(x + cx[q], g.nx) - x;
+  }
+}
+
+// Density and momentum of the 19 populations.
+inline void moments(const double f[Q], double& r0, double& jx, double& jy, double& jz) {
+  // c_x = +1: 1 7 9 11 13, -1: 2 8 10 12 14; c_y = +1: 3 7 10 15 17, -1: 4 8 9 16 18;
+  // c_z = +1: 5 11 14 15 18, -1: 6 12 13 16 17
+  jx = ((f[1] - f[2]) + (f[7] - f[8])) + ((f[9] - f[10]) + (f[11] - f[12])) + (f[13] - f[14]);
+  jy = ((f[3] - f[4]) + (f[7] - f[8])) + ((f[10] - f[9]) + (f[15] - f[16])) + (f[17] - f[18]);
+  jz = ((f[5] - f[6]) + (f[11] - f[12])) + ((f[14] - f[13]) + (f[15] - f[16])) + (f[18] - f[17]);
+  r0 = (((f[0] + f[1]) + (f[2] + f[3])) + ((f[4] + f[5]) + (f[6] + f[7]))) +
+       (((f[8] + f[9]) + (f[10] + f[11])) + ((f[12] + f[13]) + (f[14] + f[15]))) + ((f[16] + f[17]) + f[18]);
+}
+
+// c_q . v with only the non-zero terms of c_q (components -1, 0, 1), in x, y, z order: the same
+// value as cx v_x + cy v_y + cz v_z, without the multiplications by 0 that IEEE rules keep.
+inline double cdot(int q, double vx, double vy, double vz) {
+  const int c[3] = {cx[q], cy[q], cz[q]};
+  const double v[3] = {vx, vy, vz};
+  double s = 0.0;
+  bool any = false;
+  for (int a = 0; a < 3; ++a) {
+    if (c[a] == 0) continue;
+    const double t = c[a] > 0 ? v[a] : -v[a];
+    s = any ? s + t : t;
+    any = true;
+  }
+  return s;
+}
+
+
+// Collides cells x0 <= x < x1 of the row starting at cell index `row`. The phi_c neighbours along
+// x come from the row's ghost copy (phix[x] = phi_c(x - 1), phix[x + 2] = phi_c(x + 1), with the
+// periodic wrap); along y and z from rows ym, yp, zm, zp.
+template <bool kForce, bool kPhi>
+void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[Q], const std::int64_t wr_in[Q],
+             std::int64_t row, const double* __restrict phix, std::int64_t rym, std::int64_t ryp,
+             std::int64_t rzm, std::int64_t rzp, int x0, int x1) {
+  std::int64_t rd[Q], wr[Q];
+  for (int q = 0; q < Q; ++q) rd[q] = rd_in[q], wr[q] = wr_in[q];
+  const double op = c.op, om = c.om, kp = c.kp, km = c.km;
+  const double bx = c.body[0], by = c.body[1], bz = c.body[2];
+  const double* __restrict phic = c.phic;
+  const double* __restrict phic_prev = c.phic_prev;
+  const double* __restrict fxp = c.fx;
+  const double* __restrict fyp = c.fy;
+  const double* __restrict fzp = c.fz;
+  double* __restrict rho_out = c.rho;
+  double* __restrict ux_out = c.ux;
+  double* __restrict uy_out = c.uy;
+  double* __restrict uz_out = c.uz;
+  double* __restrict src_out = c.source;
+  const double mcorr = c.mass_correction;
+#pragma GCC ivdep  // each cell reads and writes its own 19 locations: no loop-carried dependence
+  for (int x = x0; x < x1; ++x) {
+    const std::int64_t i = row + x;
+    double f[Q];
+#pragma GCC unroll 19
+    for (int q = 0; q < Q; ++q) f[q] = A[rd[q] + x];
+    double r0, jx, jy, jz;
+    moments(f, r0, jx, jy, jz);
+    double dm = 0.0;  // the remedy's mass, spread as w_q dm over the populations (no momentum)
+    if constexpr (kPhi) dm = mcorr * r0, r0 += dm;
+    double Fx = bx, Fy = by, Fz = bz;
+    if constexpr (kForce) Fx += fxp[i], Fy += fyp[i], Fz += fzp[i];
+    const double inv = 1.0 / r0;
+    const double ux = (jx + 0.5 * Fx) * inv, uy = (jy + 0.5 * Fy) * inv, uz = (jz + 0.5 * Fz) * inv;
+    double S = 0.0;  // mass source of eq. 3 per time step: -(rho/phi_c)(d phi_c/dt + u . grad phi_c)
+    if constexpr (kPhi) {
+      const double p = phic[i];
+      const double gx = 0.5 * (phix[x + 2] - phix[x]);
+      const double gy = 0.5 * (phic[ryp + x] - phic[rym + x]);
+      const double gz = 0.5 * (phic[rzp + x] - phic[rzm + x]);
+      const double dt = p - phic_prev[i];
+      S = -(r0 / p) * (dt + ux * gx + uy * gy + uz * gz);
+    }
+    const double rho = kPhi ? r0 + 0.5 * S : r0;
+    const double usq = ux * ux + uy * uy + uz * uz;
+    const double uF = ux * Fx + uy * Fy + uz * Fz;
+    const double base = rho * (1.0 - 1.5 * usq);  // rho (1 - u^2 / (2 cs^2))
+    const double se0 = kPhi ? S - 3.0 * uF : -(3.0 * uF);  // even Guo part + source, without w_q, c terms
+    // rest population: no odd part
+    const double f0 = kPhi ? f[0] + w[0] * dm : f[0];
+    A[wr[0] + x] = f0 - op * (f0 - w[0] * base) + kp * (w[0] * se0);
+    // The 9 pairs (q, q + 1) = (q, opposite q). With f^+- = (f_q +- f_qb)/2, per pair:
+    //   even = kp w (se0 + 9 cu cF) - op (f^+ - w (base + 4.5 rho cu^2))
+    //   odd  = km w (3 cF + 3 S cu) - om (f^- - 3 w rho cu)
+    // regrouped by powers of cu, with the per-cell factors of the two weight groups (1/18, 1/36)
+    // computed once: even = E + cu (a cF + b cu) - (op/2)(f_q + f_qb), odd = cc cF + d cu - (om/2)(f_q - f_qb).
+    // The same scheme; the rounding differs from the unregrouped form by a few ulps.
+    const double even0 = kp * se0 + op * base;
+    const double odd_u = kPhi ? km * S + om * rho : om * rho;
+    double E[2], a[2], b[2], cc[2], d[2];
+    for (int k = 0; k < 2; ++k) {
+      const double wk = w[k == 0 ? 1 : 7];
+      E[k] = wk * even0, a[k] = 9.0 * kp * wk, b[k] = (4.5 * op * wk) * rho;
+      cc[k] = 3.0 * km * wk, d[k] = (3.0 * wk) * odd_u;
+    }
+    const double hp = 0.5 * op, hm = 0.5 * om;
+#pragma GCC unroll 9
+    for (int q = 1; q < Q; q += 2) {
+      const int k = q < 7 ? 0 : 1;
+      const double cu = cdot(q, ux, uy, uz), cF = cdot(q, Fx, Fy, Fz);
+      double fa = A[rd[q] + x], fb = A[rd[q + 1] + x];  // read again, not kept from above: fewer spills
+      if constexpr (kPhi) fa += w[q] * dm, fb += w[q] * dm;
+      const double even = E[k] + cu * (a[k] * cF + b[k] * cu) - hp * (fa + fb);
+      const double odd = cc[k] * cF + d[k] * cu - hm * (fa - fb);
+      A[wr[q] + x] = fa + even + odd;
+      A[wr[q + 1] + x] = fb + even - odd;
+    }
+    if constexpr (kPhi) src_out[x] = S;
+    rho_out[x] = rho;
+    ux_out[x] = ux;
+    uy_out[x] = uy;
+    uz_out[x] = uz;
+  }
+}
+
+// Adds the nx cells of one row to the plane's sums (LatticeSums): rho, u from the row's start, the
+// weights phi_c and field forces from the row's cell index. Four partial sums, cell x into lane
+// x % 4 (the tail into lane 0), combined pairwise: the order is written here, not left to the
+// vectoriser, so the bytes do not depend on where the row lies in memory (fields or buffer).
+template <bool kWeights, bool kForce, bool kSource>
+void add_row_cells(LatticeSums& s, int nx, const double* __restrict rho, const double* __restrict ux,
+                   const double* __restrict uy, const double* __restrict uz, const double* __restrict phic,
+                   const double* __restrict fx, const double* __restrict fy, const double* __restrict fz,
+                   const double* __restrict src, const double b[3]) {
+  constexpr int L = 4;
+  const double bx = b[0], by = b[1], bz = b[2];
+  double m[L] = {}, mx[L] = {}, my[L] = {}, mz[L] = {}, u2[L] = {};
+  auto cell = [&](int x, int l) {
+    const double p = kWeights ? phic[x] : 1.0;
+    // rho + S/2 and F + S u: the post-collision mass, and the collision's rho u plus the halves of the
+    // force and of the source's momentum S u that it does not carry
+    const double h = kSource ? 0.5 * src[x] : 0.0, w = p * (rho[x] + h);
+    const double Fx = kForce ? bx + fx[x] : bx, Fy = kForce ? by + fy[x] : by, Fz = kForce ? bz + fz[x] : bz;
+    m[l] += w;
+    mx[l] += w * ux[x] + 0.5 * p * Fx;
+    my[l] += w * uy[x] + 0.5 * p * Fy;
+    mz[l] += w * uz[x] + 0.5 * p * Fz;
+    const double q = ux[x] * ux[x] + uy[x] * uy[x] + uz[x] * uz[x];
+    u2[l] = u2[l] > q ? u2[l] : q;
+  };
+  int x = 0;
+  for (; x + L <= nx; x += L)
+    for (int l = 0; l < L; ++l) cell(x + l, l);
+  for (; x < nx; ++x) cell(x, 0);
+  auto sum = [](const double* a) { return (a[0] + a[1]) + (a[2] + a[3]); };
+  s.mass += sum(m), s.momentum[0] += sum(mx), s.momentum[1] += sum(my), s.momentum[2] += sum(mz);
+  s.max_speed_sq = std::max({s.max_speed_sq, u2[0], u2[1], u2[2], u2[3]});
+}
+
+// S: the row's mass source (from the row's start), or null where there is none.
+void add_row(LatticeSums& s, int nx, std::int64_t row, const double* rho, const double* ux, const double* uy,
+             const double* uz, const double* S, const LatticeSources& src) {
+  const double* phic = src.liquid_fraction ? src.liquid_fraction + row : nullptr;
+  const bool force = src.force_x != nullptr;
+  const double *fx = force ? src.force_x + row : nullptr, *fy = force ? src.force_y + row : nullptr;
+  const double* fz = force ? src.force_z + row : nullptr;
+  const double* b = src.body_force;
+  if (S && force) add_row_cells<true, true, true>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, S, b);
+  else if (S) add_row_cells<true, false, true>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, S, b);
+  else if (phic && force) add_row_cells<true, true, false>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, S, b);
+  else if (phic) add_row_cells<true, false, false>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, S, b);
+  else if (force) add_row_cells<false, true, false>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, S, b);
+  else add_row_cells<false, false, false>(s, nx, rho, ux, uy, uz, phic, fx, fy, fz, S, b);
+}
+
+}  // namespace
+
+namespace lattice_rows {
+// A thread's planes z0 <= z < z1 of one step (Lattice::step).
+void SLURRY_PLANES(const StepPlanes& a, int z0, int z1) {
+  const LatticeGrid& g = a.grid;
+  const int nx = g.nx, ny = g.ny, nz = g.nz;
+  double* const buffer = a.buffer;
+  double* const ghost = a.ghost;
+  double* const source = a.source;
+  auto run = a.field_force ? (a.phi ? &collide<true, true> : &collide<true, false>)
+                           : (a.phi ? &collide<false, true> : &collide<false, false>);
+  for (int z = z0; z < z1; ++z) {
+    LatticeSums plane;
+    for (int y = 0; y < ny; ++y) {
+      std::int64_t rd[Q], wr[Q], erd[Q], ewr[Q];
+      const std::int64_t row = g.index(0, y, z);
+      Collision cr = a.c;  // the row's outputs: the fields, or the buffer
+      cr.source = source;  // the row's S, from its start (as rho_out)
+      if (buffer) cr.rho = buffer, cr.ux = buffer + nx, cr.uy = buffer + 2 * nx, cr.uz = buffer + 3 * nx;
+      else cr.rho += row, cr.ux += row, cr.uy += row, cr.uz += row;
+      const std::int64_t rym = g.index(0, wrap(y - 1, ny), z), ryp = g.index(0, wrap(y + 1, ny), z);
+      const std::int64_t rzm = g.index(0, y, wrap(z - 1, nz)), rzp = g.index(0, y, wrap(z + 1, nz));
+      if (ghost) {
+        const double* ph = a.src->liquid_fraction + row;
+        ghost[0] = ph[nx - 1], ghost[nx + 1] = ph[0];
+        for (int x = 0; x < nx; ++x) ghost[x + 1] = ph[x];
+      }
+      row_offsets(g, a.stride, a.parity, y, z, rd, wr);
+      if (a.parity == 1) {
+        run(a.A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, 0, nx);  // all 19 streams local: one loop
+      } else {
+        if (nx > 2) run(a.A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, 1, nx - 1);
+        // the two end cells of the row, with the periodic wrap in x
+        for (int x = 0; x < nx; x += nx - 1) {
+          end_offsets(g, x, rd, wr, erd, ewr);
+          run(a.A, cr, erd, ewr, row, ghost, rym, ryp, rzm, rzp, x, x + 1);
+          if (nx == 1) break;
+        }
+      }
+      add_row(plane, nx, row, cr.rho, cr.ux, cr.uy, cr.uz, source, *a.src);
+    }
+    a.plane_sums[z] = plane;
+  }
+}
+}  // namespace lattice_rows
+}  // namespace slurry
