@@ -92,11 +92,55 @@ LatticeResult lattice_bench(int size, int reps, int steps, RooflineProbe& roof) 
   return {size, stats(m), stats(mc), stats(fr), stats(frc)};
 }
 
+// The row kernels per step parity (Lattice::Kernels), A/B in one run at one size: MLUPS of the
+// parity-0 (shifted) and parity-1 (local) steps apart, single phase and coupled, for each build of
+// the kernels; medians over `reps` samples of `steps` steps, the choices interleaved in each sample.
+std::string kernel_choice_json(int size, int reps, int steps) {
+  const char* names[2] = {"avx2", "avx512"};
+  const int kinds = Lattice::avx512_available() ? 2 : 1;
+  LatticeGrid g{size, size, size};
+  const CoupledFields fields(g.n());
+  const LatticeSources coupled = fields.sources(), none;
+  std::vector<double> m[2][2][2];  // [kernels][coupled][parity]
+  std::vector<Lattice> lats;
+  for (int k = 0; k < kinds; ++k) {
+    lats.emplace_back(g, 0.55, 0.1875);
+    const auto kind = k ? Lattice::Kernels::avx512 : Lattice::Kernels::avx2;
+    lats.back().select_kernels(kind, kind);
+    lats.back().step(none, false), lats.back().step(coupled, false);  // warm up
+  }
+  for (int r = 0; r < reps; ++r)
+    for (int k = 0; k < kinds; ++k)
+      for (int c = 0; c < 2; ++c) {
+        double t[2] = {0, 0};
+        for (int i = 0; i < 2 * steps; ++i) {
+          const int parity = lats[k].parity();
+          const auto t0 = Clock::now();
+          lats[k].step(c ? coupled : none, false);
+          t[parity] += std::chrono::duration<double>(Clock::now() - t0).count();
+        }
+        for (int p = 0; p < 2; ++p) m[k][c][p].push_back(double(steps) * double(g.n()) / t[p] * 1e-6);
+      }
+  std::string out;
+  Lattice probe(LatticeGrid{8, 1, 1}, 0.6, 0.1875);  // the constructor's choice (SLURRY_LATTICE_KERNELS or auto)
+  out = fmt::format("\"lattice_kernels\": {{\"cells_per_side\": {}, \"default\": {{\"parity0\": \"{}\", \"parity1\": \"{}\"}}",
+                    size, names[int(probe.kernels(0) == Lattice::Kernels::avx512)],
+                    names[int(probe.kernels(1) == Lattice::Kernels::avx512)]);
+  for (int k = 0; k < kinds; ++k)
+    out += fmt::format(", \"{}\": {{\"single_phase_mlups\": {{\"parity0\": {}, \"parity1\": {}}}, "
+                       "\"coupled_mlups\": {{\"parity0\": {}, \"parity1\": {}}}}}",
+                       names[k], json(stats(m[k][0][0])), json(stats(m[k][0][1])), json(stats(m[k][1][0])),
+                       json(stats(m[k][1][1])));
+  return out + "}";
+}
+
 // The median MLUPS that ../shared/tools/lbmperf/lbm_ref prints for `kernel size 20 3` at `threads`
 // threads (pinned as the README of lbmperf runs it), or a negative value if it did not run.
 double lbm_ref_mlups(const std::string& path, const std::string& kernel, int size, int threads) {
-  const std::string cmd = fmt::format("OMP_NUM_THREADS={} OMP_PROC_BIND=close OMP_PLACES=cores '{}' {} {} 20 3 2>/dev/null",
-                                      threads, path, kernel, size);
+  // taskset: a child inherits the calling thread's CPU set, which the bench's core scaling narrows
+  const std::string cmd = fmt::format(
+      "OMP_NUM_THREADS={} OMP_PROC_BIND=close OMP_PLACES=cores taskset -c 0-$(($(nproc --all) - 1)) '{}' {} {} 20 3 2>/dev/null",
+      threads, path, kernel, size);
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return -1;
   std::string text;
@@ -107,6 +151,24 @@ double lbm_ref_mlups(const std::string& path, const std::string& kernel, int siz
   const auto med = at == std::string::npos ? at : text.find("med", at);
   if (rc != 0 || med == std::string::npos) return -1;
   return std::strtod(text.c_str() + med + 3, nullptr);
+}
+
+// The median MLUPS of ../shared/tools/lbmperf/stream19's `update-19` (GB/s * 1000 / 304) over 2^21
+// cells at `threads` threads, or a negative value if it did not run.
+double stream19_mlups(const std::string& path, int threads) {
+  const std::string cmd = fmt::format(
+      "OMP_NUM_THREADS={} OMP_PROC_BIND=close OMP_PLACES=cores taskset -c 0-$(($(nproc --all) - 1)) '{}' 2097152 6 256 2>/dev/null",
+      threads, path);
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return -1;
+  std::string text;
+  char buf[512];
+  while (fgets(buf, sizeof buf, pipe)) text += buf;
+  const int rc = pclose(pipe);
+  const auto at = text.find("update-19 (in place");
+  const auto med = at == std::string::npos ? at : text.find("med", at);
+  if (rc != 0 || med == std::string::npos) return -1;
+  return std::strtod(text.c_str() + med + 3, nullptr) * 1000.0 / 304.0;
 }
 
 RunSpec spec_for(double d_over_dx, double lambda_over_d) {
@@ -150,6 +212,8 @@ std::string run(const Options& o) {
     spdlog::info("bench: {} thread(s): roofline probe ({} cells)", th, roof_cells);
     const RooflineResult roofs = roofline_mlups(roof_cells, o.repetitions);
     const Stats& roof = roofs.probe;
+    const double s19 = o.stream19.empty() ? -1 : stream19_mlups(o.stream19, th);  // right after the probe
+    if (!o.stream19.empty() && s19 <= 0) spdlog::warn("bench: --stream19 {} did not run (see ../shared/tools/lbmperf)", o.stream19);
     spdlog::info("bench: {} thread(s): probe {:.1f} MLUPS, stream19 update-19 {:.1f} MLUPS (median; ratio {:.3f}, dimensionless)",
                  th, roof.median, roofs.stream19.median, roof.median / roofs.stream19.median);
     std::vector<LatticeResult> lat;
@@ -216,6 +280,7 @@ std::string run(const Options& o) {
     std::string particle_extra = particles_large_box_json(o.repetitions, o.quick);
     if (o.scaling) particle_extra += ",\n   " + scaling_json(o.repetitions, o.quick, th);
     if (ti == 0) particle_extra += ",\n   " + memory_json();
+    particle_extra += ",\n   " + kernel_choice_json(o.quick ? 16 : 128, o.repetitions, o.quick ? 1 : 4);
     if (th > 1) particle_extra += ",\n   " + core_scaling_json(th, o.repetitions, o.quick, o.sizes);
     if (th > 1) particle_extra += ",\n   " + work_split_json(th, o.repetitions, o.quick);
     std::string modules;
@@ -225,13 +290,15 @@ std::string run(const Options& o) {
       modules += fmt::format("{}\"{}\": {:.4g}", m ? ", " : "", kModuleNames[m], scene.timings().seconds[m] / base_steps);
     out += fmt::format(
         "  {{\"threads\": {}, \"roofline_mlups\": {}, \"roofline_bytes_per_update\": 304,\n"
-        "   \"stream19_update19_mlups\": {}, \"roofline_over_stream19\": {:.3f},\n"
+        "   \"stream19_update19_mlups\": {}, \"roofline_over_stream19\": {:.3f},{}\n"
         "   \"lattice_mlups\": {:.4g}, \"lattice_coupled_mlups\": {:.4g}, \"bytes_per_update\": {:.0f}, "
         "\"bytes_per_update_coupled\": {:.0f},\n   \"lattice\": [\n{}\n   ],\n"
         "   \"particle_updates_per_second\": {:.4g},\n   \"particles\": [\n{}\n   ],\n"
         "   \"base_case\": {{\"seconds_per_step\": {:.4g}, \"seconds_per_d_over_u_inf\": {:.4g}, "
         "\"seconds_per_step_by_module\": {{{}}}}},\n   {}}}{}\n",
-        th, json(roof), json(roofs.stream19), roof.median / roofs.stream19.median, mid.mlups.median, mid.coupled_mlups.median, bytes, bytes_coupled, lat_json, combined,
+        th, json(roof), json(roofs.stream19), roof.median / roofs.stream19.median,
+        s19 > 0 ? fmt::format(" \"stream19_program_mlups\": {:.4g}, \"roofline_over_stream19_program\": {:.3f},", s19, roof.median / s19) : "",
+        mid.mlups.median, mid.coupled_mlups.median, bytes, bytes_coupled, lat_json, combined,
         part_json, per_step, per_step * lu.steps_per_time_unit, modules, particle_extra, ti + 1 < o.threads.size() ? "," : "");
   }
   return out + "]\n";

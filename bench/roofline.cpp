@@ -77,17 +77,39 @@ StreamUpdate19::StreamUpdate19(std::int64_t cells) : n_(cells), stride_((cells +
 
 StreamUpdate19::~StreamUpdate19() { std::free(base_); }
 
-void StreamUpdate19::sweep() {
-  double* a[Q];
-  for (int q = 0; q < Q; ++q) a[q] = base_ + q * stride_;
+namespace {
+// stream19's loop with 256-bit moves (the build's baseline) or, where the CPU has AVX-512, its
+// original 512-bit ones.
+void update_256(double* const a[Q], std::int64_t full) {
   const __m256d f = _mm256_set1_pd(kUpdateFactor);
-  const std::int64_t full = n_ / 8 * 8;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < full; i += 8)
     for (int q = 0; q < Q; ++q) {  // array starts are 64 B aligned: stride is a multiple of 8
       _mm256_store_pd(a[q] + i, _mm256_mul_pd(f, _mm256_load_pd(a[q] + i)));
       _mm256_store_pd(a[q] + i + 4, _mm256_mul_pd(f, _mm256_load_pd(a[q] + i + 4)));
     }
+}
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target("avx512f"))) void update_512(double* const a[Q], std::int64_t full) {
+  const __m512d f = _mm512_set1_pd(kUpdateFactor);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < full; i += 8)
+    for (int q = 0; q < Q; ++q) _mm512_store_pd(a[q] + i, _mm512_mul_pd(f, _mm512_load_pd(a[q] + i)));
+}
+bool has_avx512() { return __builtin_cpu_supports("avx512f"); }
+#else
+void update_512(double* const a[Q], std::int64_t full) { update_256(a, full); }
+bool has_avx512() { return false; }
+#endif
+}  // namespace
+
+void StreamUpdate19::sweep() {
+  double* a[Q];
+  for (int q = 0; q < Q; ++q) a[q] = base_ + q * stride_;
+  const std::int64_t full = n_ / 8 * 8;
+  static const bool wide = has_avx512();
+  if (wide) update_512(a, full);
+  else update_256(a, full);
   for (std::int64_t i = full; i < n_; ++i)
     for (int q = 0; q < Q; ++q) a[q][i] *= kUpdateFactor;
 }

@@ -32,8 +32,8 @@ class RooflineProbe {
 };
 
 // stream19's `update-19` rebuilt: its own arrays (2 MiB aligned, each padded by 576 B), a static
-// OpenMP split, 8 doubles per array per iteration as two 256-bit loads, multiplies and stores (the
-// original uses one 512-bit one: this build targets x86-64-v3).
+// OpenMP split, 8 doubles per array per iteration as one 512-bit load, multiply and store, as the
+// original, where the CPU has AVX-512 (two 256-bit ones elsewhere: this build targets x86-64-v3).
 class StreamUpdate19 {
  public:
   explicit StreamUpdate19(std::int64_t cells);

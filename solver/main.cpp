@@ -54,6 +54,8 @@ int main(int argc, char** argv) {
   bench->add_flag("--scaling", bopt.scaling, "Also the scaling table: time per step against cells, particles and lambda/d, against the cost model");
   bench->add_option("--lbm-ref", bopt.lbm_ref, "Path of a built lbm_ref (../shared/tools/lbmperf): its aa and aa_ext kernels run at each size, beside ours")
       ->check(CLI::ExistingFile);
+  bench->add_option("--stream19", bopt.stream19, "Path of a built stream19 (../shared/tools/lbmperf): its update-19 runs beside the roofline probe")
+      ->check(CLI::ExistingFile);
   bench->add_flag("--quick", bopt.quick, "Tiny sizes and few steps (a smoke test, not a measurement)");
   auto* keys = app.add_subcommand("keys", "List every run-spec key: type, default, allowed range, unit, meaning");
 
