@@ -69,8 +69,8 @@ struct LatticeResult { int size; Stats mlups, coupled_mlups, fraction, coupled_f
 // Each repetition times a roofline sample and then the lattice, single phase and coupled, back to
 // back, so every fraction of the roofline is a same-moment ratio; an even number of steps per
 // sample weighs both AA step kinds equally.
-LatticeResult lattice_bench(int size, int reps, int steps, RooflineProbe& roof) {
-  LatticeGrid g{size, size, size};
+LatticeResult lattice_bench(LatticeGrid g, int reps, int steps, RooflineProbe& roof) {
+  const int size = g.nx;
   Lattice lat(g, 0.55, 0.1875);
   LatticeSources none;
   const auto n = g.n();
@@ -221,7 +221,7 @@ std::string run(const Options& o) {
       RooflineProbe probe(roof_cells);
       for (int n : o.sizes) {
         spdlog::info("bench: {} thread(s): lattice {}^3", th, n);
-        lat.push_back(lattice_bench(n, o.repetitions, n >= 192 ? std::max(1, steps / 2) : steps, probe));
+        lat.push_back(lattice_bench(LatticeGrid{n, n, n}, o.repetitions, n >= 192 ? std::max(1, steps / 2) : steps, probe));
         if (!o.lbm_ref.empty()) {  // the independent kernels, right after ours
           lat.back().lbm_ref = lbm_ref_mlups(o.lbm_ref, "aa", n, th);
           lat.back().lbm_ref_ext = lbm_ref_mlups(o.lbm_ref, "aa_ext", n, th);
@@ -246,6 +246,11 @@ std::string run(const Options& o) {
     const auto t0 = Clock::now();
     for (int s = 0; s < base_steps; ++s) scene.step_as_scheduled();
     const double per_step = std::chrono::duration<double>(Clock::now() - t0).count() / base_steps;
+    // The lattice alone on the base-case box (24 x 12 x 12 cells at d = Delta: 3456 cells, 0.5 MiB of
+    // populations, in L2), against a probe of as many cells: a cache's speed, not the memory's.
+    const LatticeGrid box{lu.nx, lu.ny, lu.nz};
+    RooflineProbe box_probe(box.n());
+    const LatticeResult box_lat = lattice_bench(box, o.repetitions, o.quick ? 20 : 400, box_probe);
     const double bytes = kLatticeBytes;                 // in place (AA): 19 read + 19 written
     const double bytes_coupled = kLatticeBytesCoupled;  // + phi_c, previous phi_c, 3 force components
     const auto& mid = lat[std::min<std::size_t>(1, lat.size() - 1)];
@@ -295,11 +300,13 @@ std::string run(const Options& o) {
         "\"bytes_per_update_coupled\": {:.0f},\n   \"lattice\": [\n{}\n   ],\n"
         "   \"particle_updates_per_second\": {:.4g},\n   \"particles\": [\n{}\n   ],\n"
         "   \"base_case\": {{\"seconds_per_step\": {:.4g}, \"seconds_per_d_over_u_inf\": {:.4g}, "
-        "\"seconds_per_step_by_module\": {{{}}}}},\n   {}}}{}\n",
+        "\"seconds_per_step_by_module\": {{{}}},\n     \"lattice_alone\": {{\"cells\": [{}, {}, {}], \"mlups\": {}, \"coupled_mlups\": {}, "
+        "\"probe_mlups_same_cells\": {:.4g}, \"fraction_of_probe\": {}, \"coupled_fraction_of_probe\": {}}}}},\n   {}}}{}\n",
         th, json(roof), json(roofs.stream19), roof.median / roofs.stream19.median,
         s19 > 0 ? fmt::format(" \"stream19_program_mlups\": {:.4g}, \"roofline_over_stream19_program\": {:.3f},", s19, roof.median / s19) : "",
         mid.mlups.median, mid.coupled_mlups.median, bytes, bytes_coupled, lat_json, combined,
-        part_json, per_step, per_step * lu.steps_per_time_unit, modules, particle_extra, ti + 1 < o.threads.size() ? "," : "");
+        part_json, per_step, per_step * lu.steps_per_time_unit, modules, box.nx, box.ny, box.nz, json(box_lat.mlups),
+        json(box_lat.coupled_mlups), box_probe.sample(), json(box_lat.fraction), json(box_lat.coupled_fraction), particle_extra, ti + 1 < o.threads.size() ? "," : "");
   }
   return out + "]\n";
 }
