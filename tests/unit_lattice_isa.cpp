@@ -1,6 +1,7 @@
 // The two builds of the lattice's row kernels (baseline AVX2 and AVX-512, lattice_rows.inc) give the
 // same bytes: populations, fields and sums after odd and even step counts, single phase and with every
-// source, on grids whose rows fill whole vectors and on ones that leave a remainder (nx 13), and with
+// source, on grids whose rows fill whole vectors (nx = 8 K: AVX-512's aligned rows, one block a row
+// at nx 8) and on ones that leave a remainder (nx 13), and with
 // the kernels mixed per parity as the default runs them. Skipped where the CPU has no AVX-512.
 #include <gtest/gtest.h>
 
@@ -87,7 +88,7 @@ TEST_P(LatticeIsa, StateDiffersFromInitial) {  // the runs above compare somethi
 }
 
 INSTANTIATE_TEST_SUITE_P(Grids, LatticeIsa,
-                         ::testing::Values(LatticeGrid{16, 6, 5}, LatticeGrid{13, 4, 3}, LatticeGrid{24, 3, 4},
+                         ::testing::Values(LatticeGrid{16, 6, 5}, LatticeGrid{13, 4, 3}, LatticeGrid{24, 3, 4}, LatticeGrid{8, 3, 2},
                                            LatticeGrid{1, 4, 4}, LatticeGrid{2, 3, 3}));
 
 TEST(LatticeKernels, AskingForMissingAvx512IsRefused) {

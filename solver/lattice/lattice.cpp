@@ -90,8 +90,9 @@ Lattice::Lattice(LatticeGrid grid, double tau, double trt_magic) : grid_(grid), 
   const std::string choice = env ? env : "auto";
   if (choice == "avx2") select_kernels(Kernels::avx2, Kernels::avx2);
   else if (choice == "avx512") select_kernels(Kernels::avx512, Kernels::avx512);
-  else if (choice == "auto" || choice.empty())
-    select_kernels(Kernels::avx2, avx512_available() ? Kernels::avx512 : Kernels::avx2);
+  else if (choice == "auto" || choice.empty())  // AVX-512's aligned rows need nx = 8 K (lattice_rows.inc)
+    select_kernels(avx512_available() && grid_.nx % 8 == 0 ? Kernels::avx512 : Kernels::avx2,
+                   avx512_available() ? Kernels::avx512 : Kernels::avx2);
   else
     throw std::invalid_argument("SLURRY_LATTICE_KERNELS = '" + choice + "' (allowed: auto, avx2, avx512)");
   omega_plus_ = 1.0 / tau;

@@ -51,11 +51,12 @@ class Lattice {
   const LatticeGrid& grid() const { return grid_; }
   double tau() const { return tau_plus_; }
 
-  // The row kernels each step parity runs (lattice_rows.hpp): the build's baseline (x86-64-v3, AVX2)
-  // or the same source built for AVX-512. Both give the same bytes; they differ in speed only. The
-  // default takes AVX-512 where the CPU has it for the local (parity-1) steps and the baseline for
-  // the shifted (parity-0) steps, whose streams start off a cache line (docs/performance.md);
-  // SLURRY_LATTICE_KERNELS=avx2 or avx512 in the environment sets both.
+  // The row kernels each step parity runs (lattice_rows.hpp): the build's baseline (x86-64-v3, AVX2,
+  // loops the compiler vectorises) or the AVX-512 build, whose rows of nx = 8 K cells run explicit
+  // 8-cell vectors with every population access on a cache line (lattice_rows.inc). Both give the
+  // same bytes; they differ in speed only. Default: AVX-512 where the CPU has it (at parity 0 only
+  // when nx = 8 K: its shifted streams are slower off the cache lines than the baseline's);
+  // SLURRY_LATTICE_KERNELS=avx2 or avx512 in the environment sets both parities.
   enum class Kernels { avx2, avx512 };
   void select_kernels(Kernels parity0, Kernels parity1);  // throws where AVX-512 is not available
   Kernels kernels(int parity) const { return kernel_kind_[parity]; }

@@ -12,6 +12,7 @@
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512dq,avx512vl,avx512bw,prefer-vector-width=512")
 #define SLURRY_PLANES planes_avx512
+#define SLURRY_ALIGNED_ROWS
 #include "lattice/lattice_rows.inc"
 #pragma GCC pop_options
 

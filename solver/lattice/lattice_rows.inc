@@ -45,7 +45,8 @@ void end_offsets(const LatticeGrid& g, int x, const std::int64_t rd_row[Q], cons
 }
 
 // Density and momentum of the 19 populations.
-inline void moments(const double f[Q], double& r0, double& jx, double& jy, double& jz) {
+template <class T>  // double, or a vector of them (Vec): the same expressions per lane
+inline void moments(const T f[Q], T& r0, T& jx, T& jy, T& jz) {
   // c_x = +1: 1 7 9 11 13, -1: 2 8 10 12 14; c_y = +1: 3 7 10 15 17, -1: 4 8 9 16 18;
   // c_z = +1: 5 11 14 15 18, -1: 6 12 13 16 17
   jx = ((f[1] - f[2]) + (f[7] - f[8])) + ((f[9] - f[10]) + (f[11] - f[12])) + (f[13] - f[14]);
@@ -57,14 +58,15 @@ inline void moments(const double f[Q], double& r0, double& jx, double& jy, doubl
 
 // c_q . v with only the non-zero terms of c_q (components -1, 0, 1), in x, y, z order: the same
 // value as cx v_x + cy v_y + cz v_z, without the multiplications by 0 that IEEE rules keep.
-inline double cdot(int q, double vx, double vy, double vz) {
+template <class T>
+inline T cdot(int q, T vx, T vy, T vz) {
   const int c[3] = {cx[q], cy[q], cz[q]};
-  const double v[3] = {vx, vy, vz};
-  double s = 0.0;
+  const T v[3] = {vx, vy, vz};
+  T s{};
   bool any = false;
   for (int a = 0; a < 3; ++a) {
     if (c[a] == 0) continue;
-    const double t = c[a] > 0 ? v[a] : -v[a];
+    const T t = c[a] > 0 ? v[a] : -v[a];
     s = any ? s + t : t;
     any = true;
   }
@@ -159,6 +161,128 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
   }
 }
 
+// A parity-0 row of nx = 8 K cells (rows start on cache lines), 8 cells a vector, with every load
+// and store of the populations on a cache line: the streams with c_x = +1 read x - 1 and write x + 1,
+// those with c_x = -1 the other way, so a vector is put together from two aligned ones in registers
+// (the previous or next block of the stream; across the row's ends, the periodic wrap), and a
+// shifted store is held until the block it completes is known (the first block's until the end).
+// Each cell reads and writes only its own 19 locations, which lie in the blocks of this row alone,
+// so holding stores back is safe. The arithmetic is `collide`'s, lane by lane: the same bytes.
+#ifdef SLURRY_ALIGNED_ROWS
+using Vec = double __attribute__((vector_size(64)));
+inline Vec vload(const double* p) {
+  Vec v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void vstore(double* p, Vec v) { __builtin_memcpy(p, &v, sizeof v); }
+inline Vec splat(double a) { return Vec{a, a, a, a, a, a, a, a}; }
+inline Vec with_prev(Vec prev, Vec cur) { return __builtin_shufflevector(prev, cur, 7, 8, 9, 10, 11, 12, 13, 14); }
+inline Vec with_next(Vec cur, Vec next) { return __builtin_shufflevector(cur, next, 1, 2, 3, 4, 5, 6, 7, 8); }
+
+// kShift false: a parity-1 row (all local, no shifts), by the same code.
+template <bool kForce, bool kPhi, bool kShift = true>
+void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q], const std::int64_t wr[Q],
+                         std::int64_t row, const double* phix, std::int64_t rym, std::int64_t ryp,
+                         std::int64_t rzm, std::int64_t rzp, int nx) {
+  const double op = c.op, om = c.om, kp = c.kp, km = c.km;
+  const double mcorr = c.mass_correction;
+  double* B[Q];  // stream q's row as cell x reads it: B[q][x - c_x]
+  double* C[Q];  // and as it writes it: C[q][x + c_x]
+  for (int q = 0; q < Q; ++q) B[q] = A + rd[q] + (kShift ? cx[q] : 0), C[q] = A + wr[q] - (kShift ? cx[q] : 0);
+  const int K = nx / 8;
+  Vec carry[Q], held[Q], first[Q];
+  for (int q = 0; q < Q; ++q) {
+    if (kShift && cx[q] > 0) carry[q] = vload(B[q] + nx - 8);  // the block before block 0: the row's last
+    if (kShift && cx[q] < 0) carry[q] = vload(B[q]);
+  }
+  for (int k = 0; k < K; ++k) {
+    const int x = 8 * k;
+    const std::int64_t i = row + x;
+    Vec f[Q];
+#pragma GCC unroll 19
+    for (int q = 0; q < Q; ++q) {
+      if (!kShift || cx[q] == 0) {
+        f[q] = vload(B[q] + x);
+      } else if (cx[q] > 0) {
+        const Vec cur = vload(B[q] + x);
+        f[q] = with_prev(carry[q], cur), carry[q] = cur;
+      } else {
+        const Vec next = vload(B[q] + (k + 1 < K ? x + 8 : 0));
+        f[q] = with_next(carry[q], next), carry[q] = next;
+      }
+    }
+    Vec r0, jx, jy, jz;
+    moments(f, r0, jx, jy, jz);
+    Vec dm = splat(0.0);
+    if constexpr (kPhi) dm = mcorr * r0, r0 += dm;
+    Vec Fx = splat(c.body[0]), Fy = splat(c.body[1]), Fz = splat(c.body[2]);
+    if constexpr (kForce) Fx += vload(c.fx + i), Fy += vload(c.fy + i), Fz += vload(c.fz + i);
+    const Vec inv = 1.0 / r0;
+    const Vec ux = (jx + 0.5 * Fx) * inv, uy = (jy + 0.5 * Fy) * inv, uz = (jz + 0.5 * Fz) * inv;
+    Vec S = splat(0.0);
+    if constexpr (kPhi) {
+      const Vec p = vload(c.phic + i);
+      const Vec gx = 0.5 * (vload(phix + x + 2) - vload(phix + x));
+      const Vec gy = 0.5 * (vload(c.phic + ryp + x) - vload(c.phic + rym + x));
+      const Vec gz = 0.5 * (vload(c.phic + rzp + x) - vload(c.phic + rzm + x));
+      const Vec dt = p - vload(c.phic_prev + i);
+      S = -(r0 / p) * (dt + ux * gx + uy * gy + uz * gz);
+    }
+    const Vec rho = kPhi ? r0 + 0.5 * S : r0;
+    const Vec usq = ux * ux + uy * uy + uz * uz;
+    const Vec uF = ux * Fx + uy * Fy + uz * Fz;
+    const Vec base = rho * (1.0 - 1.5 * usq);
+    const Vec se0 = kPhi ? S - 3.0 * uF : -(3.0 * uF);
+    Vec out[Q];
+    const Vec f0 = kPhi ? f[0] + w[0] * dm : f[0];
+    out[0] = f0 - op * (f0 - w[0] * base) + kp * (w[0] * se0);
+    const Vec even0 = kp * se0 + op * base;
+    const Vec odd_u = kPhi ? km * S + om * rho : om * rho;
+    Vec E[2], b[2], d[2];
+    double a[2], cc[2];
+    for (int g = 0; g < 2; ++g) {
+      const double wk = w[g == 0 ? 1 : 7];
+      E[g] = wk * even0, a[g] = 9.0 * kp * wk, b[g] = (4.5 * op * wk) * rho;
+      cc[g] = 3.0 * km * wk, d[g] = (3.0 * wk) * odd_u;
+    }
+    const double hp = 0.5 * op, hm = 0.5 * om;
+#pragma GCC unroll 9
+    for (int q = 1; q < Q; q += 2) {
+      const int g = q < 7 ? 0 : 1;
+      const Vec cu = cdot(q, ux, uy, uz), cF = cdot(q, Fx, Fy, Fz);
+      Vec fa = f[q], fb = f[q + 1];
+      if constexpr (kPhi) fa += w[q] * dm, fb += w[q] * dm;
+      const Vec even = E[g] + cu * (a[g] * cF + b[g] * cu) - hp * (fa + fb);
+      const Vec odd = cc[g] * cF + d[g] * cu - hm * (fa - fb);
+      out[q] = fa + even + odd;
+      out[q + 1] = fb + even - odd;
+    }
+#pragma GCC unroll 19
+    for (int q = 0; q < Q; ++q) {
+      if (!kShift || cx[q] == 0) {
+        vstore(C[q] + x, out[q]);
+      } else {
+        if (k == 0) first[q] = out[q];
+        else if (cx[q] > 0) vstore(C[q] + x, with_prev(held[q], out[q]));      // cells x - 1 .. x + 6
+        else vstore(C[q] + x - 8, with_next(held[q], out[q]));                 // cells x - 7 .. x
+        held[q] = out[q];
+      }
+    }
+    if constexpr (kPhi) vstore(c.source + x, S);
+    vstore(c.rho + x, rho), vstore(c.ux + x, ux), vstore(c.uy + x, uy), vstore(c.uz + x, uz);
+  }
+  for (int q = 0; q < Q && kShift; ++q) {  // the blocks across the wrap: cell nx - 1 into block 0, cell 0 into the last
+    if (cx[q] > 0) vstore(C[q], with_prev(held[q], first[q]));
+    if (cx[q] < 0) vstore(C[q] + nx - 8, with_next(held[q], first[q]));
+  }
+}
+#else
+template <bool kForce, bool kPhi, bool kShift = true>
+void collide_row_aligned(double*, const Collision&, const std::int64_t*, const std::int64_t*, std::int64_t,
+                         const double*, std::int64_t, std::int64_t, std::int64_t, std::int64_t, int) {}
+#endif
+
 // Adds the nx cells of one row to the plane's sums (LatticeSums): rho, u from the row's start, the
 // weights phi_c and field forces from the row's cell index. Four partial sums, cell x into lane
 // x % 4 (the tail into lane 0), combined pairwise: the order is written here, not left to the
@@ -221,6 +345,15 @@ void SLURRY_PLANES(const StepPlanes& a, int z0, int z1) {
   double* const source = a.source;
   auto run = a.field_force ? (a.phi ? &collide<true, true> : &collide<true, false>)
                            : (a.phi ? &collide<false, true> : &collide<false, false>);
+  auto run_aligned = a.field_force ? (a.phi ? &collide_row_aligned<true, true> : &collide_row_aligned<true, false>)
+                                   : (a.phi ? &collide_row_aligned<false, true> : &collide_row_aligned<false, false>);
+  auto run_local = a.field_force ? (a.phi ? &collide_row_aligned<true, true, false> : &collide_row_aligned<true, false, false>)
+                                 : (a.phi ? &collide_row_aligned<false, true, false> : &collide_row_aligned<false, false, false>);
+#ifdef SLURRY_ALIGNED_ROWS  // the AVX-512 build: a Vec is one register (in the baseline's, two, and slower)
+  const bool aligned = nx % 8 == 0;
+#else
+  const bool aligned = false;
+#endif
   for (int z = z0; z < z1; ++z) {
     LatticeSums plane;
     for (int y = 0; y < ny; ++y) {
@@ -238,8 +371,12 @@ void SLURRY_PLANES(const StepPlanes& a, int z0, int z1) {
         for (int x = 0; x < nx; ++x) ghost[x + 1] = ph[x];
       }
       row_offsets(g, a.stride, a.parity, y, z, rd, wr);
-      if (a.parity == 1) {
+      if (a.parity == 1 && aligned) {
+        run_local(a.A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, nx);
+      } else if (a.parity == 1) {
         run(a.A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, 0, nx);  // all 19 streams local: one loop
+      } else if (aligned) {
+        run_aligned(a.A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, nx);
       } else {
         if (nx > 2) run(a.A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, 1, nx - 1);
         // the two end cells of the row, with the periodic wrap in x
