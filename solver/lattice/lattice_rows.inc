@@ -293,25 +293,44 @@ void add_row_cells(LatticeSums& s, int nx, const double* __restrict rho, const d
                    const double* __restrict fx, const double* __restrict fy, const double* __restrict fz,
                    const double* __restrict src, const double b[3]) {
   constexpr int L = 4;
+  using V4 = double __attribute__((vector_size(32)));  // lane l: the cells x = l mod 4, as written
+  auto load = [](const double* p) {
+    V4 v;
+    __builtin_memcpy(&v, p, sizeof v);
+    return v;
+  };
   const double bx = b[0], by = b[1], bz = b[2];
-  double m[L] = {}, mx[L] = {}, my[L] = {}, mz[L] = {}, u2[L] = {};
-  auto cell = [&](int x, int l) {
-    const double p = kWeights ? phic[x] : 1.0;
+  V4 vm{}, vmx{}, vmy{}, vmz{}, vu2{};
+  int x = 0;
+  for (; x + L <= nx; x += L) {
+    const V4 p = kWeights ? load(phic + x) : V4{1.0, 1.0, 1.0, 1.0};
     // rho + S/2 and F + S u: the post-collision mass, and the collision's rho u plus the halves of the
     // force and of the source's momentum S u that it does not carry
+    const V4 h = kSource ? 0.5 * load(src + x) : V4{0.0, 0.0, 0.0, 0.0}, w = p * (load(rho + x) + h);
+    const V4 Fx = kForce ? bx + load(fx + x) : V4{bx, bx, bx, bx};
+    const V4 Fy = kForce ? by + load(fy + x) : V4{by, by, by, by};
+    const V4 Fz = kForce ? bz + load(fz + x) : V4{bz, bz, bz, bz};
+    const V4 vx = load(ux + x), vy = load(uy + x), vz = load(uz + x);
+    vm += w;
+    vmx += w * vx + 0.5 * p * Fx;
+    vmy += w * vy + 0.5 * p * Fy;
+    vmz += w * vz + 0.5 * p * Fz;
+    const V4 q = vx * vx + vy * vy + vz * vz;
+    vu2 = vu2 > q ? vu2 : q;
+  }
+  double m[L], mx[L], my[L], mz[L], u2[L];
+  for (int l = 0; l < L; ++l) m[l] = vm[l], mx[l] = vmx[l], my[l] = vmy[l], mz[l] = vmz[l], u2[l] = vu2[l];
+  for (; x < nx; ++x) {  // the tail, into lane 0
+    const double p = kWeights ? phic[x] : 1.0;
     const double h = kSource ? 0.5 * src[x] : 0.0, w = p * (rho[x] + h);
     const double Fx = kForce ? bx + fx[x] : bx, Fy = kForce ? by + fy[x] : by, Fz = kForce ? bz + fz[x] : bz;
-    m[l] += w;
-    mx[l] += w * ux[x] + 0.5 * p * Fx;
-    my[l] += w * uy[x] + 0.5 * p * Fy;
-    mz[l] += w * uz[x] + 0.5 * p * Fz;
+    m[0] += w;
+    mx[0] += w * ux[x] + 0.5 * p * Fx;
+    my[0] += w * uy[x] + 0.5 * p * Fy;
+    mz[0] += w * uz[x] + 0.5 * p * Fz;
     const double q = ux[x] * ux[x] + uy[x] * uy[x] + uz[x] * uz[x];
-    u2[l] = u2[l] > q ? u2[l] : q;
-  };
-  int x = 0;
-  for (; x + L <= nx; x += L)
-    for (int l = 0; l < L; ++l) cell(x + l, l);
-  for (; x < nx; ++x) cell(x, 0);
+    u2[0] = u2[0] > q ? u2[0] : q;
+  }
   auto sum = [](const double* a) { return (a[0] + a[1]) + (a[2] + a[3]); };
   s.mass += sum(m), s.momentum[0] += sum(mx), s.momentum[1] += sum(my), s.momentum[2] += sum(mz);
   s.max_speed_sq = std::max({s.max_speed_sq, u2[0], u2[1], u2[2], u2[3]});
