@@ -191,11 +191,7 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
   double* C[Q];  // and as it writes it: C[q][x + c_x]
   for (int q = 0; q < Q; ++q) B[q] = A + rd[q] + (kShift ? cx[q] : 0), C[q] = A + wr[q] - (kShift ? cx[q] : 0);
   const int K = nx / 8;
-  Vec carry[Q], held[Q], first[Q];
-  for (int q = 0; q < Q; ++q) {
-    if (kShift && cx[q] > 0) carry[q] = vload(B[q] + nx - 8);  // the block before block 0: the row's last
-    if (kShift && cx[q] < 0) carry[q] = vload(B[q]);
-  }
+  Vec held[Q], first[Q];
   for (int k = 0; k < K; ++k) {
     const int x = 8 * k;
     const std::int64_t i = row + x;
@@ -204,12 +200,10 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
     for (int q = 0; q < Q; ++q) {
       if (!kShift || cx[q] == 0) {
         f[q] = vload(B[q] + x);
-      } else if (cx[q] > 0) {
-        const Vec cur = vload(B[q] + x);
-        f[q] = with_prev(carry[q], cur), carry[q] = cur;
-      } else {
-        const Vec next = vload(B[q] + (k + 1 < K ? x + 8 : 0));
-        f[q] = with_next(carry[q], next), carry[q] = next;
+      } else if (cx[q] > 0) {  // lane 7 of the block before (the row's last for block 0): this chunk's
+        f[q] = with_prev(vload(B[q] + (k > 0 ? x - 8 : nx - 8)), vload(B[q] + x));
+      } else {  // lane 0 of the block after (the row's first after the last)
+        f[q] = with_next(vload(B[q] + x), vload(B[q] + (k + 1 < K ? x + 8 : 0)));
       }
     }
     Vec r0, jx, jy, jz;
