@@ -134,41 +134,35 @@ std::string kernel_choice_json(int size, int reps, int steps) {
   return out + "}";
 }
 
-// The median MLUPS that ../shared/tools/lbmperf/lbm_ref prints for `kernel size 20 3` at `threads`
-// threads (pinned as the README of lbmperf runs it), or a negative value if it did not run.
-double lbm_ref_mlups(const std::string& path, const std::string& kernel, int size, int threads) {
-  // taskset: a child inherits the calling thread's CPU set, which the bench's core scaling narrows
+// Runs one of ../shared/tools/lbmperf's programs (`program args`) at `threads` threads, pinned as its
+// README runs them, on every CPU (taskset: a child inherits the calling thread's CPU set, which the
+// bench's core scaling narrows), and returns the number after "med" on the first line containing
+// `marker`, or a negative value if it did not run.
+double lbmperf_median(const std::string& program, const std::string& args, int threads, const std::string& marker) {
   const std::string cmd = fmt::format(
-      "OMP_NUM_THREADS={} OMP_PROC_BIND=close OMP_PLACES=cores taskset -c 0-$(($(nproc --all) - 1)) '{}' {} {} 20 3 2>/dev/null",
-      threads, path, kernel, size);
+      "OMP_NUM_THREADS={} OMP_PROC_BIND=close OMP_PLACES=cores taskset -c 0-$(($(nproc --all) - 1)) '{}' {} 2>/dev/null",
+      threads, program, args);
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return -1;
   std::string text;
   char buf[512];
   while (fgets(buf, sizeof buf, pipe)) text += buf;
   const int rc = pclose(pipe);
-  const auto at = text.find("MLUPS");
+  const auto at = text.find(marker);
   const auto med = at == std::string::npos ? at : text.find("med", at);
   if (rc != 0 || med == std::string::npos) return -1;
   return std::strtod(text.c_str() + med + 3, nullptr);
 }
 
-// The median MLUPS of ../shared/tools/lbmperf/stream19's `update-19` (GB/s * 1000 / 304) over 2^21
-// cells at `threads` threads, or a negative value if it did not run.
+// lbm_ref's median MLUPS for `kernel size 20 3`.
+double lbm_ref_mlups(const std::string& path, const std::string& kernel, int size, int threads) {
+  return lbmperf_median(path, fmt::format("{} {} 20 3", kernel, size), threads, "MLUPS");
+}
+
+// stream19's `update-19` over 2^21 cells, median GB/s as MLUPS (* 1000 / 304 B per cell).
 double stream19_mlups(const std::string& path, int threads) {
-  const std::string cmd = fmt::format(
-      "OMP_NUM_THREADS={} OMP_PROC_BIND=close OMP_PLACES=cores taskset -c 0-$(($(nproc --all) - 1)) '{}' 2097152 6 256 2>/dev/null",
-      threads, path);
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return -1;
-  std::string text;
-  char buf[512];
-  while (fgets(buf, sizeof buf, pipe)) text += buf;
-  const int rc = pclose(pipe);
-  const auto at = text.find("update-19 (in place");
-  const auto med = at == std::string::npos ? at : text.find("med", at);
-  if (rc != 0 || med == std::string::npos) return -1;
-  return std::strtod(text.c_str() + med + 3, nullptr) * 1000.0 / 304.0;
+  const double gbs = lbmperf_median(path, "2097152 6 256", threads, "update-19 (in place");
+  return gbs > 0 ? gbs * 1000.0 / 304.0 : -1;
 }
 
 RunSpec spec_for(double d_over_dx, double lambda_over_d) {

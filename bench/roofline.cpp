@@ -80,6 +80,9 @@ StreamUpdate19::~StreamUpdate19() { std::free(base_); }
 namespace {
 // stream19's loop with 256-bit moves (the build's baseline) or, where the CPU has AVX-512, its
 // original 512-bit ones.
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target("avx2")))  // also in builds without -march=x86-64-v3 (sanitizers, Debug)
+#endif
 void update_256(double* const a[Q], std::int64_t full) {
   const __m256d f = _mm256_set1_pd(kUpdateFactor);
 #pragma omp parallel for schedule(static)
