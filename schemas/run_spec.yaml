@@ -116,6 +116,12 @@ keys:
     default: interstitial
     unit: "-"
     doc: "Reynolds number in eq. 8: interstitial = |u - u_p| d/nu (matches the paper's 0.153), superficial = (1 - phi)|u - u_p| d/nu (the paper's text). See PHYSICS.md Sec. 4."
+  physics.drag.velocity:
+    type: enum
+    values: [interpolated, undisturbed]
+    default: interpolated
+    unit: "-"
+    doc: "Liquid velocity and solids fraction eq. 8 is evaluated with (PHYSICS.md Sec. 13, docs/method.md): interpolated = the kernel's interpolation at the particle (the paper), which the particle's own spread force has already dragged along (a lone sphere settles 8-28% too fast); undisturbed = that interpolation less the particle's own contribution: its self-induced velocity alpha F/(mu d), alpha measured on the lattice (solver/coupling/self_response.hpp), solved implicitly with the drag, and its own mapped volume. Logged as self_correction. No effect with uniform mapping."
   physics.contacts:
     type: boolean
     default: true

@@ -10,6 +10,7 @@
 
 #include <omp.h>
 
+#include "coupling/self_response.hpp"
 #include "parallel/work_split.hpp"
 
 namespace slurry {
@@ -202,7 +203,10 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
   const std::size_t N = p.size();
   drag_x.resize(N), drag_y.resize(N), drag_z.resize(N);
   const double m = p.mass, vp = M_PI * p.diameter * p.diameter * p.diameter / 6.0;
-#pragma omp parallel
+  const double mu_d = law.rho * law.nu * law.d;
+  const int W = W_;
+  double self_sum = 0;
+#pragma omp parallel reduction(+ : self_sum)
   {
   std::int64_t k0, k1;
   my_range(std::int64_t(N), k0, k1);
@@ -213,7 +217,30 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
     // The relative velocity r = u - u_p obeys dr/dt = a_l - a_p - alpha r, alpha = K (1/m + 1/M).
     const double rx = u_seen_x[k] - p.ux[k], ry = u_seen_y[k] - p.uy[k], rz = u_seen_z[k] - p.uz[k];
     const double phi = std::fmin(phi_seen[k], max_phi_);
-    const double K = law.coefficient(std::sqrt(rx * rx + ry * ry + rz * rz), phi);
+    const double slip = std::sqrt(rx * rx + ry * ry + rz * rz);
+    double K;
+    if (undisturbed_) {
+      // Undisturbed (issue 22): the particle's own mapped volume phi_self = V_p prod_a sum_i w_i^2 leaves
+      // the others', which the exclusion hole under-counts by 1 - h; its own force moves the liquid it
+      // sees by c of the undisturbed slip, so F = K r_u with r_u = r/(1 - c): F = K/(1 - c) r. K and c
+      // depend on |r_u|: a few fixed-point sweeps (c changes slowly with the slip).
+      const double* w = &w_[std::size_t(k) * 3 * W];
+      double s2[3] = {0, 0, 0};
+      for (int a = 0; a < 3; ++a)
+        for (int i = 0; i < W; ++i) s2[a] += w[a * W + i] * w[a * W + i];
+      const double phi_self = vp * s2[0] * s2[1] * s2[2];
+      const double phi_others = std::fmax(0.0, phi_seen[k] - phi_self);
+      const double phi_u = std::fmin(phi_others / (1.0 - exclusion_), max_phi_);
+      double c = 0;
+      for (int it = 0; it < 4; ++it) {
+        K = law.coefficient(slip / (1.0 - c), phi_u);
+        c = self_fraction(alpha_, K / mu_d, phi_self, phi_others);
+      }
+      self_sum += c;
+      K /= 1.0 - c;
+    } else {
+      K = law.coefficient(slip, phi);
+    }
     const double inv_M = phi / ((1.0 - phi) * vp * law.rho);
     const double alpha = K * (1.0 / m + inv_M) * dt;
     const double decay = alpha > 1e-12 ? (1.0 - std::exp(-alpha)) / alpha : 1.0;  // mean of exp over the step
@@ -230,6 +257,7 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
     p.uz[k] += (drag_z[k] + p.fz[k]) * dt / m;
   }
   }
+  mean_self_fraction_ = N > 0 ? self_sum / double(N) : 0.0;
 }
 
 void Coupling::spread_drag() {

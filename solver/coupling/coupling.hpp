@@ -30,6 +30,14 @@ class Coupling {
   // the liquid by its body force. Updates p.u*, stores the mean drag force of the step in drag_*;
   // F_other = p.f* (gravity, contacts).
   void apply_drag(Particles& p, const DragLaw& law, double dt, const double liquid_accel[3]);
+  // physics.drag.velocity: undisturbed (issue 22, coupling/self_response.hpp): eq. 8 on the interpolated
+  // velocity less the particle's own disturbance, alpha F/(mu d) (dilute alpha, screened by the
+  // neighbours), and on its neighbours' mapped volume, (phi_seen - phi_self)/(1 - exclusion). Local
+  // mapping only (with uniform mapping the self-contribution is the box mean, which the remedy removes).
+  void set_undisturbed(double alpha, double exclusion) { alpha_ = alpha, exclusion_ = exclusion, undisturbed_ = !uniform_; }
+  bool undisturbed() const { return undisturbed_; }
+  // Mean over particles of c = alpha F/(mu d) / |undisturbed slip| in the last apply_drag (0 when interpolated).
+  double mean_self_fraction() const { return mean_self_fraction_; }
   // Spread -F_D / Delta^3 with the kernel weights; the lattice force field is fs / phi_c (eq. 4).
   void spread_drag();
   // Interpolate an arbitrary cell field to the particles (vorticity for rotation); out holds one
@@ -134,6 +142,8 @@ class Coupling {
   std::vector<double> phi_, phic_, phic_prev_, fsx_, fsy_, fsz_;
   bool have_prev_ = false;
   double global_phi_ = 0;
+  bool undisturbed_ = false;
+  double alpha_ = 0, exclusion_ = 0, mean_self_fraction_ = 0;
 };
 
 }  // namespace slurry

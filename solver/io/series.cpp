@@ -42,10 +42,10 @@ SeriesWriter::~SeriesWriter() {
 void SeriesWriter::append(const Sample& s) {
   const std::string row = fmt::format(
       "{:.6f},{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},"
-      "{:.12e},{:.6e},{:.6e},{},{:.6e}\n",
+      "{:.12e},{:.6e},{:.6e},{},{:.6e},{:.6e}\n",
       s.t, s.step, s.us, s.us_seen, s.ux, s.uy, s.uz, s.upx, s.upy, s.upz, s.mean_ux, s.mean_upx, s.momentum[0],
       s.momentum[1], s.momentum[2], s.momentum_correction_x, s.liquid_mass, s.max_u_lattice, s.max_overlap_d,
-      s.clipped_cells, s.mass_correction);
+      s.clipped_cells, s.mass_correction, s.self_correction);
   if (std::fwrite(row.data(), 1, row.size(), f_) != row.size() || std::fflush(f_) != 0)
     throw IoError(fmt::format("{}: cannot append a row: {}", path_, std::strerror(errno)));
   bytes_ += static_cast<std::int64_t>(row.size());

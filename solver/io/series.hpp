@@ -10,7 +10,7 @@ namespace slurry::io {
 
 inline constexpr const char* kSeriesHeader =
     "t,step,us,us_seen,ux,uy,uz,upx,upy,upz,mean_ux,mean_upx,momentum_x,momentum_y,momentum_z,"
-    "momentum_correction_x,liquid_mass,max_u_lattice,max_overlap_d,clipped_cells,mass_correction";
+    "momentum_correction_x,liquid_mass,max_u_lattice,max_overlap_d,clipped_cells,mass_correction,self_correction";
 
 class SeriesWriter {
  public:

@@ -326,6 +326,7 @@ RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::stri
   r.max_lubrication_damping = num("numerics.max_lubrication_damping");
   r.drag_beta = num("physics.drag.beta");
   r.drag_superficial_re = val["physics.drag.reynolds"].as<std::string>() == "superficial";
+  r.drag_undisturbed = val["physics.drag.velocity"].as<std::string>() == "undisturbed";
   r.contacts = val["physics.contacts"].as<bool>();
   r.lubrication = val["physics.lubrication"].as<bool>();
   r.rotation = val["physics.rotation"].as<bool>();

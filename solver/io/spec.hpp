@@ -27,6 +27,7 @@ struct RunSpec {
   // physics
   double drag_beta = 2.65;
   bool drag_superficial_re = false;  // physics.drag.reynolds == superficial
+  bool drag_undisturbed = false;     // physics.drag.velocity == undisturbed
   bool contacts = true, lubrication = true, rotation = false;
   bool momentum_remedy = true;  // liquid_impulse
   bool mass_remedy = true;      // uniform_density

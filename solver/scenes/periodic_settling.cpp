@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "coupling/self_response.hpp"
 #include "io/h5archive.hpp"
 #include "parallel/work_split.hpp"
 #include "particles/packing.hpp"
@@ -27,6 +28,9 @@ PeriodicSettling::PeriodicSettling(const RunSpec& spec, const LatticeUnits& lu)
   // eq. 5: net gravity -(rho_s - rho_m) g V_p e_x with rho_m = phi rho_s + (1 - phi) rho
   net_gravity_ = -(1.0 - phi) * (lu.rho_s - 1.0) * lu.g * vp;
   liquid_body_force_ = lu.g * phi * (lu.rho_s - 1.0);
+  if (spec.drag_undisturbed)  // issue 22: the particle's own disturbance, measured on the lattice
+    coupling_.set_undisturbed(dilute_self_response(spec.d_over_dx, spec.lambda_over_d),
+                              std::isinf(lu.lambda) ? 0.0 : exclusion_weight(MappingKernel(lu.lambda), lu.d));
 }
 
 void PeriodicSettling::shift_velocity(double vx, double vy, double vz) {
@@ -131,6 +135,7 @@ void PeriodicSettling::step(bool keep_fields) {
   clock.lap(Module::contacts);
   const double body[3] = {liquid_body_force_ + correction_[0], correction_[1], correction_[2]};
   coupling_.apply_drag(p_, drag_, 1.0, body);           // eq. 5 with F_h = F_D (eq. 8), implicit
+  self_correction_since_row_ += coupling_.mean_self_fraction(), ++steps_since_row_;
   clock.lap(Module::drag);
   if (lubrication_) (*lubrication_)(p_, *neighbours_, 1.0, u0x_, u0y_, u0z_);  // radial, all lubricated pairs together (implicit, order-free)
   clock.lap(Module::lubrication);
@@ -277,6 +282,8 @@ Sample PeriodicSettling::sample() {
   for (int a = 0; a < 3; ++a) s.momentum[a] = (momentum_[a] - momentum0_[a]) / (total_mass_ * U);
   s.momentum_correction_x = correction_since_row_ / (total_mass_ * U);
   s.mass_correction = mass_correction_since_row_;
+  s.self_correction = steps_since_row_ > 0 ? self_correction_since_row_ / double(steps_since_row_) : 0.0;
+  self_correction_since_row_ = 0, steps_since_row_ = 0;
   s.liquid_mass = liquid_mass_ / liquid_mass0_;
   s.max_u_lattice = max_speed_;
   s.max_overlap_d = max_overlap_since_row_;
@@ -302,6 +309,7 @@ void PeriodicSettling::save(io::H5Writer& w) const {
   w.put_i64("clipped_since_row", {clipped_since_row_});
   w.put("mass_remedy", {mass_correction_, mass_correction_since_row_});
   w.put("momentum0", std::vector<double>(momentum0_, momentum0_ + 3));
+  w.put("self_correction", {self_correction_since_row_, double(steps_since_row_)});
   w.put_i64("pid", p_.id);  // storage order of the particle arrays above
   if (neighbours_ && !neighbours_->searched_x().empty()) {  // the Verlet list: its search positions
     w.put("neighbour_x", neighbours_->searched_x()), w.put("neighbour_y", neighbours_->searched_y());
@@ -360,6 +368,10 @@ void PeriodicSettling::load(const io::H5Reader& r) {
   if (r.has("mass_remedy")) {  // files written before the mass remedy have none: no correction pending
     auto mr = expect(r.get_f64("mass_remedy"), 2, "mass_remedy");
     mass_correction_ = mr[0], mass_correction_since_row_ = mr[1];
+  }
+  if (r.has("self_correction")) {  // older files: nothing accumulated
+    auto sc = expect(r.get_f64("self_correction"), 2, "self_correction");
+    self_correction_since_row_ = sc[0], steps_since_row_ = std::int64_t(sc[1]);
   }
   if (r.has("momentum0")) {  // older files: the box started at rest
     auto m0 = expect(r.get_f64("momentum0"), 3, "momentum0");

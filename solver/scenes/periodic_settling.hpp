@@ -25,6 +25,7 @@ struct Sample {
   double us, us_seen, ux, uy, uz, upx, upy, upz, mean_ux, mean_upx;
   double momentum[3], momentum_correction_x, liquid_mass, max_u_lattice, max_overlap_d;
   double mass_correction;  // relative liquid mass the mass remedy added since the last row (dimensionless)
+  double self_correction;  // undisturbed drag: mean alpha F/(mu d) / slip over particles and the row's steps
   std::int64_t clipped_cells;
 };
 
@@ -117,6 +118,8 @@ class PeriodicSettling {
   double correction_since_row_ = 0;        // momentum the remedy added since the last row (x), as applied
   double mass_correction_ = 0;             // mass remedy: relative density added to every cell next step
   double mass_correction_since_row_ = 0;   // its relative corrections applied since the last row
+  double self_correction_since_row_ = 0;   // undisturbed drag: sum over the row's steps of the mean c
+  std::int64_t steps_since_row_ = 0;
   double prev_momentum_[3] = {0, 0, 0}, drift_[3] = {0, 0, 0}, last_liquid_volume_ = 0;
   double momentum0_[3] = {0, 0, 0};  // the total momentum the remedy keeps (the initial one: 0 at rest)
   bool have_drift_ = false;

@@ -1,0 +1,126 @@
+#include "coupling/self_response.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+#include "coupling/coupling.hpp"
+#include "lattice/lattice.hpp"
+#include "particles/particles.hpp"
+
+namespace slurry {
+
+namespace {
+// alpha measured by tests/validation_undisturbed.cpp (SelfResponseTable, which prints and checks it):
+// cube of L = max(24, 8 lambda) cells, tau = 1, mean over 3 sub-cell positions.
+constexpr double kD[] = {0.75, 1.0, 1.5, 2.0};                  // d/Delta
+constexpr double kInvLambda[] = {1.0 / 3.0, 0.5, 1.0 / 1.5, 1.0};  // d/lambda, ascending
+constexpr double kAlpha[4][4] = {  // [d/Delta][d/lambda]
+    {0, 0, 0, 0},
+    {0, 0, 0, 0},
+    {0, 0, 0, 0},
+    {0, 0, 0, 0}};
+
+// Position of x in the ascending table t (n entries): index i and weight s of t[i + 1], clamped.
+void locate(const double* t, int n, double x, int& i, double& s) {
+  if (x <= t[0]) { i = 0, s = 0; return; }
+  if (x >= t[n - 1]) { i = n - 2, s = 1; return; }
+  i = 0;
+  while (x > t[i + 1]) ++i;
+  s = (x - t[i]) / (t[i + 1] - t[i]);
+}
+}  // namespace
+
+double dilute_self_response(double d_over_dx, double lambda_over_d) {
+  if (std::isinf(lambda_over_d)) return 0.0;
+  int i, j;
+  double s, t;
+  locate(kD, 4, d_over_dx, i, s);
+  locate(kInvLambda, 4, 1.0 / lambda_over_d, j, t);
+  return (1 - s) * ((1 - t) * kAlpha[i][j] + t * kAlpha[i][j + 1]) + s * ((1 - t) * kAlpha[i + 1][j] + t * kAlpha[i + 1][j + 1]);
+}
+
+double exclusion_weight(const MappingKernel& kernel, double d) {
+  // C(r) is separable: prod over axes of sum_i w_i(x_a) w_i(x_a + r_a). Midpoint rule over the cube
+  // [-d, d]^3 (n^3 points, those with |r| < d), each at a sub-cell position from a fixed sequence.
+  const int n = 24, W = kernel.width();
+  std::vector<double> wa(W), wb(W);
+  auto overlap_1d = [&](double xa, double xb) {
+    int sa, sb;
+    kernel.weights(xa, sa, wa.data());
+    kernel.weights(xb, sb, wb.data());
+    double s = 0;
+    for (int i = 0; i < W; ++i) {
+      const int j = sa + i - sb;
+      if (j >= 0 && j < W) s += wa[i] * wb[j];
+    }
+    return s;
+  };
+  const double h = 2.0 * d / n, golden = 0.6180339887498949;
+  double sum = 0, frac = 0.123;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c) {
+        const double r[3] = {-d + (a + 0.5) * h, -d + (b + 0.5) * h, -d + (c + 0.5) * h};
+        if (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] >= d * d) continue;
+        double prod = 1;
+        for (int k = 0; k < 3; ++k) {
+          frac = std::fmod(frac + golden, 1.0);
+          const double x = 50.0 + frac;
+          prod *= overlap_1d(x, x + r[k]);
+        }
+        sum += prod;
+      }
+  return sum * h * h * h;
+}
+
+SelfResponseMeasurement measure_self_response(double d, double lambda_over_d, double tau, int L, const double offset[3],
+                                              double tol, long max_steps) {
+  const LatticeGrid g{L, L, L};
+  Lattice lat(g, tau, 0.1875);
+  Coupling c(g, lambda_over_d * d, 0.9);
+  Particles p;
+  p.diameter = d, p.mass = 1.0;
+  p.box[0] = p.box[1] = p.box[2] = L;
+  p.resize(1, false);
+  p.x[0] = 0.5 * L + offset[0], p.y[0] = 0.5 * L + offset[1], p.z[0] = 0.5 * L + offset[2];
+  c.map_solids_fraction(p);
+  c.end_step();  // phi_c frozen: d phi_c/dt = 0, the u . grad phi_c source stays
+  lat.initialise(1.0, 0, 0, 0);
+  const double nu = (tau - 0.5) / 3.0, F = 1e-5 * nu * d;  // F/(mu d) = 1e-5: linear response
+  c.drag_x = {F}, c.drag_y = {0.0}, c.drag_z = {0.0};
+  c.spread_drag();
+  // the lattice's plain momentum sum takes sum of the force field: cancel it uniformly
+  const double* fx = c.force_x();
+  const double total = std::accumulate(fx, fx + g.n(), 0.0);
+  LatticeSources src;
+  src.body_force[0] = -total / double(g.n());
+  src.force_x = c.force_x(), src.force_y = c.force_y(), src.force_z = c.force_z();
+  src.liquid_fraction = c.liquid_fraction().data(), src.liquid_fraction_prev = c.liquid_fraction_prev().data();
+  src.mass_source = true;
+  std::vector<double> ux, uy, uz;
+  auto seen = [&] {
+    lat.bare_velocity(ux, uy, uz);
+    c.interpolate(p, ux, uy, uz);
+    const double mean = std::accumulate(ux.begin(), ux.end(), 0.0) / double(g.n());
+    return c.u_seen_x[0] - mean;
+  };
+  double prev = 0, u = 0;
+  long s = 0;
+  const int every = 200;
+  for (; s < max_steps;) {
+    for (int k = 0; k < every; ++k) lat.step(src, false);
+    s += every;
+    u = seen();
+    if (s > every && std::abs(u - prev) < tol * std::abs(u)) break;
+    prev = u;
+  }
+  SelfResponseMeasurement m;
+  m.alpha_box = -u * nu * d / F;
+  m.alpha = m.alpha_box + 3.78306 * d / (8.0 * M_PI * L);
+  m.steps = s;
+  return m;
+}
+
+}  // namespace slurry

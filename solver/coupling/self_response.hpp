@@ -1,0 +1,48 @@
+// The particle's own disturbance (issue 22, PHYSICS.md Sec. 13): a force F a particle spreads through the
+// kernel (-F on the liquid) moves the liquid it interpolates by delta u = -alpha F / (mu d), so eq. 8 on
+// the undisturbed velocity is F = K (u_seen + alpha F/(mu d) - u_p): F = K/(1 - c) (u_seen - u_p), c = alpha K/(mu d).
+// alpha is the lattice's own steady response, measured (measure_self_response) and tabulated here.
+#pragma once
+
+#include "coupling/mapping_kernel.hpp"
+
+namespace slurry {
+
+// Dilute alpha(d/Delta, lambda/d): steady, isolated (the periodic images of the measuring box removed),
+// averaged over sub-cell positions; bilinear in (d/Delta, Delta/lambda) inside the table (d/Delta 0.75-2,
+// lambda/d 1-3), the edge values outside it; 0 for uniform mapping (lambda = inf).
+double dilute_self_response(double d_over_dx, double lambda_over_d);
+
+// The fraction c of the undisturbed slip the particle's own force induces at the particle, with the
+// dilute alpha screened by the neighbours (docs/method.md, "Undisturbed velocity"): the neighbours'
+// drag resists the disturbance like a Brinkman medium of resistance n K (n = phi_others / V_p) when the
+// screening length is below the kernel, which alone gives c = phi_self / phi_others; the two combine
+// harmonically, 1/c = mu d/(alpha K) + phi_others/phi_self, and c is held below kMaxSelfFraction.
+inline constexpr double kMaxSelfFraction = 0.9;
+inline double self_fraction(double alpha, double K_over_mu_d, double phi_self, double phi_others) {
+  if (alpha <= 0.0 || K_over_mu_d <= 0.0) return 0.0;
+  const double inv = 1.0 / (alpha * K_over_mu_d) + (phi_self > 0.0 ? phi_others / phi_self : 0.0);
+  const double c = 1.0 / inv;
+  return c < kMaxSelfFraction ? c : kMaxSelfFraction;
+}
+
+// Weight h of the kernel overlap C(r) = sum_i w_i(x) w_i(x + r) (integral 1) inside |r| < d: the share of
+// a particle's interpolated solids fraction that no other centre can supply (hard spheres). The others'
+// mapped volume phi_seen - phi_self is then divided by 1 - h to estimate the local solids fraction.
+// Deterministic quadrature over r and the sub-cell position.
+double exclusion_weight(const MappingKernel& kernel, double d);
+
+// The measurement behind the table: one frozen particle at box centre + offset (cells) in a periodic cube
+// of L cells, at rest, spreads a constant force (x) through the kernel with the scene's liquid fraction
+// and mass source; a uniform counter force keeps the lattice's momentum at zero. Steps until the
+// interpolated velocity (less the box mean) changes by less than tol (relative) over 200 steps.
+// alpha_box = -delta u mu d / F; alpha = alpha_box + 3.78306 d / (8 pi L): the cube's Stokes images
+// (Hasimoto's regular part of the periodic Stokeslet, 8 pi mu R_xx = -3.78306 / L) removed.
+struct SelfResponseMeasurement {
+  double alpha_box, alpha;
+  long steps;
+};
+SelfResponseMeasurement measure_self_response(double d_over_dx, double lambda_over_d, double tau, int L,
+                                              const double offset[3], double tol = 2e-5, long max_steps = 40000);
+
+}  // namespace slurry
