@@ -218,7 +218,7 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
     const double rx = u_seen_x[k] - p.ux[k], ry = u_seen_y[k] - p.uy[k], rz = u_seen_z[k] - p.uz[k];
     const double phi = std::fmin(phi_seen[k], max_phi_);
     const double slip = std::sqrt(rx * rx + ry * ry + rz * rz);
-    double K;
+    double K, inv_M = phi / ((1.0 - phi) * vp * law.rho);
     if (undisturbed_) {
       // Undisturbed (issue 22): the particle's own mapped volume phi_self = V_p prod_a sum_i w_i^2 leaves
       // the others', which the exclusion hole under-counts by 1 - h; its own force moves the liquid it
@@ -233,15 +233,20 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
       const double phi_u = std::fmin(phi_others / (1.0 - exclusion_), max_phi_);
       double c = 0;
       for (int it = 0; it < 4; ++it) {
-        K = law.coefficient(slip / (1.0 - c), phi_u);
-        c = self_fraction(alpha_, K / mu_d, phi_self, phi_others);
+        const double slip_u = slip / (1.0 - c);
+        K = law.coefficient(slip_u, phi_u);
+        c = self_fraction(alpha_ * oseen_reduction(slip_u * law.d / law.nu), K / mu_d, phi_self, phi_others);
       }
       self_sum += c;
       K /= 1.0 - c;
+      // the liquid share of the two-body integration is the one the particle drags along with the
+      // others (the collective mode, fed by the liquid body force): its own share is in c. With
+      // phi_seen there, a lone particle's steady drag would be K times the in-step catch-up of a
+      // liquid that the body force does not feed (0.53 K at Re_inf 0.1, u_inf_lattice 0.05).
+      inv_M = phi_u / ((1.0 - phi_u) * vp * law.rho);
     } else {
       K = law.coefficient(slip, phi);
     }
-    const double inv_M = phi / ((1.0 - phi) * vp * law.rho);
     const double alpha = K * (1.0 / m + inv_M) * dt;
     const double decay = alpha > 1e-12 ? (1.0 - std::exp(-alpha)) / alpha : 1.0;  // mean of exp over the step
     auto mean_r = [&](double r0, double al, double f) {

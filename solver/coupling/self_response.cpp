@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #include "coupling/coupling.hpp"
@@ -16,11 +17,12 @@ namespace {
 // cube of L = max(24, 8 lambda) cells, tau = 1, mean over 3 sub-cell positions.
 constexpr double kD[] = {0.75, 1.0, 1.5, 2.0};                  // d/Delta
 constexpr double kInvLambda[] = {1.0 / 3.0, 0.5, 1.0 / 1.5, 1.0};  // d/lambda, ascending
-constexpr double kAlpha[4][4] = {  // [d/Delta][d/lambda]
-    {0, 0, 0, 0},
-    {0, 0, 0, 0},
-    {0, 0, 0, 0},
-    {0, 0, 0, 0}};
+constexpr double kAlpha[4][4] = {  // [d/Delta][d/lambda]; columns lambda/d = 3, 2, 1.5, 1
+    {0.02234, 0.02899, 0.03275, 0.03599},  // d/Delta 0.75
+    {0.02382, 0.03280, 0.03974, 0.04837},  // d/Delta 1.0
+    {0.02497, 0.03633, 0.04696, 0.06792},  // d/Delta 1.5
+    {0.02540, 0.03775, 0.05014, 0.07918}  // d/Delta 2.0
+};
 
 // Position of x in the ascending table t (n entries): index i and weight s of t[i + 1], clamped.
 void locate(const double* t, int n, double x, int& i, double& s) {
@@ -76,50 +78,64 @@ double exclusion_weight(const MappingKernel& kernel, double d) {
 }
 
 SelfResponseMeasurement measure_self_response(double d, double lambda_over_d, double tau, int L, const double offset[3],
-                                              double tol, long max_steps) {
+                                              double tol, long max_steps, double re_slip) {
   const LatticeGrid g{L, L, L};
-  Lattice lat(g, tau, 0.1875);
-  Coupling c(g, lambda_over_d * d, 0.9);
-  Particles p;
-  p.diameter = d, p.mass = 1.0;
-  p.box[0] = p.box[1] = p.box[2] = L;
-  p.resize(1, false);
-  p.x[0] = 0.5 * L + offset[0], p.y[0] = 0.5 * L + offset[1], p.z[0] = 0.5 * L + offset[2];
-  c.map_solids_fraction(p);
-  c.end_step();  // phi_c frozen: d phi_c/dt = 0, the u . grad phi_c source stays
-  lat.initialise(1.0, 0, 0, 0);
-  const double nu = (tau - 0.5) / 3.0, F = 1e-5 * nu * d;  // F/(mu d) = 1e-5: linear response
-  c.drag_x = {F}, c.drag_y = {0.0}, c.drag_z = {0.0};
-  c.spread_drag();
-  // the lattice's plain momentum sum takes sum of the force field: cancel it uniformly
-  const double* fx = c.force_x();
-  const double total = std::accumulate(fx, fx + g.n(), 0.0);
-  LatticeSources src;
-  src.body_force[0] = -total / double(g.n());
-  src.force_x = c.force_x(), src.force_y = c.force_y(), src.force_z = c.force_z();
-  src.liquid_fraction = c.liquid_fraction().data(), src.liquid_fraction_prev = c.liquid_fraction_prev().data();
-  src.mass_source = true;
-  std::vector<double> ux, uy, uz;
-  auto seen = [&] {
-    lat.bare_velocity(ux, uy, uz);
-    c.interpolate(p, ux, uy, uz);
-    const double mean = std::accumulate(ux.begin(), ux.end(), 0.0) / double(g.n());
-    return c.u_seen_x[0] - mean;
+  const double nu = (tau - 0.5) / 3.0, V = re_slip * nu / d;
+  // the converged interpolated velocity less the box mean, for a force F on the particle
+  auto converged = [&](double F) {
+    Lattice lat(g, tau, 0.1875);
+    Coupling c(g, lambda_over_d * d, 0.9);
+    Particles p;
+    p.diameter = d, p.mass = 1.0;
+    p.box[0] = p.box[1] = p.box[2] = L;
+    p.resize(1, false);
+    p.x[0] = 0.5 * L + offset[0], p.y[0] = 0.5 * L + offset[1], p.z[0] = 0.5 * L + offset[2];
+    c.map_solids_fraction(p);
+    c.end_step();  // phi_c frozen: d phi_c/dt = 0, the u . grad phi_c source stays
+    lat.initialise(1.0, V, 0, 0);
+    c.drag_x = {F}, c.drag_y = {0.0}, c.drag_z = {0.0};
+    c.spread_drag();
+    // the lattice's plain momentum sum takes the sum of the force field: cancel it uniformly
+    const double* fx = c.force_x();
+    const double total = std::accumulate(fx, fx + g.n(), 0.0);
+    LatticeSources src;
+    src.body_force[0] = -total / double(g.n());
+    src.force_x = c.force_x(), src.force_y = c.force_y(), src.force_z = c.force_z();
+    src.liquid_fraction = c.liquid_fraction().data(), src.liquid_fraction_prev = c.liquid_fraction_prev().data();
+    src.mass_source = true;
+    std::vector<double> ux, uy, uz;
+    auto seen = [&] {
+      lat.bare_velocity(ux, uy, uz);
+      c.interpolate(p, ux, uy, uz);
+      const double mean = std::accumulate(ux.begin(), ux.end(), 0.0) / double(g.n());
+      return c.u_seen_x[0] - mean;
+    };
+    double prev = 0, u = 0;
+    long s = 0;
+    const int every = 200;
+    while (s < max_steps) {
+      for (int k = 0; k < every; ++k) lat.step(src, false);
+      s += every;
+      u = seen();
+      if (s > every && std::abs(u - prev) < tol * std::max(std::abs(u), F / (nu * d) * 1e-2)) break;
+      prev = u;
+    }
+    return std::pair<double, long>(u, s);
   };
-  double prev = 0, u = 0;
-  long s = 0;
-  const int every = 200;
-  for (; s < max_steps;) {
-    for (int k = 0; k < every; ++k) lat.step(src, false);
-    s += every;
-    u = seen();
-    if (s > every && std::abs(u - prev) < tol * std::abs(u)) break;
-    prev = u;
+  const double F = 1e-5 * nu * d;  // F/(mu d) = 1e-5, far below V: linear
+  auto [u, s] = converged(F);
+  // in a stream the liquid also speeds up through the particle's own mapped volume (continuity with
+  // phi_c): that part does not scale with F; remove it with the run without force
+  double gain = 0;
+  if (V > 0) {
+    const auto [u0, s0] = converged(0.0);
+    u -= u0, s += s0, gain = u0 / V;
   }
   SelfResponseMeasurement m;
   m.alpha_box = -u * nu * d / F;
   m.alpha = m.alpha_box + 3.78306 * d / (8.0 * M_PI * L);
   m.steps = s;
+  m.volume_gain = gain;
   return m;
 }
 
