@@ -16,7 +16,7 @@
 namespace slurry {
 
 Coupling::Coupling(LatticeGrid grid, double lambda, double max_phi)
-    : grid_(grid), uniform_(std::isinf(lambda)), kernel_(uniform_ ? 1.0 : lambda), max_phi_(max_phi) {
+    : grid_(grid), uniform_(std::isinf(lambda)), kernel_(uniform_ ? 1.0 : lambda), max_phi_(max_phi), lambda_(lambda) {
   const auto n = grid_.n();
   // stencil cell offsets are stored as 32-bit ints (cell_, half the bytes per particle of 64-bit ones);
   // unreachable from a run spec (its limits give at most 400 x 200 x 200 cells), a guard for other callers
@@ -204,7 +204,6 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
   drag_x.resize(N), drag_y.resize(N), drag_z.resize(N);
   const double m = p.mass, vp = M_PI * p.diameter * p.diameter * p.diameter / 6.0;
   const double mu_d = law.rho * law.nu * law.d;
-  const int W = W_;
   double self_sum = 0;
 #pragma omp parallel reduction(+ : self_sum)
   {
@@ -220,25 +219,28 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
     const double slip = std::sqrt(rx * rx + ry * ry + rz * rz);
     double K, inv_M = phi / ((1.0 - phi) * vp * law.rho);
     if (undisturbed_) {
-      // Undisturbed (issue 22): the particle's own mapped volume phi_self = V_p prod_a sum_i w_i^2 leaves
-      // the others', which the exclusion hole under-counts by 1 - h; its own force moves the liquid it
-      // sees by c of the undisturbed slip, so F = K r_u with r_u = r/(1 - c): F = K/(1 - c) r. K and c
-      // depend on |r_u|: a few fixed-point sweeps (c changes slowly with the slip).
-      const double* w = &w_[std::size_t(k) * 3 * W];
-      double s2[3] = {0, 0, 0};
-      for (int a = 0; a < 3; ++a)
-        for (int i = 0; i < W; ++i) s2[a] += w[a * W + i] * w[a * W + i];
-      const double phi_self = vp * s2[0] * s2[1] * s2[2];
+      // Undisturbed (issue 22): the particle's own mapped volume phi_self = V_p sum_ijk eta^2 leaves the
+      // others', which the exclusion hole under-counts by 1 - h. Its own force moves the liquid it sees
+      // by c of the undisturbed slip r_u (alpha, screened), and the bare velocity j/rho it interpolates
+      // reads F sum eta^2/(2 rho phi_c) = b F higher (the half force the bare velocity leaves out), and
+      // the liquid crosses the particle's own mapped volume faster by kVolumeGain phi_self, so
+      // r = (1 - c + b K + kVolumeGain phi_self) r_u and F = K r_u = K/(1 - c + b K + ...) r. K and c depend on |r_u|: a few
+      // fixed-point sweeps (c changes slowly with the slip).
+      double e2 = 0, b = 0;
+      for_each_weight(std::size_t(k), 1.0, [&](std::int64_t i, double w) { e2 += w * w, b += w * w / phic_[i]; });
+      b *= 0.5 / law.rho;
+      const double phi_self = vp * e2, alpha_k = alpha_ * std::sqrt(e2);
       const double phi_others = std::fmax(0.0, phi_seen[k] - phi_self);
       const double phi_u = std::fmin(phi_others / (1.0 - exclusion_), max_phi_);
-      double c = 0;
+      double c = 0, gain = 1;
       for (int it = 0; it < 4; ++it) {
-        const double slip_u = slip / (1.0 - c);
+        const double slip_u = slip / gain;
         K = law.coefficient(slip_u, phi_u);
-        c = self_fraction(alpha_ * oseen_reduction(slip_u * law.d / law.nu), K / mu_d, phi_self, phi_others);
+        c = self_fraction(alpha_k * oseen_reduction(slip_u * lambda_ / law.nu), K / mu_d, phi_self, phi_others);
+        gain = std::fmax(1.0 - c + b * K + kVolumeGain * phi_self, 1.0 - kMaxSelfFraction);
       }
       self_sum += c;
-      K /= 1.0 - c;
+      K /= gain;
       // the liquid share of the two-body integration is the one the particle drags along with the
       // others (the collective mode, fed by the liquid body force): its own share is in c. With
       // phi_seen there, a lone particle's steady drag would be K times the in-step catch-up of a

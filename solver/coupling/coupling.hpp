@@ -34,7 +34,10 @@ class Coupling {
   // velocity less the particle's own disturbance, alpha F/(mu d) (dilute alpha, screened by the
   // neighbours), and on its neighbours' mapped volume, (phi_seen - phi_self)/(1 - exclusion). Local
   // mapping only (with uniform mapping the self-contribution is the box mean, which the remedy removes).
-  void set_undisturbed(double alpha, double exclusion) { alpha_ = alpha, exclusion_ = exclusion, undisturbed_ = !uniform_; }
+  // alpha_per_sqrt_e2: the table's A (a particle's alpha is A sqrt(sum eta^2) of its stencil).
+  void set_undisturbed(double alpha_per_sqrt_e2, double exclusion) {
+    alpha_ = alpha_per_sqrt_e2, exclusion_ = exclusion, undisturbed_ = !uniform_;
+  }
   bool undisturbed() const { return undisturbed_; }
   // Mean over particles of c = alpha F/(mu d) / |undisturbed slip| in the last apply_drag (0 when interpolated).
   double mean_self_fraction() const { return mean_self_fraction_; }
@@ -143,7 +146,7 @@ class Coupling {
   bool have_prev_ = false;
   double global_phi_ = 0;
   bool undisturbed_ = false;
-  double alpha_ = 0, exclusion_ = 0, mean_self_fraction_ = 0;
+  double alpha_ = 0, exclusion_ = 0, mean_self_fraction_ = 0, lambda_ = 0;
 };
 
 }  // namespace slurry

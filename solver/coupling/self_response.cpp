@@ -13,15 +13,15 @@
 namespace slurry {
 
 namespace {
-// alpha measured by tests/validation_undisturbed.cpp (SelfResponseTable, which prints and checks it):
-// cube of L = max(24, 8 lambda) cells, tau = 1, mean over 3 sub-cell positions.
+// A = alpha / sqrt(e2) measured by tests/validation_undisturbed.cpp (SelfResponseTable, which prints and
+// checks it): cube of L = max(24, 8 lambda) cells, tau = 1, mean over 5 sub-cell positions.
 constexpr double kD[] = {0.75, 1.0, 1.5, 2.0};                  // d/Delta
 constexpr double kInvLambda[] = {1.0 / 3.0, 0.5, 1.0 / 1.5, 1.0};  // d/lambda, ascending
-constexpr double kAlpha[4][4] = {  // [d/Delta][d/lambda]; columns lambda/d = 3, 2, 1.5, 1
-    {0.02234, 0.02899, 0.03275, 0.03599},  // d/Delta 0.75
-    {0.02382, 0.03280, 0.03974, 0.04837},  // d/Delta 1.0
-    {0.02497, 0.03633, 0.04696, 0.06792},  // d/Delta 1.5
-    {0.02540, 0.03775, 0.05014, 0.07918}  // d/Delta 2.0
+constexpr double kAlpha[4][4] = {  // A [d/Delta][d/lambda]; columns lambda/d = 3, 2, 1.5, 1
+    {0.14463, 0.12086, 0.11038, 0.10811},  // d/Delta 0.75
+    {0.22289, 0.18488, 0.16588, 0.15597},  // d/Delta 1.0
+    {0.40995, 0.34008, 0.30432, 0.28531},  // d/Delta 1.5
+    {0.63156, 0.52454, 0.46950, 0.44822}  // d/Delta 2.0
 };
 
 // Position of x in the ascending table t (n entries): index i and weight s of t[i + 1], clamped.
@@ -34,13 +34,32 @@ void locate(const double* t, int n, double x, int& i, double& s) {
 }
 }  // namespace
 
-double dilute_self_response(double d_over_dx, double lambda_over_d) {
+double dilute_self_response(double d_over_dx, double lambda_over_d, double e2) {
   if (std::isinf(lambda_over_d)) return 0.0;
   int i, j;
   double s, t;
   locate(kD, 4, d_over_dx, i, s);
   locate(kInvLambda, 4, 1.0 / lambda_over_d, j, t);
-  return (1 - s) * ((1 - t) * kAlpha[i][j] + t * kAlpha[i][j + 1]) + s * ((1 - t) * kAlpha[i + 1][j] + t * kAlpha[i + 1][j + 1]);
+  const double A = (1 - s) * ((1 - t) * kAlpha[i][j] + t * kAlpha[i][j + 1]) + s * ((1 - t) * kAlpha[i + 1][j] + t * kAlpha[i + 1][j + 1]);
+  return A * std::sqrt(e2);
+}
+
+namespace {
+double g_override = -1.0;
+}  // namespace
+
+void set_oseen_reduction_override(double g) { g_override = g; }
+
+double oseen_reduction(double re) {
+  if (g_override >= 0) return g_override;
+  // LoneSphere.CalibrateOseenReduction at lambda = 3 d: Re_inf 0.1, 0.5, 1.85, 5, 10
+  constexpr double kRe[] = {0.0, 0.3, 1.5, 5.55, 15.0, 30.0};
+  constexpr double kG[] = {1.0, 0.972, 0.741, 0.387, 0.175, 0.092};
+  if (re >= 30.0) return kG[5] * 30.0 / re;
+  int i = 0;
+  while (re > kRe[i + 1]) ++i;
+  const double s = (re - kRe[i]) / (kRe[i + 1] - kRe[i]);
+  return (1 - s) * kG[i] + s * kG[i + 1];
 }
 
 double exclusion_weight(const MappingKernel& kernel, double d) {
@@ -78,8 +97,9 @@ double exclusion_weight(const MappingKernel& kernel, double d) {
 }
 
 SelfResponseMeasurement measure_self_response(double d, double lambda_over_d, double tau, int L, const double offset[3],
-                                              double tol, long max_steps, double re_slip) {
-  const LatticeGrid g{L, L, L};
+                                              double tol, long max_steps, double re_slip, int stretch) {
+  const LatticeGrid g{stretch * L, L, L};
+  double e2 = 0;
   const double nu = (tau - 0.5) / 3.0, V = re_slip * nu / d;
   // the converged interpolated velocity less the box mean, for a force F on the particle
   auto converged = [&](double F) {
@@ -87,9 +107,9 @@ SelfResponseMeasurement measure_self_response(double d, double lambda_over_d, do
     Coupling c(g, lambda_over_d * d, 0.9);
     Particles p;
     p.diameter = d, p.mass = 1.0;
-    p.box[0] = p.box[1] = p.box[2] = L;
+    p.box[0] = stretch * L, p.box[1] = p.box[2] = L;
     p.resize(1, false);
-    p.x[0] = 0.5 * L + offset[0], p.y[0] = 0.5 * L + offset[1], p.z[0] = 0.5 * L + offset[2];
+    p.x[0] = 0.5 * stretch * L + offset[0], p.y[0] = 0.5 * L + offset[1], p.z[0] = 0.5 * L + offset[2];
     c.map_solids_fraction(p);
     c.end_step();  // phi_c frozen: d phi_c/dt = 0, the u . grad phi_c source stays
     lat.initialise(1.0, V, 0, 0);
@@ -104,8 +124,12 @@ SelfResponseMeasurement measure_self_response(double d, double lambda_over_d, do
     src.liquid_fraction = c.liquid_fraction().data(), src.liquid_fraction_prev = c.liquid_fraction_prev().data();
     src.mass_source = true;
     std::vector<double> ux, uy, uz;
+    // the liquid's velocity (j + f/2)/rho, not the bare j/rho the scene interpolates: the bare one
+    // differs at the particle by the half of its own force, which the coupling adds exactly
     auto seen = [&] {
       lat.bare_velocity(ux, uy, uz);
+      const auto& rho = lat.rho();
+      for (std::int64_t i = 0; i < g.n(); ++i) ux[i] += 0.5 * (fx[i] + src.body_force[0]) / rho[i];
       c.interpolate(p, ux, uy, uz);
       const double mean = std::accumulate(ux.begin(), ux.end(), 0.0) / double(g.n());
       return c.u_seen_x[0] - mean;
@@ -114,12 +138,13 @@ SelfResponseMeasurement measure_self_response(double d, double lambda_over_d, do
     long s = 0;
     const int every = 200;
     while (s < max_steps) {
-      for (int k = 0; k < every; ++k) lat.step(src, false);
+      for (int k = 0; k < every; ++k) lat.step(src, k == every - 1);  // rho of the last step for seen()
       s += every;
       u = seen();
       if (s > every && std::abs(u - prev) < tol * std::max(std::abs(u), F / (nu * d) * 1e-2)) break;
       prev = u;
     }
+    e2 = c.phi_seen[0] / (M_PI * d * d * d / 6.0);  // phi_seen of a lone particle is V_p sum eta^2
     return std::pair<double, long>(u, s);
   };
   const double F = 1e-5 * nu * d;  // F/(mu d) = 1e-5, far below V: linear
@@ -133,9 +158,10 @@ SelfResponseMeasurement measure_self_response(double d, double lambda_over_d, do
   }
   SelfResponseMeasurement m;
   m.alpha_box = -u * nu * d / F;
-  m.alpha = m.alpha_box + 3.78306 * d / (8.0 * M_PI * L);
+  m.alpha = m.alpha_box + (stretch == 2 ? 3.89988 : 3.78306) * d / (8.0 * M_PI * L);
   m.steps = s;
   m.volume_gain = gain;
+  m.e2 = e2;
   return m;
 }
 

@@ -4,20 +4,29 @@
 // alpha is the lattice's own steady response, measured (measure_self_response) and tabulated here.
 #pragma once
 
+#include <cmath>
+
 #include "coupling/mapping_kernel.hpp"
 
 namespace slurry {
 
-// Dilute alpha(d/Delta, lambda/d): steady, isolated (the periodic images of the measuring box removed),
-// averaged over sub-cell positions; bilinear in (d/Delta, Delta/lambda) inside the table (d/Delta 0.75-2,
-// lambda/d 1-3), the edge values outside it; 0 for uniform mapping (lambda = inf).
-double dilute_self_response(double d_over_dx, double lambda_over_d);
+// Dilute alpha of a particle whose stencil has sum_ijk eta^2 = e2 (its own mapped volume over V_p):
+// alpha = A(d/Delta, lambda/d) sqrt(e2). The square root carries the sub-cell dependence of narrow
+// kernels (at lambda = 0.75 Delta alpha spans 0.041-0.090 over the positions, A within 5%); A is
+// steady, isolated (the periodic images of the measuring box removed), the mean over five sub-cell
+// positions; bilinear in (d/Delta, d/lambda) inside the table (d/Delta 0.75-2, lambda/d 1-3), the edge
+// values outside it; 0 for uniform mapping (lambda = inf).
+double dilute_self_response(double d_over_dx, double lambda_over_d, double e2);
 
 // Oseen reduction of alpha for a particle moving through the liquid at Re = |slip| d / nu: alpha(Re) =
-// alpha(0) g(Re), fitted to the frozen particle in a stream (SelfResponseOseen: g 0.90-0.93 at Re 0.5,
-// 0.66-0.79 at 1.85, 0.49-0.52 at 5, 0.32-0.42 at 10 over d/Delta 0.75-2, lambda/d 1-3; the fit is
-// within 15% of each).
-inline double oseen_reduction(double re) { return 1.0 / (1.0 + 0.2 * re); }
+// alpha(0) g(Re), linear in Re between the tabulated points, g(10) 10/Re beyond (Oseen's far field).
+// g is measured on the moving particle (LoneSphere.CalibrateOseenReduction: a lone sphere, d = 0.75
+// Delta, lambda = 3 d, whose slip extrapolated from boxes of 48 and 96 d to the isolated sphere must
+// be u_inf). The frozen particle in a stream (SelfResponse.OseenReductionFrozen) gives about twice the
+// moving particle's g at Re 1.85-10: docs/method.md, "Undisturbed velocity".
+double oseen_reduction(double re);
+// Test hook: g(Re) = g for every Re while g >= 0 (the calibration); a negative g restores the table.
+void set_oseen_reduction_override(double g);
 
 // The fraction c of the undisturbed slip the particle's own force induces at the particle, with the
 // dilute alpha screened by the neighbours (docs/method.md, "Undisturbed velocity"): the neighbours'
@@ -32,6 +41,11 @@ inline double self_fraction(double alpha, double K_over_mu_d, double phi_self, d
   return c < kMaxSelfFraction ? c : kMaxSelfFraction;
 }
 
+// The liquid streaming past a particle crosses its own mapped volume (phi_c < 1) faster: the
+// interpolated stream reads (1 + kVolumeGain phi_self) V (frozen particle in a stream without force,
+// SelfResponse measurements: 0.0135-0.024 at phi_self 0.099, 0.009 at 0.034, 0.002 at 0.0065).
+inline constexpr double kVolumeGain = 0.15;
+
 // Weight h of the kernel overlap C(r) = sum_i w_i(x) w_i(x + r) (integral 1) inside |r| < d: the share of
 // a particle's interpolated solids fraction that no other centre can supply (hard spheres). The others'
 // mapped volume phi_seen - phi_self is then divided by 1 - h to estimate the local solids fraction.
@@ -41,18 +55,23 @@ double exclusion_weight(const MappingKernel& kernel, double d);
 // The measurement behind the table: one frozen particle at box centre + offset (cells) in a periodic cube
 // of L cells, at rest, spreads a constant force (x) through the kernel with the scene's liquid fraction
 // and mass source; a uniform counter force keeps the lattice's momentum at zero. Steps until the
-// interpolated velocity (less the box mean) changes by less than tol (relative) over 200 steps.
+// interpolated liquid velocity (j + f/2)/rho (less the box mean) changes by less than tol (relative)
+// over 200 steps. That alpha is independent of tau (ValidationUndisturbed checks it); the coupling
+// interpolates the bare j/rho, which at the particle reads F sum_i eta_i^2/(2 rho phi_c,i) higher, and
+// adds that exactly (it is tau-dependent in units of mu d: nu d sum eta^2 / 2).
 // re_slip > 0: the liquid streams past the particle at V = re_slip nu / d along +x (the particle's force
-// is +x: a settling particle's frame), the Oseen reduction of the response.
+// is +x: a settling particle's frame), the Oseen reduction of the response. stretch 2: a box of
+// 2L x L x L cells (the lone-sphere box's shape; images: 8 pi mu R_xx = -3.89988 / L).
 // alpha_box = -delta u mu d / F; alpha = alpha_box + 3.78306 d / (8 pi L): the cube's Stokes images
 // (Hasimoto's regular part of the periodic Stokeslet, 8 pi mu R_xx = -3.78306 / L) removed.
 struct SelfResponseMeasurement {
   double alpha_box, alpha;
+  double e2;               // the particle's sum_ijk eta^2 (alpha / sqrt(e2) is the table's A)
   double volume_gain = 0;  // in a stream: (u_seen - V)/V without force (the liquid through the own volume)
   long steps;
 };
 SelfResponseMeasurement measure_self_response(double d_over_dx, double lambda_over_d, double tau, int L,
                                               const double offset[3], double tol = 2e-5, long max_steps = 40000,
-                                              double re_slip = 0.0);
+                                              double re_slip = 0.0, int stretch = 1);
 
 }  // namespace slurry

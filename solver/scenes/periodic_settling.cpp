@@ -29,7 +29,7 @@ PeriodicSettling::PeriodicSettling(const RunSpec& spec, const LatticeUnits& lu)
   net_gravity_ = -(1.0 - phi) * (lu.rho_s - 1.0) * lu.g * vp;
   liquid_body_force_ = lu.g * phi * (lu.rho_s - 1.0);
   if (spec.drag_undisturbed)  // issue 22: the particle's own disturbance, measured on the lattice
-    coupling_.set_undisturbed(dilute_self_response(spec.d_over_dx, spec.lambda_over_d),
+    coupling_.set_undisturbed(dilute_self_response(spec.d_over_dx, spec.lambda_over_d, 1.0),
                               std::isinf(lu.lambda) ? 0.0 : exclusion_weight(MappingKernel(lu.lambda), lu.d));
 }
 
