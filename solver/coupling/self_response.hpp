@@ -1,6 +1,7 @@
 // The particle's own disturbance (issue 22, PHYSICS.md Sec. 13): a force F a particle spreads through the
 // kernel (-F on the liquid) moves the liquid it interpolates by delta u = -alpha F / (mu d), so eq. 8 on
-// the undisturbed velocity is F = K (u_seen + alpha F/(mu d) - u_p): F = K/(1 - c) (u_seen - u_p), c = alpha K/(mu d).
+// the undisturbed velocity is F = K (u_seen + alpha F/(mu d) - u_p): F = K/(1 - c) (u_seen - u_p), c = alpha K/(mu d)
+// (Coupling::apply_drag adds the bare velocity's half force and the volume gain, see there).
 // alpha is the lattice's own steady response, measured (measure_self_response) and tabulated here.
 #pragma once
 
@@ -18,18 +19,19 @@ namespace slurry {
 // values outside it; 0 for uniform mapping (lambda = inf).
 double dilute_self_response(double d_over_dx, double lambda_over_d, double e2);
 
-// Oseen reduction of alpha for a particle moving through the liquid at Re = |slip| d / nu: alpha(Re) =
-// alpha(0) g(Re), linear in Re between the tabulated points, g(10) 10/Re beyond (Oseen's far field).
-// g is measured on the moving particle (LoneSphere.CalibrateOseenReduction: a lone sphere, d = 0.75
-// Delta, lambda = 3 d, whose slip extrapolated from boxes of 48 and 96 d to the isolated sphere must
-// be u_inf). The frozen particle in a stream (SelfResponse.OseenReductionFrozen) gives about twice the
-// moving particle's g at Re 1.85-10: docs/method.md, "Undisturbed velocity".
+// Oseen reduction of alpha for a particle moving through the liquid at Re_lambda = |slip| lambda / nu:
+// alpha(Re) = alpha(0) g(Re_lambda), linear between the tabulated points, g(30) 30/Re_lambda beyond
+// (Oseen's far field). g is measured on the moving particle (LoneSphere.CalibrateOseenReduction: a lone
+// sphere, d = 0.75 Delta, lambda = 3 d, at Re_inf 0.1-10, whose slip extrapolated from boxes of 48 and
+// 96 d to the isolated sphere must be u_inf). The frozen particle in a stream
+// (SelfResponse.OseenReductionFrozen) gives about twice the moving particle's g at Re_inf 1.85-10:
+// docs/method.md, "Undisturbed velocity".
 double oseen_reduction(double re);
 // Test hook: g(Re) = g for every Re while g >= 0 (the calibration); a negative g restores the table.
 void set_oseen_reduction_override(double g);
 
 // The fraction c of the undisturbed slip the particle's own force induces at the particle, with the
-// dilute alpha screened by the neighbours (docs/method.md, "Undisturbed velocity"): the neighbours'
+// dilute alpha (times g) screened by the neighbours (docs/method.md, "Undisturbed velocity"): the neighbours'
 // drag resists the disturbance like a Brinkman medium of resistance n K (n = phi_others / V_p) when the
 // screening length is below the kernel, which alone gives c = phi_self / phi_others; the two combine
 // harmonically, 1/c = mu d/(alpha K) + phi_others/phi_self, and c is held below kMaxSelfFraction.
