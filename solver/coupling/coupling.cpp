@@ -224,18 +224,19 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
       // by c of the undisturbed slip r_u (alpha, screened), and the bare velocity j/rho it interpolates
       // reads F sum eta^2/(2 rho phi_c) = b F higher (the half force the bare velocity leaves out), and
       // the liquid crosses the particle's own mapped volume faster by kVolumeGain phi_self, so
-      // r = (1 - c + b K + kVolumeGain phi_self) r_u and F = K r_u = K/(1 - c + b K + ...) r. K and c depend on |r_u|: a few
-      // fixed-point sweeps (c changes slowly with the slip).
+      // r = (1 - c + b K + kVolumeGain phi_self) r_u = gain r_u and F = K r_u = (K / gain) r. K and c
+      // depend on |r_u|: a few fixed-point sweeps (c changes slowly with the slip).
       double e2 = 0, b = 0;
       for_each_weight(std::size_t(k), 1.0, [&](std::int64_t i, double w) { e2 += w * w, b += w * w / phic_[i]; });
       b *= 0.5 / law.rho;
       const double phi_self = vp * e2, alpha_k = alpha_ * std::sqrt(e2);
       const double phi_others = std::fmax(0.0, phi_seen[k] - phi_self);
       const double phi_u = std::fmin(phi_others / (1.0 - exclusion_), max_phi_);
+      const double hind = law.hindrance(phi_u);
       double c = 0, gain = 1;
-      for (int it = 0; it < 4; ++it) {
+      for (int it = 0; it < 3; ++it) {
         const double slip_u = slip / gain;
-        K = law.coefficient(slip_u, phi_u);
+        K = law.coefficient(slip_u, phi_u, hind);
         c = self_fraction(alpha_k * oseen_reduction(slip_u * lambda_ / law.nu), K / mu_d, phi_self, phi_others);
         gain = std::fmax(1.0 - c + b * K + kVolumeGain * phi_self, 1.0 - kMaxSelfFraction);
       }
