@@ -1,0 +1,69 @@
+// physics.drag.velocity (issue 22): the key, the self-response helpers, and the undisturbed drag's
+// exchange: the liquid takes exactly the impulse the particles lose, as with the interpolated velocity.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "coupling/coupling.hpp"
+#include "coupling/self_response.hpp"
+#include "scene_helpers.hpp"
+
+using namespace slurry;
+
+TEST(DragVelocity, KeyParsesAndRefusesOtherValues) {
+  EXPECT_FALSE(test::spec_with({}).drag_undisturbed);  // default: interpolated (the paper)
+  EXPECT_TRUE(test::spec_with({"physics.drag.velocity=undisturbed"}).drag_undisturbed);
+  try {
+    test::spec_with({"physics.drag.velocity=disturbed"});
+    FAIL() << "accepted";
+  } catch (const SpecError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("physics.drag.velocity"), std::string::npos) << m;
+    EXPECT_NE(m.find("'disturbed'"), std::string::npos) << m;
+    EXPECT_NE(m.find("interpolated, undisturbed"), std::string::npos) << m;
+  }
+}
+
+TEST(SelfResponse, TableAndHelpers) {
+  // the table's nodes come back exactly; outside it, the edge values; uniform mapping: none
+  EXPECT_NEAR(dilute_self_response(1.0, 1.5, 1.0), 0.16588, 1e-12);
+  EXPECT_NEAR(dilute_self_response(0.75, 1.0, 0.25), 0.10811 * 0.5, 1e-12);
+  EXPECT_EQ(dilute_self_response(0.5, 1.0, 1.0), dilute_self_response(0.75, 1.0, 1.0));
+  EXPECT_EQ(dilute_self_response(1.0, INFINITY, 1.0), 0.0);
+  const double mid = dilute_self_response(1.25, 1.5, 1.0);
+  EXPECT_GT(mid, dilute_self_response(1.0, 1.5, 1.0));
+  EXPECT_LT(mid, dilute_self_response(1.5, 1.5, 1.0));
+  // Oseen reduction: 1 at rest, falling, Oseen's 1/Re far out
+  EXPECT_EQ(oseen_reduction(0.0), 1.0);
+  EXPECT_GT(oseen_reduction(1.0), oseen_reduction(5.0));
+  EXPECT_NEAR(oseen_reduction(60.0) * 60.0, oseen_reduction(30.0) * 30.0, 1e-12);
+  // a lone particle keeps the dilute fraction; neighbours screen it; never 0.9 or more
+  EXPECT_NEAR(self_fraction(0.05, 10.0, 0.1, 0.0), 0.5, 1e-12);
+  EXPECT_LT(self_fraction(0.05, 10.0, 0.1, 0.3), 0.25);
+  EXPECT_LT(self_fraction(1.0, 10.0, 0.1, 0.0), kMaxSelfFraction + 1e-15);
+  // the exclusion hole: a narrow kernel's overlap lies mostly inside |r| < d, a wide one's mostly outside
+  EXPECT_GT(exclusion_weight(MappingKernel(1.0), 1.0), 0.4);
+  EXPECT_LT(exclusion_weight(MappingKernel(3.0), 1.0), 0.1);
+}
+
+// The base case after 20 steps in each mode: the impulse the spread force gives the liquid (the sum
+// over cells of f phi_c) is exactly the drag the particles took; the correction is logged in one mode only.
+TEST(DragVelocity, UndisturbedKeepsTheImpulseEquality) {
+  test::ThreadGuard one(1);
+  for (bool undisturbed : {false, true}) {
+    auto spec = test::spec_with({undisturbed ? "physics.drag.velocity=undisturbed" : "physics.drag.velocity=interpolated"});
+    const LatticeUnits lu = derive_lattice_units(spec);
+    PeriodicSettling scene(spec, lu);
+    scene.initialise();
+    for (int s = 0; s < 20; ++s) scene.step();
+    const auto& c = scene.coupling();
+    const double sum_drag = std::accumulate(c.drag_x.begin(), c.drag_x.end(), 0.0);
+    double liquid = 0, mag = 0;
+    const auto& phic = c.liquid_fraction();
+    for (std::int64_t i = 0; i < lu.n_cells; ++i) liquid += c.force_x()[i] * phic[i], mag += std::abs(c.force_x()[i] * phic[i]);
+    EXPECT_NEAR(liquid, -sum_drag, 1e-12 * mag) << (undisturbed ? "undisturbed" : "interpolated");
+    if (undisturbed) EXPECT_GT(scene.coupling().mean_self_fraction(), 0.0);
+    else EXPECT_EQ(scene.coupling().mean_self_fraction(), 0.0);
+  }
+}
