@@ -209,3 +209,18 @@ TEST(LoneSphere, CalibrateOseenReduction) {
     std::printf("oseen calibration Re %.2f (Re_lambda %.2f): g %.4f\n", re, 3 * re, 0.5 * (lo + hi));
   }
 }
+
+// Does the dilute alpha hold in a dense suspension? A frozen packing (d = Delta, the base case's box and
+// viscosity), the neighbours resisting with their drag (SLURRY_LONG=1, prints).
+TEST(SelfResponse, DenseFrozenPacking) {
+  if (!long_run()) GTEST_SKIP();
+  test::ThreadGuard one(1);
+  const double nu = 0.00665192 / 1.85;
+  for (double phi : {0.3, 0.35, 0.5})
+    for (double l : {1.0, 1.5, 3.0}) {
+      const std::size_t N = std::size_t(std::llround(phi * 24 * 12 * 12 / (M_PI / 6)));
+      const auto r = measure_dense_self_response(1.0, l, nu, 24, N, 1, 3);
+      std::printf("dense phi %.2f lambda/d %.1f: alpha %.5f (dilute %.5f) c %.3f, model c %.3f, phi_seen %.3f\n", phi, l,
+                  r.alpha, r.alpha_dilute, r.c, r.c_model, r.phi_seen);
+    }
+}

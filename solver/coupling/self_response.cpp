@@ -8,6 +8,8 @@
 
 #include "coupling/coupling.hpp"
 #include "lattice/lattice.hpp"
+#include "coupling/drag.hpp"
+#include "particles/packing.hpp"
 #include "particles/particles.hpp"
 
 namespace slurry {
@@ -163,6 +165,74 @@ SelfResponseMeasurement measure_self_response(double d, double lambda_over_d, do
   m.volume_gain = gain;
   m.e2 = e2;
   return m;
+}
+
+DenseResponse measure_dense_self_response(double d, double lambda_over_d, double nu, int nx, std::size_t N,
+                                          unsigned long long seed, int targets) {
+  const LatticeGrid g{nx, nx / 2, nx / 2};
+  const double tau = 3.0 * nu + 0.5, vp = M_PI * d * d * d / 6.0;
+  Particles p;
+  p.diameter = d, p.mass = 1.0;
+  p.box[0] = g.nx, p.box[1] = g.ny, p.box[2] = g.nz;
+  build_random_packing(p, N, seed);
+  Coupling c(g, lambda_over_d * d, 0.9);
+  c.map_solids_fraction(p);
+  c.end_step();
+  const DragLaw law{nu, d, 2.65, false};
+  const double lambda = lambda_over_d * d, alpha0 = dilute_self_response(d, lambda_over_d, 1.0);
+  DenseResponse out{0, 0, 0, 0, 0};
+  std::vector<double> ux, uy, uz, K(N);
+  for (int t = 0; t < targets; ++t) {
+    const std::size_t k0 = std::size_t(t) * (N / std::size_t(targets));
+    Lattice lat(g, tau, 0.1875);
+    lat.initialise(1.0, 0, 0, 0);
+    lat.bare_velocity(ux, uy, uz);
+    c.interpolate(p, ux, uy, uz);
+    for (std::size_t k = 0; k < N; ++k) K[k] = law.coefficient(0.3 * nu / d, std::fmin(c.phi_seen[k], 0.9));
+    const double F = 1e-5 * nu * d;
+    double prev = 0, u = 0;
+    for (long s = 0; s < 20000; s += 100) {
+      for (int i = 0; i < 100; ++i) {
+        lat.bare_velocity(ux, uy, uz);
+        c.interpolate(p, ux, uy, uz);
+        c.drag_x.assign(N, 0.0), c.drag_y.assign(N, 0.0), c.drag_z.assign(N, 0.0);
+        for (std::size_t k = 0; k < N; ++k)
+          if (k != k0) c.drag_x[k] = K[k] * c.u_seen_x[k], c.drag_y[k] = K[k] * c.u_seen_y[k], c.drag_z[k] = K[k] * c.u_seen_z[k];
+        c.drag_x[k0] = F;
+        c.spread_drag();
+        const double* fx = c.force_x();
+        LatticeSources src;
+        src.body_force[0] = -std::accumulate(fx, fx + g.n(), 0.0) / double(g.n());
+        src.force_x = c.force_x(), src.force_y = c.force_y(), src.force_z = c.force_z();
+        src.liquid_fraction = c.liquid_fraction().data(), src.liquid_fraction_prev = c.liquid_fraction_prev().data();
+        lat.step(src, true);
+      }
+      // the liquid velocity (j + f/2)/rho at the target, less the box mean
+      lat.bare_velocity(ux, uy, uz);
+      const double* fx = c.force_x();
+      const double body = -std::accumulate(fx, fx + g.n(), 0.0) / double(g.n());
+      for (std::int64_t i = 0; i < g.n(); ++i) ux[i] += 0.5 * (fx[i] + body) / lat.rho()[i];
+      c.interpolate(p, ux, uy, uz);
+      u = c.u_seen_x[k0] - std::accumulate(ux.begin(), ux.end(), 0.0) / double(g.n());
+      if (s > 0 && std::abs(u - prev) < 1e-4 * std::abs(u)) break;
+      prev = u;
+    }
+    // the target's own mapped volume (its phi_seen alone) and the others'
+    Particles one = p;
+    for (auto* v : one.arrays())
+      if (!v->empty()) *v = {(*v)[k0]};
+    one.id = {0};
+    Coupling c1(g, lambda, 0.9);
+    c1.map_solids_fraction(one);
+    const std::vector<double> zero(g.n(), 0.0);
+    c1.interpolate(one, zero, zero, zero);
+    const double ps = c1.phi_seen[0], po = std::fmax(0.0, c.phi_seen[k0] - ps);
+    const double alpha = -u * nu * d / F, Kk = K[k0] / (nu * d);
+    out.alpha += alpha / targets, out.c += alpha * Kk / targets, out.phi_seen += c.phi_seen[k0] / targets;
+    out.alpha_dilute += alpha0 * std::sqrt(ps / vp) / targets;
+    out.c_model += self_fraction(alpha0 * std::sqrt(ps / vp), Kk, ps, po) / targets;
+  }
+  return out;
 }
 
 }  // namespace slurry

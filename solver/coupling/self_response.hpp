@@ -76,4 +76,15 @@ SelfResponseMeasurement measure_self_response(double d_over_dx, double lambda_ov
                                               const double offset[3], double tol = 2e-5, long max_steps = 40000,
                                               double re_slip = 0.0, int stretch = 1);
 
+// The same response in a frozen dense packing (issue 22's question whether the dilute alpha holds):
+// N particles of diameter d in a box of nx x nx/2 x nx/2 cells (random packing, seed), all at rest;
+// the others resist the liquid with their linear drag -K(phi_seen) u_seen (explicit: the frozen
+// neighbours of a Brinkman medium), particle 0 spreads a constant force and is not dragged. Returns
+// alpha (the mean over `targets` particles taken in turn as the one that spreads), the dilute alpha
+// of the same stencils, c = alpha K/(mu d) with K = K(phi_seen) at a slip Re of 0.3 (the base case's
+// particles) and the screening model's c (self_fraction) for the same particles.
+struct DenseResponse { double alpha, alpha_dilute, c, c_model, phi_seen; };
+DenseResponse measure_dense_self_response(double d, double lambda_over_d, double nu, int nx, std::size_t N,
+                                          unsigned long long seed, int targets = 4);
+
 }  // namespace slurry
