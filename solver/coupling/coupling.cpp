@@ -10,12 +10,13 @@
 
 #include <omp.h>
 
+#include "coupling/self_response.hpp"
 #include "parallel/work_split.hpp"
 
 namespace slurry {
 
 Coupling::Coupling(LatticeGrid grid, double lambda, double max_phi)
-    : grid_(grid), uniform_(std::isinf(lambda)), kernel_(uniform_ ? 1.0 : lambda), max_phi_(max_phi) {
+    : grid_(grid), uniform_(std::isinf(lambda)), kernel_(uniform_ ? 1.0 : lambda), max_phi_(max_phi), lambda_(lambda) {
   const auto n = grid_.n();
   // stencil cell offsets are stored as 32-bit ints (cell_, half the bytes per particle of 64-bit ones);
   // unreachable from a run spec (its limits give at most 400 x 200 x 200 cells), a guard for other callers
@@ -202,7 +203,9 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
   const std::size_t N = p.size();
   drag_x.resize(N), drag_y.resize(N), drag_z.resize(N);
   const double m = p.mass, vp = M_PI * p.diameter * p.diameter * p.diameter / 6.0;
-#pragma omp parallel
+  const double mu_d = law.rho * law.nu * law.d;
+  double self_sum = 0;
+#pragma omp parallel reduction(+ : self_sum)
   {
   std::int64_t k0, k1;
   my_range(std::int64_t(N), k0, k1);
@@ -213,8 +216,40 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
     // The relative velocity r = u - u_p obeys dr/dt = a_l - a_p - alpha r, alpha = K (1/m + 1/M).
     const double rx = u_seen_x[k] - p.ux[k], ry = u_seen_y[k] - p.uy[k], rz = u_seen_z[k] - p.uz[k];
     const double phi = std::fmin(phi_seen[k], max_phi_);
-    const double K = law.coefficient(std::sqrt(rx * rx + ry * ry + rz * rz), phi);
-    const double inv_M = phi / ((1.0 - phi) * vp * law.rho);
+    const double slip = std::sqrt(rx * rx + ry * ry + rz * rz);
+    double K, inv_M = phi / ((1.0 - phi) * vp * law.rho);
+    if (undisturbed_) {
+      // Undisturbed (issue 22): the particle's own mapped volume phi_self = V_p sum_ijk eta^2 leaves the
+      // others', which the exclusion hole under-counts by 1 - h. Its own force moves the liquid it sees
+      // by c of the undisturbed slip r_u (alpha, screened), and the bare velocity j/rho it interpolates
+      // reads F sum eta^2/(2 rho phi_c) = b F higher (the half force the bare velocity leaves out), and
+      // the liquid crosses the particle's own mapped volume faster by kVolumeGain phi_self, so
+      // r = (1 - c + b K + kVolumeGain phi_self) r_u = gain r_u and F = K r_u = (K / gain) r. K and c
+      // depend on |r_u|: a few fixed-point sweeps (c changes slowly with the slip).
+      double e2 = 0, b = 0;
+      for_each_weight(std::size_t(k), 1.0, [&](std::int64_t i, double w) { e2 += w * w, b += w * w / phic_[i]; });
+      b *= 0.5 / law.rho;
+      const double phi_self = vp * e2, alpha_k = alpha_ * std::sqrt(e2);
+      const double phi_others = std::fmax(0.0, phi_seen[k] - phi_self);
+      const double phi_u = std::fmin(phi_others / (1.0 - exclusion_), max_phi_);
+      const double hind = law.hindrance(phi_u);
+      double c = 0, gain = 1;
+      for (int it = 0; it < 3; ++it) {
+        const double slip_u = slip / gain;
+        K = law.coefficient(slip_u, phi_u, hind);
+        c = self_fraction(alpha_k * oseen_reduction(slip_u * lambda_ / law.nu), K / mu_d, phi_self, phi_others);
+        gain = std::fmax(1.0 - c + b * K + kVolumeGain * phi_self, 1.0 - kMaxSelfFraction);
+      }
+      self_sum += c;
+      K /= gain;
+      // the liquid share of the two-body integration is the one the particle drags along with the
+      // others (the collective mode, fed by the liquid body force): its own share is in c. With
+      // phi_seen there, a lone particle's steady drag would be K times the in-step catch-up of a
+      // liquid that the body force does not feed (0.53 K at Re_inf 0.1, u_inf_lattice 0.05).
+      inv_M = phi_u / ((1.0 - phi_u) * vp * law.rho);
+    } else {
+      K = law.coefficient(slip, phi);
+    }
     const double alpha = K * (1.0 / m + inv_M) * dt;
     const double decay = alpha > 1e-12 ? (1.0 - std::exp(-alpha)) / alpha : 1.0;  // mean of exp over the step
     auto mean_r = [&](double r0, double al, double f) {
@@ -230,6 +265,7 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
     p.uz[k] += (drag_z[k] + p.fz[k]) * dt / m;
   }
   }
+  mean_self_fraction_ = N > 0 ? self_sum / double(N) : 0.0;
 }
 
 void Coupling::spread_drag() {
