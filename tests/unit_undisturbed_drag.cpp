@@ -67,3 +67,23 @@ TEST(DragVelocity, UndisturbedKeepsTheImpulseEquality) {
     else EXPECT_EQ(scene.coupling().mean_self_fraction(), 0.0);
   }
 }
+
+// The logged correction is summed per particle in id order: 1 and 2 threads give the same bytes, as
+// every other recorded quantity does (the particles' dynamics too).
+TEST(DragVelocity, SelfCorrectionSameBytesForAnyThreadCount) {
+  auto run = [](int threads) {
+    test::ThreadGuard t(threads);
+    auto spec = test::spec_with({"physics.drag.velocity=undisturbed"});
+    const LatticeUnits lu = derive_lattice_units(spec);
+    PeriodicSettling scene(spec, lu);
+    scene.initialise();
+    std::vector<double> c;
+    for (int s = 0; s < 12; ++s) scene.step(), c.push_back(scene.coupling().mean_self_fraction());
+    c.push_back(scene.particles().ux[0]);
+    return c;
+  };
+  const auto one = run(1), two = run(2);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) EXPECT_EQ(one[i], two[i]) << "entry " << i;
+  EXPECT_GT(one[0], 0.0);
+}

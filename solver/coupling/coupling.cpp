@@ -204,8 +204,8 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
   drag_x.resize(N), drag_y.resize(N), drag_z.resize(N);
   const double m = p.mass, vp = M_PI * p.diameter * p.diameter * p.diameter / 6.0;
   const double mu_d = law.rho * law.nu * law.d;
-  double self_sum = 0;
-#pragma omp parallel reduction(+ : self_sum)
+  if (undisturbed_) self_fraction_.resize(N);  // per particle, summed in id order below: thread-independent bytes
+#pragma omp parallel
   {
   std::int64_t k0, k1;
   my_range(std::int64_t(N), k0, k1);
@@ -240,7 +240,7 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
         c = self_fraction(alpha_k * oseen_reduction(slip_u * lambda_ / law.nu), K / mu_d, phi_self, phi_others);
         gain = std::fmax(1.0 - c + b * K + kVolumeGain * phi_self, 1.0 - kMaxSelfFraction);
       }
-      self_sum += c;
+      self_fraction_[k] = c;
       K /= gain;
       // the liquid share of the two-body integration is the one the particle drags along with the
       // others (the collective mode, fed by the liquid body force): its own share is in c. With
@@ -265,6 +265,9 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
     p.uz[k] += (drag_z[k] + p.fz[k]) * dt / m;
   }
   }
+  double self_sum = 0;
+  if (undisturbed_)
+    for (std::size_t k = 0; k < N; ++k) self_sum += self_fraction_[k];
   mean_self_fraction_ = N > 0 ? self_sum / double(N) : 0.0;
 }
 
@@ -316,7 +319,8 @@ std::size_t Coupling::cell_bytes() const {
 
 std::size_t Coupling::particle_bytes() const {
   std::size_t b = 0;
-  for (const auto* v : {&w_, &u_seen_x, &u_seen_y, &u_seen_z, &phi_seen, &drag_x, &drag_y, &drag_z}) b += bytes_of(*v);
+  for (const auto* v : {&w_, &u_seen_x, &u_seen_y, &u_seen_z, &phi_seen, &drag_x, &drag_y, &drag_z, &self_fraction_})
+    b += bytes_of(*v);
   b += bytes_of(cell_) + bytes_of(reach_x_) + bytes_of(plane_entries_);
   for (const auto* v : {&rank_of_group_, &slab_, &plane_start_})
     b += bytes_of(*v);

@@ -147,6 +147,7 @@ class Coupling {
   double global_phi_ = 0;
   bool undisturbed_ = false;
   double alpha_ = 0, exclusion_ = 0, mean_self_fraction_ = 0, lambda_ = 0;
+  std::vector<double> self_fraction_;  // c of each particle in the last apply_drag (undisturbed mode)
 };
 
 }  // namespace slurry
