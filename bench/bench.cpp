@@ -17,9 +17,7 @@
 
 #include "coupling/coupling.hpp"
 #include "io/spec.hpp"
-#include "lattice/huge_page_buffer.hpp"
 #include "lattice/lattice.hpp"
-#include "parallel/work_split.hpp"
 #include "particles/contacts.hpp"
 #include "particles/neighbour_search.hpp"
 #include "particles/packing.hpp"
@@ -121,11 +119,9 @@ std::string kernel_choice_json(int size, int reps, int steps) {
         }
         for (int p = 0; p < 2; ++p) m[k][c][p].push_back(double(steps) * double(g.n()) / t[p] * 1e-6);
       }
-  std::string out;
-  Lattice probe(LatticeGrid{8, 1, 1}, 0.6, 0.1875);  // the constructor's choice (SLURRY_LATTICE_KERNELS or auto)
-  out = fmt::format("\"lattice_kernels\": {{\"cells_per_side\": {}, \"default\": {{\"parity0\": \"{}\", \"parity1\": \"{}\"}}",
-                    size, names[int(probe.kernels(0) == Lattice::Kernels::avx512)],
-                    names[int(probe.kernels(1) == Lattice::Kernels::avx512)]);
+  const auto chosen = Lattice::default_kernels(g);  // the constructor's choice (SLURRY_LATTICE_KERNELS or auto)
+  std::string out = fmt::format("\"lattice_kernels\": {{\"cells_per_side\": {}, \"default\": {{\"parity0\": \"{}\", \"parity1\": \"{}\"}}",
+                                size, names[int(chosen[0] == Lattice::Kernels::avx512)], names[int(chosen[1] == Lattice::Kernels::avx512)]);
   for (int k = 0; k < kinds; ++k)
     out += fmt::format(", \"{}\": {{\"single_phase_mlups\": {{\"parity0\": {}, \"parity1\": {}}}, "
                        "\"coupled_mlups\": {{\"parity0\": {}, \"parity1\": {}}}}}",

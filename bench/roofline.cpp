@@ -4,6 +4,7 @@
 #include <omp.h>
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <new>
@@ -41,17 +42,18 @@ void RooflineProbe::sweep() {
     const double t0 = omp_get_wtime();
     std::int64_t i0, i1;
     my_range(n, i0, i1, w);
-    std::int64_t i = i0;
-    for (; i < i1 && i % 8 != 0; ++i)  // to the first cache line of the share
+    auto cell = [&](std::int64_t i) {  // a cell off the share's whole cache lines
       for (int q = 0; q < Q; ++q) p[q * s + i] *= kUpdateFactor;
-    for (; i + 8 <= i1; i += 8)
+    };
+    const std::int64_t a = std::min(i1, (i0 + 7) / 8 * 8), b = std::max(a, i1 / 8 * 8);
+    for (std::int64_t i = i0; i < a; ++i) cell(i);
+    for (std::int64_t i = a; i < b; i += 8)
       for (int q = 0; q < Q; ++q) {
         double* __restrict line = p + q * s + i;
 #pragma omp simd
         for (int j = 0; j < 8; ++j) line[j] *= kUpdateFactor;
       }
-    for (; i < i1; ++i)
-      for (int q = 0; q < Q; ++q) p[q * s + i] *= kUpdateFactor;
+    for (std::int64_t i = b; i < i1; ++i) cell(i);
     w.record(omp_get_thread_num(), omp_get_wtime() - t0);
   }
 }

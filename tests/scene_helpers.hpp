@@ -7,6 +7,7 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <vector>
 
 #include "io/spec.hpp"
@@ -25,6 +26,18 @@ struct ThreadGuard {
 
 inline RunSpec spec_with(const std::vector<std::string>& overrides) {
   return parse_run_spec("scene: periodic_settling\n", overrides, "test");
+}
+
+// The message of the SpecError that f() throws; a test failure (and "") when it throws none.
+template <class F>
+std::string spec_error_message(F&& f) {
+  try {
+    f();
+  } catch (const SpecError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted: no SpecError thrown";
+  return "";
 }
 
 // The scene after `steps` steps on `threads` threads: every particle array and the liquid's rho

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "roofline.hpp"
+#include "scene_helpers.hpp"
 
 using slurry::bench::RooflineProbe;
 using slurry::bench::StreamUpdate19;
@@ -14,7 +15,7 @@ using slurry::bench::StreamUpdate19;
 namespace {
 // n not a multiple of 8: both tails run; the shares of 2 threads start inside a cache line
 void expect_same(std::int64_t n, int threads, int sweeps) {
-  omp_set_num_threads(threads);
+  const slurry::test::ThreadGuard guard(threads);
   RooflineProbe probe(n);
   StreamUpdate19 reference(n);
   for (int s = 0; s < sweeps; ++s) probe.sweep(), reference.sweep();

@@ -76,13 +76,8 @@ TEST(UInfAuto, EveryPointOfFigures5And6IsAcceptedWithTheDefaults) {
 
 // No value meets every limit: the refusal names the knobs (tau margin against the overlap target).
 TEST(UInfAuto, RefusesWithTheBindingLimitsWhenNoValueMeetsThem) {
-  try {
-    units({"suspension.re_inf=40", "numerics.d_over_dx=0.75"});
-    FAIL() << "expected a refusal";
-  } catch (const SpecError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("numerics.u_inf_lattice = auto"), std::string::npos) << m;
-    EXPECT_NE(m.find("numerics.min_tau_margin"), std::string::npos) << m;
-    EXPECT_NE(m.find("numerics.overlap_target"), std::string::npos) << m;
-  }
+  const std::string m = test::spec_error_message([] { units({"suspension.re_inf=40", "numerics.d_over_dx=0.75"}); });
+  EXPECT_NE(m.find("numerics.u_inf_lattice = auto"), std::string::npos) << m;
+  EXPECT_NE(m.find("numerics.min_tau_margin"), std::string::npos) << m;
+  EXPECT_NE(m.find("numerics.overlap_target"), std::string::npos) << m;
 }

@@ -14,15 +14,10 @@ using namespace slurry;
 TEST(DragVelocity, KeyParsesAndRefusesOtherValues) {
   EXPECT_FALSE(test::spec_with({}).drag_undisturbed);  // default: interpolated (the paper)
   EXPECT_TRUE(test::spec_with({"physics.drag.velocity=undisturbed"}).drag_undisturbed);
-  try {
-    test::spec_with({"physics.drag.velocity=disturbed"});
-    FAIL() << "accepted";
-  } catch (const SpecError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("physics.drag.velocity"), std::string::npos) << m;
-    EXPECT_NE(m.find("'disturbed'"), std::string::npos) << m;
-    EXPECT_NE(m.find("interpolated, undisturbed"), std::string::npos) << m;
-  }
+  const std::string m = test::spec_error_message([] { test::spec_with({"physics.drag.velocity=disturbed"}); });
+  EXPECT_NE(m.find("physics.drag.velocity"), std::string::npos) << m;
+  EXPECT_NE(m.find("'disturbed'"), std::string::npos) << m;
+  EXPECT_NE(m.find("interpolated, undisturbed"), std::string::npos) << m;
 }
 
 TEST(SelfResponse, TableAndHelpers) {

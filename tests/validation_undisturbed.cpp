@@ -13,7 +13,7 @@ using namespace slurry;
 
 namespace {
 struct AlphaCase { double d, lambda_over_d; };
-// the three sub-cell positions the table averages
+// the five sub-cell positions the table's A averages
 constexpr double kOffsets[5][3] = {{0.5, 0.5, 0.5}, {0.0, 0.0, 0.0}, {0.25, 0.8, 0.1}, {0.5, 0.0, 0.25}, {0.9, 0.35, 0.6}};
 int box_cells(const AlphaCase& c) { return std::max(24, 2 * int(std::ceil(4.0 * c.lambda_over_d * c.d))); }
 }  // namespace
@@ -89,14 +89,44 @@ double lone_sphere_slip(double d, double lambda_over_d, double re_inf, const cha
 struct LoneCase { double d, lambda_over_d, re_inf; };
 class LoneSphere : public ::testing::TestWithParam<LoneCase> {};
 
+namespace {
+// 8 pi mu R_xx: the regular part at the origin of the periodic Stokeslet of an Lx x Ly x Lz cell (zero mean
+// flow), by Hasimoto's Ewald split with parameter xi (the result does not depend on it).
+double periodic_stokeslet_regular_xx(double Lx, double Ly, double Lz, double xi) {
+  const double V = Lx * Ly * Lz, sp = std::sqrt(M_PI);
+  double s = 0;
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j)
+      for (int k = -3; k <= 3; ++k) {
+        if (i == 0 && j == 0 && k == 0) continue;
+        const double x = i * Lx, y = j * Ly, z = k * Lz, r = std::sqrt(x * x + y * y + z * z), e = std::exp(-xi * xi * r * r);
+        const double A = std::erfc(xi * r) / r + 2 * xi / sp * (2 * xi * xi * r * r - 3) * e;
+        const double B = std::erfc(xi * r) / (r * r * r) + 2 * xi / sp * (1 - 2 * xi * xi * r * r) * e / (r * r);
+        s += A + B * x * x;
+      }
+  for (int i = -10; i <= 10; ++i)
+    for (int j = -10; j <= 10; ++j)
+      for (int k = -10; k <= 10; ++k) {
+        if (i == 0 && j == 0 && k == 0) continue;
+        const double kx = 2 * M_PI * i / Lx, ky = 2 * M_PI * j / Ly, kz = 2 * M_PI * k / Lz, k2 = kx * kx + ky * ky + kz * kz;
+        const double q = k2 / (4 * xi * xi);
+        s += (1 - kx * kx / k2) * 8 * M_PI / k2 * (1 + q + 2 * q * q) * std::exp(-q) / V;
+      }
+  return s - 8 * xi / sp;
+}
+}  // namespace
+
 // The box factor f of the 48 x 24 x 24 d box (one sphere settling along the long axis), measured on the
 // sphere itself (LoneSphere.BoxFactor: boxes of 24, 48 and 96 d, both modes, f(48) = u48/(2 u96 - u48)):
-// 0.941-0.954 at Re_inf 0.1, 0.991-0.994 at 1.85, 0.998 at 10. At Re 0.1 it is Hasimoto's Stokes factor
+// 0.941-0.954 at Re_inf 0.1, 0.991-0.994 at 1.85, 0.998 at 10. At Re 0.1 the test takes Hasimoto's Stokes factor
 // of this box, U/U_0 = 1 + (3/4) a S = 0.939 (a = d/2, S = 8 pi mu R_xx = -0.16250/d the regular part of
 // the periodic Stokeslet for the 2:1:1 cell by Ewald summation; -3.78306/L for a cube, the classical
 // 1 - 2.8373 a/L; the O(a^3/V) term is 1e-5; BoxFactor.HasimotoEwaldSum); at Re 1.85 and 10 the Oseen length d/Re_inf is far below
 // the 24 d cross-section and the images are screened.
-double box_factor(double re) { return re < 1 ? 0.941 : re < 5 ? 0.992 : 0.998; }
+double box_factor(double re) {
+  if (re < 1) return 1 + 0.75 * 0.5 * periodic_stokeslet_regular_xx(48, 24, 24, 3.0 / 24);  // d = 1, Hasimoto (0.939)
+  return re < 5 ? 0.992 : 0.998;  // measured (LoneSphere.BoxFactor)
+}
 // The issue's measurement of the interpolated mode (Re_inf 1.85, 40 d/u_inf), [d/Delta][lambda/d 1, 1.5, 3].
 double issue_interpolated(double d, double l) {
   const int i = d < 0.9 ? 0 : d < 1.5 ? 1 : 2, j = l < 1.2 ? 0 : l < 2 ? 1 : 2;
@@ -215,47 +245,22 @@ TEST(LoneSphere, CalibrateOseenReduction) {
 TEST(SelfResponse, DenseFrozenPacking) {
   if (!long_run()) GTEST_SKIP();
   test::ThreadGuard one(1);
-  const double nu = 0.00665192 / 1.85;
+  const LatticeUnits base = derive_lattice_units(test::spec_with({}));  // the base case's box and viscosity
   for (double phi : {0.3, 0.35, 0.5})
     for (double l : {1.0, 1.5, 3.0}) {
-      const std::size_t N = std::size_t(std::llround(phi * 24 * 12 * 12 / (M_PI / 6)));
-      const auto r = measure_dense_self_response(1.0, l, nu, 24, N, 1, 3);
+      const std::size_t N = std::size_t(std::llround(phi * double(base.n_cells) / (M_PI / 6)));
+      const auto r = measure_dense_self_response(1.0, l, base.nu, base.nx, N, 1, 3);
       std::printf("dense phi %.2f lambda/d %.1f: alpha %.5f (dilute %.5f) c %.3f, model c %.3f, phi_seen %.3f\n", phi, l,
                   r.alpha, r.alpha_dilute, r.c, r.c_model, r.phi_seen);
     }
 }
 
-namespace {
-// 8 pi mu R_xx: the regular part at the origin of the periodic Stokeslet of an Lx x Ly x Lz cell (zero mean
-// flow), by Hasimoto's Ewald split with parameter xi (the result does not depend on it).
-double periodic_stokeslet_regular_xx(double Lx, double Ly, double Lz, double xi) {
-  const double V = Lx * Ly * Lz, sp = std::sqrt(M_PI);
-  double s = 0;
-  for (int i = -3; i <= 3; ++i)
-    for (int j = -3; j <= 3; ++j)
-      for (int k = -3; k <= 3; ++k) {
-        if (i == 0 && j == 0 && k == 0) continue;
-        const double x = i * Lx, y = j * Ly, z = k * Lz, r = std::sqrt(x * x + y * y + z * z), e = std::exp(-xi * xi * r * r);
-        const double A = std::erfc(xi * r) / r + 2 * xi / sp * (2 * xi * xi * r * r - 3) * e;
-        const double B = std::erfc(xi * r) / (r * r * r) + 2 * xi / sp * (1 - 2 * xi * xi * r * r) * e / (r * r);
-        s += A + B * x * x;
-      }
-  for (int i = -10; i <= 10; ++i)
-    for (int j = -10; j <= 10; ++j)
-      for (int k = -10; k <= 10; ++k) {
-        if (i == 0 && j == 0 && k == 0) continue;
-        const double kx = 2 * M_PI * i / Lx, ky = 2 * M_PI * j / Ly, kz = 2 * M_PI * k / Lz, k2 = kx * kx + ky * ky + kz * kz;
-        const double q = k2 / (4 * xi * xi);
-        s += (1 - kx * kx / k2) * 8 * M_PI / k2 * (1 + q + 2 * q * q) * std::exp(-q) / V;
-      }
-  return s - 8 * xi / sp;
-}
-}  // namespace
 
 // The Stokes box factor the tests and docs quote: a cube gives Hasimoto's 1 - 2.8373 a/L (S L = -3.78306);
 // the lone-sphere box (48 x 24 x 24 d, settling along the long axis) S = -0.16250/d, U/U_0 = 1 + (3/4)(d/2) S.
 TEST(BoxFactor, HasimotoEwaldSum) {
-  for (double xi : {2.5, 3.5}) EXPECT_NEAR(periodic_stokeslet_regular_xx(1, 1, 1, xi), -3.78306, 1e-5);
+  for (double xi : {2.5, 3.5}) EXPECT_NEAR(periodic_stokeslet_regular_xx(1, 1, 1, xi), -kStokesletImagesCube, 1e-5);
+  EXPECT_NEAR(periodic_stokeslet_regular_xx(2, 1, 1, 3.0), -kStokesletImagesLong211, 1e-5);  // self_response's images
   const double S = periodic_stokeslet_regular_xx(48, 24, 24, 3.0 / 24);
   EXPECT_NEAR(S, -0.16250, 1e-5);
   EXPECT_NEAR(1 + 0.75 * 0.5 * S, 0.9391, 1e-4);

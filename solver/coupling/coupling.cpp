@@ -217,7 +217,7 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
     const double rx = u_seen_x[k] - p.ux[k], ry = u_seen_y[k] - p.uy[k], rz = u_seen_z[k] - p.uz[k];
     const double phi = std::fmin(phi_seen[k], max_phi_);
     const double slip = std::sqrt(rx * rx + ry * ry + rz * rz);
-    double K, inv_M = phi / ((1.0 - phi) * vp * law.rho);
+    double K, inv_M;  // the drag coefficient, and 1/M of the liquid share
     if (undisturbed_) {
       // Undisturbed (issue 22): the particle's own mapped volume phi_self = V_p sum_ijk eta^2 leaves the
       // others', which the exclusion hole under-counts by 1 - h. Its own force moves the liquid it sees
@@ -249,6 +249,7 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
       inv_M = phi_u / ((1.0 - phi_u) * vp * law.rho);
     } else {
       K = law.coefficient(slip, phi);
+      inv_M = phi / ((1.0 - phi) * vp * law.rho);
     }
     const double alpha = K * (1.0 / m + inv_M) * dt;
     const double decay = alpha > 1e-12 ? (1.0 - std::exp(-alpha)) / alpha : 1.0;  // mean of exp over the step

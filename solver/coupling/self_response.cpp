@@ -98,6 +98,32 @@ double exclusion_weight(const MappingKernel& kernel, double d) {
   return sum * h * h * h;
 }
 
+namespace {
+// Sources of a frozen particle field: the coupling's phi_c and force, less their sum spread uniformly
+// (the lattice's plain momentum sum takes the force field's sum: no net force on the box).
+LatticeSources counter_forced_sources(const Coupling& c, std::int64_t n) {
+  const double* fx = c.force_x();
+  LatticeSources src;
+  src.body_force[0] = -std::accumulate(fx, fx + n, 0.0) / double(n);
+  src.force_x = c.force_x(), src.force_y = c.force_y(), src.force_z = c.force_z();
+  src.liquid_fraction = c.liquid_fraction().data(), src.liquid_fraction_prev = c.liquid_fraction_prev().data();
+  return src;
+}
+
+// The liquid velocity (j + f/2)/rho that particle k interpolates, less the box mean: not the bare j/rho
+// the scene interpolates, which differs at the particle by the half of its own force (the coupling adds
+// that exactly). rho: of the lattice's last step, which must have written its fields.
+double liquid_velocity_at(const Lattice& lat, Coupling& c, const Particles& p, const LatticeSources& src, std::size_t k,
+                          std::vector<double>& ux, std::vector<double>& uy, std::vector<double>& uz) {
+  const std::int64_t n = lat.grid().n();
+  lat.bare_velocity(ux, uy, uz);
+  const auto& rho = lat.rho();
+  for (std::int64_t i = 0; i < n; ++i) ux[i] += 0.5 * (src.force_x[i] + src.body_force[0]) / rho[i];
+  c.interpolate(p, ux, uy, uz);
+  return c.u_seen_x[k] - std::accumulate(ux.begin(), ux.end(), 0.0) / double(n);
+}
+}  // namespace
+
 SelfResponseMeasurement measure_self_response(double d, double lambda_over_d, double tau, int L, const double offset[3],
                                               double tol, long max_steps, double re_slip, int stretch) {
   const LatticeGrid g{stretch * L, L, L};
@@ -117,25 +143,9 @@ SelfResponseMeasurement measure_self_response(double d, double lambda_over_d, do
     lat.initialise(1.0, V, 0, 0);
     c.drag_x = {F}, c.drag_y = {0.0}, c.drag_z = {0.0};
     c.spread_drag();
-    // the lattice's plain momentum sum takes the sum of the force field: cancel it uniformly
-    const double* fx = c.force_x();
-    const double total = std::accumulate(fx, fx + g.n(), 0.0);
-    LatticeSources src;
-    src.body_force[0] = -total / double(g.n());
-    src.force_x = c.force_x(), src.force_y = c.force_y(), src.force_z = c.force_z();
-    src.liquid_fraction = c.liquid_fraction().data(), src.liquid_fraction_prev = c.liquid_fraction_prev().data();
-    src.mass_source = true;
+    const LatticeSources src = counter_forced_sources(c, g.n());
     std::vector<double> ux, uy, uz;
-    // the liquid's velocity (j + f/2)/rho, not the bare j/rho the scene interpolates: the bare one
-    // differs at the particle by the half of its own force, which the coupling adds exactly
-    auto seen = [&] {
-      lat.bare_velocity(ux, uy, uz);
-      const auto& rho = lat.rho();
-      for (std::int64_t i = 0; i < g.n(); ++i) ux[i] += 0.5 * (fx[i] + src.body_force[0]) / rho[i];
-      c.interpolate(p, ux, uy, uz);
-      const double mean = std::accumulate(ux.begin(), ux.end(), 0.0) / double(g.n());
-      return c.u_seen_x[0] - mean;
-    };
+    auto seen = [&] { return liquid_velocity_at(lat, c, p, src, 0, ux, uy, uz); };
     double prev = 0, u = 0;
     long s = 0;
     const int every = 200;
@@ -160,7 +170,7 @@ SelfResponseMeasurement measure_self_response(double d, double lambda_over_d, do
   }
   SelfResponseMeasurement m;
   m.alpha_box = -u * nu * d / F;
-  m.alpha = m.alpha_box + (stretch == 2 ? 3.89988 : 3.78306) * d / (8.0 * M_PI * L);
+  m.alpha = m.alpha_box + (stretch == 2 ? kStokesletImagesLong211 : kStokesletImagesCube) * d / (8.0 * M_PI * L);
   m.steps = s;
   m.volume_gain = gain;
   m.e2 = e2;
@@ -200,20 +210,9 @@ DenseResponse measure_dense_self_response(double d, double lambda_over_d, double
           if (k != k0) c.drag_x[k] = K[k] * c.u_seen_x[k], c.drag_y[k] = K[k] * c.u_seen_y[k], c.drag_z[k] = K[k] * c.u_seen_z[k];
         c.drag_x[k0] = F;
         c.spread_drag();
-        const double* fx = c.force_x();
-        LatticeSources src;
-        src.body_force[0] = -std::accumulate(fx, fx + g.n(), 0.0) / double(g.n());
-        src.force_x = c.force_x(), src.force_y = c.force_y(), src.force_z = c.force_z();
-        src.liquid_fraction = c.liquid_fraction().data(), src.liquid_fraction_prev = c.liquid_fraction_prev().data();
-        lat.step(src, true);
+        lat.step(counter_forced_sources(c, g.n()), true);
       }
-      // the liquid velocity (j + f/2)/rho at the target, less the box mean
-      lat.bare_velocity(ux, uy, uz);
-      const double* fx = c.force_x();
-      const double body = -std::accumulate(fx, fx + g.n(), 0.0) / double(g.n());
-      for (std::int64_t i = 0; i < g.n(); ++i) ux[i] += 0.5 * (fx[i] + body) / lat.rho()[i];
-      c.interpolate(p, ux, uy, uz);
-      u = c.u_seen_x[k0] - std::accumulate(ux.begin(), ux.end(), 0.0) / double(g.n());
+      u = liquid_velocity_at(lat, c, p, counter_forced_sources(c, g.n()), k0, ux, uy, uz);  // at the target
       if (s > 0 && std::abs(u - prev) < 1e-4 * std::abs(u)) break;
       prev = u;
     }

@@ -64,8 +64,12 @@ double exclusion_weight(const MappingKernel& kernel, double d);
 // re_slip > 0: the liquid streams past the particle at V = re_slip nu / d along +x (the particle's force
 // is +x: a settling particle's frame), the Oseen reduction of the response. stretch 2: a box of
 // 2L x L x L cells (the lone-sphere box's shape; images: 8 pi mu R_xx = -3.89988 / L).
-// alpha_box = -delta u mu d / F; alpha = alpha_box + 3.78306 d / (8 pi L): the cube's Stokes images
-// (Hasimoto's regular part of the periodic Stokeslet, 8 pi mu R_xx = -3.78306 / L) removed.
+// alpha_box = -delta u mu d / F; alpha = alpha_box + kStokesletImagesCube d / (8 pi L): the cube's Stokes
+// images (Hasimoto's regular part of the periodic Stokeslet, 8 pi mu R_xx = -kStokesletImagesCube / L) removed.
+// -8 pi mu R_xx L: the regular part at the origin of the periodic Stokeslet (Hasimoto 1959) for a cube of
+// side L, and for a 2L x L x L cell along its long axis (BoxFactor.HasimotoEwaldSum recomputes both).
+inline constexpr double kStokesletImagesCube = 3.78306, kStokesletImagesLong211 = 3.89988;
+
 struct SelfResponseMeasurement {
   double alpha_box, alpha;
   double e2;               // the particle's sum_ijk eta^2 (alpha / sqrt(e2) is the table's A)

@@ -2,6 +2,7 @@
 #include "parallel/work_split.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -88,16 +89,20 @@ void Lattice::select_kernels(Kernels parity0, Kernels parity1) {
   }
 }
 
-Lattice::Lattice(LatticeGrid grid, double tau, double trt_magic) : grid_(grid), tau_plus_(tau) {
+std::array<Lattice::Kernels, 2> Lattice::default_kernels(const LatticeGrid& grid) {
   const char* env = std::getenv("SLURRY_LATTICE_KERNELS");
   const std::string choice = env ? env : "auto";
-  if (choice == "avx2") select_kernels(Kernels::avx2, Kernels::avx2);
-  else if (choice == "avx512") select_kernels(Kernels::avx512, Kernels::avx512);
-  else if (choice == "auto" || choice.empty())  // AVX-512's aligned rows need nx = 8 K (lattice_rows.inc)
-    select_kernels(avx512_available() && grid_.nx % 8 == 0 ? Kernels::avx512 : Kernels::avx2,
-                   avx512_available() ? Kernels::avx512 : Kernels::avx2);
-  else
+  if (choice == "avx2") return {Kernels::avx2, Kernels::avx2};
+  if (choice == "avx512") return {Kernels::avx512, Kernels::avx512};
+  if (choice != "auto" && !choice.empty())
     throw std::invalid_argument("SLURRY_LATTICE_KERNELS = '" + choice + "' (allowed: auto, avx2, avx512)");
+  const Kernels best = avx512_available() ? Kernels::avx512 : Kernels::avx2;
+  return {grid.nx % 8 == 0 ? best : Kernels::avx2, best};  // AVX-512's aligned rows need nx = 8 K (lattice_rows.inc)
+}
+
+Lattice::Lattice(LatticeGrid grid, double tau, double trt_magic) : grid_(grid), tau_plus_(tau) {
+  const auto k = default_kernels(grid);
+  select_kernels(k[0], k[1]);
   omega_plus_ = 1.0 / tau;
   const double tau_minus = 0.5 + trt_magic / (tau - 0.5);  // Lambda = (tau+ - 1/2)(tau- - 1/2)
   omega_minus_ = 1.0 / tau_minus;

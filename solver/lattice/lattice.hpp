@@ -1,6 +1,7 @@
 // The lattice core: D3Q19 TRT with Guo forcing and a mass source (eqs. 3-4, PHYSICS.md Sec. 11).
 // Knows nothing of particles: it takes per-cell liquid fraction and force fields, or none.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -61,6 +62,7 @@ class Lattice {
   void select_kernels(Kernels parity0, Kernels parity1);  // throws where AVX-512 is not available
   Kernels kernels(int parity) const { return kernel_kind_[parity]; }
   static bool avx512_available();
+  static std::array<Kernels, 2> default_kernels(const LatticeGrid& grid);  // per parity, as the constructor picks
 
   // One fused stream + collide step, in place (AA pattern: one population array). The result is the
   // same scheme as a two-array pull step. Always sets sums(); writes the rho/u fields of the

@@ -271,10 +271,13 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
     if (cx[q] < 0) vstore(C[q] + nx - 8, with_next(held[q], first[q]));
   }
 }
-#else
-template <bool kForce, bool kPhi, bool kShift = true>
-void collide_row_aligned(double*, const Collision&, const std::int64_t*, const std::int64_t*, std::int64_t,
-                         const double*, std::int64_t, std::int64_t, std::int64_t, std::int64_t, int) {}
+
+// The row kernel for these sources at one parity (kShift: parity 0).
+template <bool kShift>
+auto aligned_row_kernel(bool field_force, bool phi) {
+  return field_force ? (phi ? &collide_row_aligned<true, true, kShift> : &collide_row_aligned<true, false, kShift>)
+                     : (phi ? &collide_row_aligned<false, true, kShift> : &collide_row_aligned<false, false, kShift>);
+}
 #endif
 
 // Adds the nx cells of one row to the plane's sums (LatticeSums): rho, u from the row's start, the
@@ -358,14 +361,13 @@ void SLURRY_PLANES(const StepPlanes& a, int z0, int z1) {
   double* const source = a.source;
   auto run = a.field_force ? (a.phi ? &collide<true, true> : &collide<true, false>)
                            : (a.phi ? &collide<false, true> : &collide<false, false>);
-  auto run_aligned = a.field_force ? (a.phi ? &collide_row_aligned<true, true> : &collide_row_aligned<true, false>)
-                                   : (a.phi ? &collide_row_aligned<false, true> : &collide_row_aligned<false, false>);
-  auto run_local = a.field_force ? (a.phi ? &collide_row_aligned<true, true, false> : &collide_row_aligned<true, false, false>)
-                                 : (a.phi ? &collide_row_aligned<false, true, false> : &collide_row_aligned<false, false, false>);
-#ifdef SLURRY_ALIGNED_ROWS  // the AVX-512 build: a Vec is one register (in the baseline's, two, and slower)
-  const bool aligned = nx % 8 == 0;
-#else
-  const bool aligned = false;
+  // The AVX-512 build runs rows of nx = 8 K cells in aligned 8-cell vectors (a Vec is one register
+  // there; in the baseline's it would be two, and slower).
+  void (*aligned_row)(double*, const Collision&, const std::int64_t*, const std::int64_t*, std::int64_t,
+                      const double*, std::int64_t, std::int64_t, std::int64_t, std::int64_t, int) = nullptr;
+#ifdef SLURRY_ALIGNED_ROWS
+  if (nx % 8 == 0)
+    aligned_row = a.parity == 0 ? aligned_row_kernel<true>(a.field_force, a.phi) : aligned_row_kernel<false>(a.field_force, a.phi);
 #endif
   for (int z = z0; z < z1; ++z) {
     LatticeSums plane;
@@ -384,12 +386,10 @@ void SLURRY_PLANES(const StepPlanes& a, int z0, int z1) {
         for (int x = 0; x < nx; ++x) ghost[x + 1] = ph[x];
       }
       row_offsets(g, a.stride, a.parity, y, z, rd, wr);
-      if (a.parity == 1 && aligned) {
-        run_local(a.A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, nx);
+      if (aligned_row) {
+        aligned_row(a.A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, nx);
       } else if (a.parity == 1) {
         run(a.A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, 0, nx);  // all 19 streams local: one loop
-      } else if (aligned) {
-        run_aligned(a.A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, nx);
       } else {
         if (nx > 2) run(a.A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, 1, nx - 1);
         // the two end cells of the row, with the periodic wrap in x
