@@ -91,6 +91,11 @@ const KeyDef& RunSchema::require(const std::string& path, const std::string& whe
 }
 
 std::string RunSchema::check(const std::string& path, const YAML::Node& v, const std::string& w) const {
+  if (v.IsDefined() && v.IsSequence() && find(path) && find(path)->type == "number_triple") {
+    YAML::Emitter e;
+    e << YAML::Flow << v;
+    return check_text(path, e.c_str(), w);
+  }
   if (!v.IsDefined() || !v.IsScalar())
     throw SpecError(fmt::format("{}: {} must be a single value", w, path));
   return check_text(path, v.Scalar(), w);
@@ -113,6 +118,21 @@ std::string RunSchema::check_text(const std::string& path, const std::string& te
     throw bad(fmt::format("is not one of [{}]", fmt::join(k.values, ", ")));
   }
   if (k.type == "string") return text;
+  if (k.type == "number_triple") {  // suspension.box_shape: "[a, b, c]", each entry in the key's range
+    YAML::Node list;
+    try { list = YAML::Load(text); } catch (const YAML::Exception&) {}
+    if (!list.IsSequence() || list.size() != 3) throw bad("is not a list of three numbers [lx, ly, lz]");
+    std::vector<std::string> parts;
+    for (const auto& e : list) {
+      double x = 0;
+      if (!e.IsScalar() || !parse_double(e.Scalar(), x)) throw bad("is not a list of three numbers [lx, ly, lz]");
+      if ((k.min && (x < *k.min || (k.min_exclusive && x == *k.min))) || (k.max && x > *k.max))
+        throw bad(fmt::format("has an entry outside ({}, {}]", k.min ? canonical_number(*k.min) : "-inf",
+                              k.max ? canonical_number(*k.max) : "inf"));
+      parts.push_back(canonical_number(x));
+    }
+    return "[" + fmt::format("{}", fmt::join(parts, ", ")) + "]";
+  }
   double x = 0;
   if (k.type == "number_or_inf" && (text == "inf" || text == ".inf" || text == "Inf" || text == "infinity"))
     return "inf";
@@ -174,7 +194,7 @@ std::string to_yaml(const FlatSpec& spec) {
       if (!cur[parts[i]]) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
       cur.reset(cur[parts[i]]);
     }
-    cur[parts.back()] = v;
+    cur[parts.back()] = v.size() > 1 && v.front() == '[' ? YAML::Load(v) : YAML::Node(v);  // number_triple: a list
   }
   YAML::Emitter e;
   e << root;

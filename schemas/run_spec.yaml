@@ -37,16 +37,29 @@ keys:
     type: number
     default: 0.0416666666666666667
     min: 0.005
-    max: 0.25
+    max_exclusive: 1.0
     unit: "-"
-    doc: "Particle diameter over box length nx. nx = d_over_dx / d_over_nx must be an even whole number of cells (ny = nz = nx/2)."
+    doc: "Particle diameter over box length nx. nx = d_over_dx / d_over_nx must be a whole number of cells (even in the default box, ny = nz = nx/2; suspension.box_shape sets the other sides). Above ~0.25 the box holds a few spheres only: a periodic array (e.g. 0.62 in a cube: one sphere at phi = 0.125)."
+  suspension.box_shape:
+    type: number_triple
+    default: [2, 1, 1]
+    min_exclusive: 0.0
+    max: 64.0
+    unit: "-"
+    doc: "The box's proportions [lx, ly, lz] (x along gravity). suspension.d_over_nx fixes the size (nx = d_over_dx / d_over_nx cells), ny = nx ly/lx and nz = nx lz/lx must be whole even numbers of cells; the particle count follows from phi. [2, 1, 1] is the paper's box, [1, 1, 1] a cube (one sphere in a cube is a simple-cubic array)."
+  physics.coupling:
+    type: enum
+    values: [unresolved, resolved]
+    default: unresolved
+    unit: "-"
+    doc: "unresolved: the paper's method, spheres of 0.75-2 cells coupled through the mapping kernel. resolved: spheres of 8-24 cells resolved on the same lattice by a direct-forcing immersed boundary (docs/method.md 'Resolved coupling'); numerics.lambda_over_d, physics.drag.*, physics.mass_remedy and physics.max_solids_fraction_cell do not apply there (slurry info lists them under ignored_keys), lubrication acts below the grid scale only."
   numerics.d_over_dx:
     type: number
     default: 1.0
     min: 0.75
-    max: 2.0
+    max: 24.0
     unit: "-"
-    doc: "Particle diameter over grid spacing d/Delta (the method's range, paper Sec. 2.3)."
+    doc: "Particle diameter over grid spacing d/Delta. physics.coupling: unresolved takes 0.75-2 (the method's range, paper Sec. 2.3), resolved takes 8-24 (any real value); other values are refused with the range of the mode."
   numerics.lambda_over_d:
     type: number_or_inf
     default: 1.5
@@ -138,7 +151,7 @@ keys:
     type: boolean
     default: true
     unit: "-"
-    doc: "Radial lubrication for s < d/10, saturated below s = d/100 (Sec. 2.5), integrated implicitly pair by pair."
+    doc: "Radial lubrication for s < d/10, saturated below s = d/100 (Sec. 2.5), integrated implicitly for all pairs together. With physics.coupling: resolved, only the part the lattice does not resolve: the same law minus its value at the gap of one grid spacing, for s < Delta."
   physics.rotation:
     type: boolean
     default: false

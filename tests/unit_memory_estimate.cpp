@@ -46,7 +46,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"d075_lambda1", {"numerics.d_over_dx=0.75", "numerics.lambda_over_d=1"}},
                       Case{"uniform", {"numerics.lambda_over_d=inf"}},
                       Case{"rotation", {"physics.rotation=true"}},
-                      Case{"no_contacts_no_lubrication", {"physics.contacts=false", "physics.lubrication=false"}}),
+                      Case{"no_contacts_no_lubrication", {"physics.contacts=false", "physics.lubrication=false"}},
+                      Case{"resolved", {"physics.coupling=resolved", "numerics.d_over_dx=8", "suspension.d_over_nx=0.125",
+                                        "physics.rotation=true"}}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 }  // namespace

@@ -197,7 +197,7 @@ struct Driver {
     const auto pux = by_id(p.ux, lu.u_inf), puy = by_id(p.uy, lu.u_inf), puz = by_id(p.uz, lu.u_inf);
     const auto px = by_id(p.x, lu.d), py = by_id(p.y, lu.d), pz = by_id(p.z, lu.d);
     io::SnapshotFields f{lu.nx, lu.ny, lu.nz, 1.0 / lu.d, ux.data(), uy.data(), uz.data(),
-                         scene->coupling().solids_fraction().data(), p.size(), px.data(), py.data(), pz.data(),
+                         scene->solids_fraction_field().data(), p.size(), px.data(), py.data(), pz.data(),
                          pux.data(), puy.data(), puz.data(), 1.0};
     io::write_snapshot((dir / "snapshots").string(), scene->steps_done(),
                        double(scene->steps_done()) / lu.steps_per_time_unit, f);  // creates the directory

@@ -98,9 +98,39 @@ std::string range_text(const YAML::Node& s) {
   return lo + ", " + hi;
 }
 
+// number_triple (suspension.box_shape): a list of three numbers, each in the key's range, given as a
+// YAML list or as the text "[a, b, c]" (a --set override); the canonical value is a flow list.
+YAML::Node check_triple(const KeySchema& k, const YAML::Node& v, const std::string& loc) {
+  YAML::Node list = v;
+  if (v.IsScalar()) {
+    try { list = YAML::Load(v.Scalar()); } catch (const YAML::Exception&) { list = YAML::Node(); }
+  }
+  auto bad = [&](const std::string& why) {
+    YAML::Emitter e;
+    e << YAML::Flow << v;
+    return SpecError(fmt::format("{}{} = {}: {}", loc, k.path, e.c_str(), why));
+  };
+  if (!list.IsSequence() || list.size() != 3) throw bad("expected a list of three numbers [lx, ly, lz]");
+  YAML::Node out(YAML::NodeType::Sequence);
+  out.SetStyle(YAML::EmitterStyle::Flow);
+  const YAML::Node& s = k.node;
+  for (const auto& e : list) {
+    double x = 0;
+    std::size_t pos = 0;
+    const std::string text = e.IsScalar() ? e.Scalar() : "";
+    try { x = std::stod(text, &pos); } catch (...) { pos = 0; }
+    if (text.empty() || pos != text.size() || !std::isfinite(x)) throw bad("expected three finite numbers");
+    if ((s["min_exclusive"] && x <= s["min_exclusive"].as<double>()) || (s["max"] && x > s["max"].as<double>()))
+      throw bad(fmt::format("each entry must lie in {}", range_text(s)));
+    out.push_back(YAML::Node(fmt::format("{}", x)));
+  }
+  return out;
+}
+
 // Validates one scalar against its schema entry; returns the canonical YAML value.
 YAML::Node check_value(const KeySchema& k, const YAML::Node& v, const std::string& loc) {
   const YAML::Node& s = k.node;
+  if (k.type == "number_triple") return check_triple(k, v, loc);
   if (!v.IsScalar())
     throw SpecError(fmt::format("{}{}: expected a {} value, got a {}", loc, k.path, k.type,
                                 v.IsMap() ? "map" : v.IsSequence() ? "list" : "null"));
@@ -314,6 +344,8 @@ RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::stri
   r.density_ratio = num("suspension.density_ratio");
   r.re_inf = num("suspension.re_inf");
   r.d_over_nx = num("suspension.d_over_nx");
+  for (int a = 0; a < 3; ++a) r.box_shape[a] = val["suspension.box_shape"][a].as<double>();
+  r.resolved_coupling = val["physics.coupling"].as<std::string>() == "resolved";
   r.d_over_dx = num("numerics.d_over_dx");
   r.lambda_over_d = num("numerics.lambda_over_d");
   r.u_inf_auto = val["numerics.u_inf_lattice"].as<std::string>() == "auto";

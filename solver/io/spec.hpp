@@ -18,6 +18,8 @@ struct RunSpec {
   std::string scene = "periodic_settling";
   // suspension
   double solids_fraction = 0.35, density_ratio = 4.0, re_inf = 1.85, d_over_nx = 1.0 / 24.0;
+  double box_shape[3] = {2, 1, 1};  // suspension.box_shape: the box's proportions lx : ly : lz
+  bool resolved_coupling = false;   // physics.coupling == resolved (issue 20): spheres of 8-24 cells
   // numerics
   double d_over_dx = 1.0, lambda_over_d = 1.5;  // lambda_over_d = +inf: uniform mapping
   double u_inf_lattice = 0.02, trt_magic = 0.1875, min_tau_margin = 0.002, speed_guard = 0.25;

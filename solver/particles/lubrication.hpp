@@ -10,7 +10,7 @@
 
 namespace slurry {
 
-// F = -3/8 pi nu rho d^2 du_r (1/s - 10/d) for s < d/10, saturated at s = d/100.
+// F = -3/8 pi nu rho d^2 du_r (1/s - 10/d) for s < d/10, saturated at s = d/100 (resolved: 1/s - 1/s_c, s < s_c).
 //
 // The scheme (lubrication.cpp). Over a step the other forces (drag, contacts) took the velocities
 // from u0 (start of step) to u1. For one isolated pair the radial relative velocity obeys
@@ -43,10 +43,15 @@ struct Lubrication {
   double tolerance = 1e-10;
   int max_iterations = 200;
 
+  // The gap s_c below which the law acts, Delta; 0: d/10 (the unresolved model). The resolved coupling
+  // sets one grid spacing: above it the lattice resolves the gap's flow, below it only the part the
+  // lattice misses is added, the law minus its value at s_c (continuous at s_c).
+  double cutoff_gap = 0.0;
   double coefficient(double s, double d) const {  // c(s) with F = -c du_r
-    if (s >= 0.1 * d) return 0.0;
+    const bool unresolved = cutoff_gap <= 0.0;
+    if (unresolved ? s >= 0.1 * d : s >= cutoff_gap) return 0.0;
     s = s > 0.01 * d ? s : 0.01 * d;  // std::fmax, inlined (a NaN gap gives 0.01 d either way)
-    return 3.0 / 8.0 * M_PI * nu * rho * d * d * (1.0 / s - 10.0 / d);
+    return 3.0 / 8.0 * M_PI * nu * rho * d * d * (1.0 / s - (unresolved ? 10.0 / d : 1.0 / cutoff_gap));
   }
   // No other forces during the step (start-of-step velocities are the current ones).
   void operator()(Particles& p, const std::vector<Pair>& pairs, double dt) const;

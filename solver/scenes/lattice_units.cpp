@@ -4,23 +4,48 @@
 
 #include <fmt/format.h>
 
+#include "coupling/immersed_boundary.hpp"
 #include "particles/contacts.hpp"
 
 namespace slurry {
 
 namespace {
+constexpr double kMaxTau = 5.0;  // above it the lattice is inaccurate and slow: refused
 // Every derived quantity; refuses only specs that cannot be built at all (box, particles, kernel).
 LatticeUnits derive_unchecked(const RunSpec& s) {
   LatticeUnits lu;
   lu.d = s.d_over_dx;
+  lu.resolved = s.resolved_coupling;
+  const double d_lo = lu.resolved ? kResolvedDMin : 0.75, d_hi = lu.resolved ? kResolvedDMax : 2.0;
+  if (s.d_over_dx < d_lo || s.d_over_dx > d_hi)
+    throw SpecError(fmt::format(
+        "numerics.d_over_dx = {}: physics.coupling: {} takes d/Delta in [{}, {}]{}", s.d_over_dx,
+        lu.resolved ? "resolved" : "unresolved", d_lo, d_hi,
+        lu.resolved ? " (spheres resolved by 8-24 cells)" : " (the method's range; set physics.coupling: resolved for 8-24)"));
   const double nx_real = s.d_over_dx / s.d_over_nx;
   lu.nx = static_cast<int>(std::lround(nx_real));
-  if (std::abs(nx_real - lu.nx) > 1e-6 * nx_real || lu.nx % 2 != 0 || lu.nx < 4)
-    throw SpecError(fmt::format(
-        "numerics.d_over_dx / suspension.d_over_nx = {:.6g} cells: the box length nx must be an even whole "
-        "number of cells >= 4 (ny = nz = nx/2); choose d_over_nx = d_over_dx / nx, e.g. {:.10g} for nx = {}",
-        nx_real, s.d_over_dx / (2 * std::max(2L, std::lround(nx_real / 2))), 2 * std::max(2L, std::lround(nx_real / 2))));
-  lu.ny = lu.nz = lu.nx / 2;
+  const double* shape = s.box_shape;
+  const bool paper_box = shape[0] == 2 * shape[1] && shape[0] == 2 * shape[2];
+  if (paper_box) {  // today's box and message: nx even, ny = nz = nx/2
+    if (std::abs(nx_real - lu.nx) > 1e-6 * nx_real || lu.nx % 2 != 0 || lu.nx < 4)
+      throw SpecError(fmt::format(
+          "numerics.d_over_dx / suspension.d_over_nx = {:.6g} cells: the box length nx must be an even whole "
+          "number of cells >= 4 (ny = nz = nx/2); choose d_over_nx = d_over_dx / nx, e.g. {:.10g} for nx = {}",
+          nx_real, s.d_over_dx / (2 * std::max(2L, std::lround(nx_real / 2))), 2 * std::max(2L, std::lround(nx_real / 2))));
+    lu.ny = lu.nz = lu.nx / 2;
+  } else {
+    auto cells = [&](double l, const char* axis) {
+      const double real = nx_real * l / shape[0];
+      const long c = std::lround(real);
+      if (std::abs(std::lround(nx_real) - nx_real) > 1e-6 * nx_real || std::abs(real - c) > 1e-6 * real || c < 4)
+        throw SpecError(fmt::format(
+            "suspension.box_shape = [{}, {}, {}] with numerics.d_over_dx / suspension.d_over_nx = {:.6g} cells along x: "
+            "{} = {:.6g} cells must be a whole number >= 4; choose d_over_nx and box_shape so that every side is a whole "
+            "number of cells", shape[0], shape[1], shape[2], nx_real, axis, real));
+      return int(c);
+    };
+    lu.nx = cells(shape[0], "nx"), lu.ny = cells(shape[1], "ny"), lu.nz = cells(shape[2], "nz");
+  }
   lu.n_cells = std::int64_t(lu.nx) * lu.ny * lu.nz;
   const double vp = M_PI * lu.d * lu.d * lu.d / 6.0;
   lu.n_particles = std::llround(s.solids_fraction * double(lu.n_cells) / vp);
@@ -28,19 +53,18 @@ LatticeUnits derive_unchecked(const RunSpec& s) {
     throw SpecError(fmt::format("suspension.solids_fraction = {}: gives no particle in a box of {} cells",
                                 s.solids_fraction, lu.n_cells));
   lu.solids_fraction = double(lu.n_particles) * vp / double(lu.n_cells);
-  lu.lambda = std::isinf(s.lambda_over_d) ? INFINITY : s.lambda_over_d * lu.d;
-  if (!std::isinf(lu.lambda) && 2 * lu.lambda >= lu.ny)
+  lu.lambda = std::isinf(s.lambda_over_d) || lu.resolved ? INFINITY : s.lambda_over_d * lu.d;
+  if (!std::isinf(lu.lambda) && 2 * lu.lambda >= std::min(lu.ny, lu.nz))
     throw SpecError(fmt::format("numerics.lambda_over_d = {}: the kernel width 2 lambda = {:.3g} cells must be "
                                 "below the box width ny = {} cells; use a smaller lambda_over_d or a larger box",
                                 s.lambda_over_d, 2 * lu.lambda, lu.ny));
   lu.u_inf = s.u_inf_lattice;
   lu.nu = lu.u_inf * lu.d / s.re_inf;
   lu.tau = 3.0 * lu.nu + 0.5;
-  if (lu.tau > 5.0)
-    throw SpecError(fmt::format("derived tau = {:.3g} exceeds 5 (inaccurate, slow): lower numerics.u_inf_lattice "
-                                "(now {}) or raise suspension.re_inf", lu.tau, s.u_inf_lattice));
   lu.rho_s = s.density_ratio;
-  lu.particle_mass = lu.rho_s * vp;
+  // resolved: the lattice fills the spheres with liquid of density 1 that moves with them (the
+  // rigid-body approximation of Uhlmann 2005), so the particle equations carry the excess mass only
+  lu.particle_mass = (lu.resolved ? lu.rho_s - 1.0 : lu.rho_s) * vp;
   // eq. A1: g (rho_s - rho) pi d^3/6 = 3 pi rho nu d u_inf (1 + 0.15 Re^0.687)
   lu.g = 18.0 * lu.nu * lu.u_inf * schiller_naumann(s.re_inf) / ((lu.rho_s - 1.0) * lu.d * lu.d);
   lu.steps_per_time_unit = lu.d / lu.u_inf;
@@ -52,10 +76,16 @@ LatticeUnits derive_unchecked(const RunSpec& s) {
   const double tc = s.contact_time_steps;
   lu.contact_stiffness = M_PI * M_PI * lu.particle_mass / (tc * tc);
   // PHYSICS.md Sec. 6: net weight (1 - phi)(rho_s - rho) g V_p over k, in units of d
-  lu.weight_overlap = (1.0 - lu.solids_fraction) * (lu.rho_s - 1.0) * lu.g * vp / lu.contact_stiffness / lu.d;
+  // (resolved: the whole net weight (rho_s - rho) g V_p, the mixture's buoyancy reaching it through the liquid)
+  lu.weight_overlap = (lu.resolved ? 1.0 : 1.0 - lu.solids_fraction) * (lu.rho_s - 1.0) * lu.g * vp /
+                      lu.contact_stiffness / lu.d;
   // saturated lubrication (s <= d/100) relaxes a pair at 2 c / m per step
-  lu.lubrication_damping = 2.0 * Lubrication{lu.nu}.coefficient(0.0, lu.d) / lu.particle_mass;
-  lu.neighbour_cutoff = 1.1 * lu.d, lu.neighbour_skin = 0.2 * lu.d;
+  lu.lubrication_cutoff_gap = lu.resolved ? kResolvedLubricationGap : 0.0;
+  Lubrication lub{lu.nu};
+  lub.cutoff_gap = lu.lubrication_cutoff_gap;
+  lu.lubrication_damping = 2.0 * lub.coefficient(0.0, lu.d) / lu.particle_mass;
+  lu.neighbour_cutoff = lu.resolved ? std::max(1.1 * lu.d, lu.d + 1.5 * kResolvedLubricationGap) : 1.1 * lu.d;
+  lu.neighbour_skin = 0.2 * lu.d;
   // Allocation estimate by module; PeriodicSettling::memory counts the real containers and
   // tests/unit_memory_estimate.cpp keeps the two within 15%. Per cell, doubles:
   // populations (19, in place), rho and u (4), phi, phi_c and previous phi_c (3), force (3), the
@@ -80,6 +110,17 @@ LatticeUnits derive_unchecked(const RunSpec& s) {
   if (s.contacts || s.lubrication) per_particle += 32.0 + 4.0 + 4.0 + 24.0 + pairs * (2 * 40.0 * 1.5 + 3 * 4.0);
   if (s.lubrication) per_particle += 3 * 8.0 + 6.0 * lu.solids_fraction * (12 * 8.0 + 5 * 4.0) + 3 * 8.0 + 4 * 4.0;
   lu.memory_bytes = per_cell * double(lu.n_cells) + per_particle * double(lu.n_particles);
+  if (lu.resolved) {
+    // Per cell, doubles: populations (19), rho and u (4), the immersed boundary's force (3), the
+    // bare velocity it interpolates (3), the liquid fraction of the samples (1). Per sphere: state
+    // (9, rotation 3 more), id and sort scratch (40 B), force and torque (6), the slab lists (12 B)
+    // and 3 doubles per marker.
+    lu.markers_per_sphere = ImmersedBoundary::markers_for(lu.d);
+    per_particle = 9 * 8.0 + (s.rotation ? 24.0 : 0.0) + 40.0 + 6 * 8.0 + 12.0 + 24.0 * lu.markers_per_sphere;
+    if (s.contacts || s.lubrication) per_particle += 32.0 + 4.0 + 4.0 + 24.0 + pairs * (2 * 40.0 * 1.5 + 3 * 4.0);
+    if (s.lubrication) per_particle += 3 * 8.0 + 6.0 * lu.solids_fraction * (12 * 8.0 + 5 * 4.0) + 3 * 8.0 + 4 * 4.0;
+    lu.memory_bytes = (19 + 4 + 3 + 3 + 1) * 8.0 * double(lu.n_cells) + per_particle * double(lu.n_particles);
+  }
   return lu;
 }
 
@@ -91,6 +132,7 @@ VelocityWindow window_from(const RunSpec& s, const LatticeUnits& lu) {
   auto cap = [&](double hi, const char* name) {
     if (hi < w.hi) w.hi = hi, w.hi_limit = name;
   };
+  cap(u * (kMaxTau - 0.5) / (lu.tau - 0.5), "max_tau");  // tau <= 5 (derive_unchecked), binding at low Re_inf and large d
   if (s.contacts) cap(u * std::sqrt(s.max_weight_overlap / lu.weight_overlap), "max_weight_overlap");
   if (s.lubrication) cap(u * s.max_lubrication_damping / lu.lubrication_damping, "max_lubrication_damping");
   double lo = 0, hi = INFINITY;  // clip to what the schema accepts
@@ -154,6 +196,9 @@ LatticeUnits derive_lattice_units(const RunSpec& spec) {
   lu.u_inf_limit = limit;
   lu.expected_peak_overlap = expected_peak_overlap(s, lu, lu.u_inf);
   const VelocityWindow win = window_from(s, lu);
+  if (lu.tau > kMaxTau)
+    throw SpecError(fmt::format("derived tau = {:.3g} exceeds 5 (inaccurate, slow): lower numerics.u_inf_lattice "
+                                "(now {}) or raise suspension.re_inf", lu.tau, s.u_inf_lattice));
   auto advice = [&] {
     if (win.lo > win.hi)
       return fmt::format("no numerics.u_inf_lattice passes all limits here (needs >= {:.3g} for tau and <= {:.3g} "
@@ -179,21 +224,29 @@ LatticeUnits derive_lattice_units(const RunSpec& spec) {
 }
 
 std::string lattice_units_json(const RunSpec& s, const LatticeUnits& lu) {
-  std::string modules = "\"lattice\", \"coupling\"";
+  std::string modules = lu.resolved ? "\"lattice\", \"immersed_boundary\"" : "\"lattice\", \"coupling\"";
   if (s.contacts) modules += ", \"contacts\"";
   if (s.lubrication) modules += ", \"lubrication\"";
   if (s.rotation) modules += ", \"rotation\"";
   if (s.momentum_remedy) modules += ", \"momentum_remedy\"";
-  if (s.mass_remedy && !std::isinf(s.lambda_over_d)) modules += ", \"mass_remedy\"";
+  if (s.mass_remedy && !std::isinf(lu.lambda)) modules += ", \"mass_remedy\"";
+  // resolved: what the run reports on its cost, and the unresolved-only keys it does not use
+  std::string resolved;
+  if (lu.resolved)
+    resolved = fmt::format(", \"coupling\": \"resolved\", \"cells_per_diameter\": {}, \"markers_per_sphere\": {}, "
+                           "\"lubrication_cutoff_gap_lattice\": {}, \"ignored_keys\": [\"numerics.lambda_over_d\", "
+                           "\"physics.drag.beta\", \"physics.drag.reynolds\", \"physics.drag.velocity\", "
+                           "\"physics.mass_remedy\", \"physics.max_solids_fraction_cell\"]",
+                           lu.d, lu.markers_per_sphere, lu.lubrication_cutoff_gap);
   return fmt::format(
       "{{\"scene\": \"{}\", \"cells\": [{}, {}, {}], \"n_cells\": {}, \"particles\": {}, "
       "\"solids_fraction_actual\": {:.6f}, \"d_lattice\": {}, \"lambda_lattice\": {}, \"tau\": {:.6f}, "
       "\"nu_lattice\": {:.6g}, \"g_lattice\": {:.6g}, \"u_inf_lattice\": {}, \"steps_per_d_over_u_inf\": {:.6g}, "
-      "\"total_steps\": {}, \"contact_stiffness_lattice\": {:.6g}, \"weight_overlap_d\": {:.4g}, \"expected_peak_overlap_d\": {:.4g}, \"u_inf_lattice_limit\": \"{}\", \"lubrication_damping\": {:.4g}, \"memory_bytes\": {:.0f}, \"modules\": [{}]}}",
+      "\"total_steps\": {}, \"contact_stiffness_lattice\": {:.6g}, \"weight_overlap_d\": {:.4g}, \"expected_peak_overlap_d\": {:.4g}, \"u_inf_lattice_limit\": \"{}\", \"lubrication_damping\": {:.4g}, \"memory_bytes\": {:.0f}, \"modules\": [{}]{}}}",
       s.scene, lu.nx, lu.ny, lu.nz, lu.n_cells, lu.n_particles, lu.solids_fraction, lu.d,
       std::isinf(lu.lambda) ? std::string("\"inf\"") : fmt::format("{}", lu.lambda), lu.tau, lu.nu, lu.g, lu.u_inf,
       lu.steps_per_time_unit, lu.total_steps, lu.contact_stiffness, lu.weight_overlap, lu.expected_peak_overlap,
-      lu.u_inf_limit, lu.lubrication_damping, lu.memory_bytes, modules);
+      lu.u_inf_limit, lu.lubrication_damping, lu.memory_bytes, modules, resolved);
 }
 
 }  // namespace slurry

@@ -35,9 +35,15 @@ struct LatticeUnits {
   // particle has moved 0.49 skin, and after each spatial re-sort)
   double neighbour_cutoff = 0, neighbour_skin = 0;
   double memory_bytes = 0;      // estimate of the run's allocation
+  bool resolved = false;        // physics.coupling: resolved (immersed boundary; no mapping kernel)
+  int markers_per_sphere = 0;   // resolved: Lagrangian markers on each sphere
+  double lubrication_cutoff_gap = 0;  // resolved: lubrication below this gap only (Delta); 0: d/10
   double expected_peak_overlap = 0;  // d: the overlap model of numerics.overlap_target at this u_inf
   std::string u_inf_limit = "given";  // what chose u_inf: given, or auto's binding limit (lattice_units.cpp)
 };
+
+// physics.coupling: resolved takes d/Delta in this range; lubrication acts below one grid spacing.
+inline constexpr double kResolvedDMin = 8.0, kResolvedDMax = 24.0, kResolvedLubricationGap = 1.0;
 
 // numerics.overlap_target's model of a run's peak contact overlap / d: stacked weight plus a
 // collision (fitted to the base case, schemas/run_spec.yaml), at lattice velocity u.

@@ -16,20 +16,24 @@ namespace slurry {
 
 PeriodicSettling::PeriodicSettling(const RunSpec& spec, const LatticeUnits& lu)
     : spec_(spec), lu_(lu), lattice_({lu.nx, lu.ny, lu.nz}, lu.tau, spec.trt_magic),
-      coupling_({lu.nx, lu.ny, lu.nz}, lu.lambda, spec.max_solids_fraction_cell),
       drag_{lu.nu, lu.d, spec.drag_beta, spec.drag_superficial_re} {
+  if (lu.resolved) ib_.emplace(LatticeGrid{lu.nx, lu.ny, lu.nz}, lu.d);
+  else coupling_.emplace(LatticeGrid{lu.nx, lu.ny, lu.nz}, lu.lambda, spec.max_solids_fraction_cell);
   p_.diameter = lu.d;
   p_.mass = lu.particle_mass;
   p_.box[0] = lu.nx, p_.box[1] = lu.ny, p_.box[2] = lu.nz;
   if (spec.contacts || spec.lubrication) neighbours_.emplace(lu.neighbour_cutoff, lu.neighbour_skin);
   if (spec.contacts) contacts_.emplace(SoftSphereContact{lu.contact_stiffness});
-  if (spec.lubrication) lubrication_.emplace(Lubrication{lu.nu});
+  if (spec.lubrication) lubrication_.emplace(Lubrication{lu.nu}), lubrication_->cutoff_gap = lu.lubrication_cutoff_gap;
   const double phi = lu.solids_fraction, vp = M_PI * lu.d * lu.d * lu.d / 6.0;
   // eq. 5: net gravity -(rho_s - rho_m) g V_p e_x with rho_m = phi rho_s + (1 - phi) rho
   net_gravity_ = -(1.0 - phi) * (lu.rho_s - 1.0) * lu.g * vp;
+  // resolved: the liquid inside the spheres takes the body force, the mixture's buoyancy phi (rho_s -
+  // rho) g V_p, and passes it on through the boundary force; the sphere's own is its whole net weight
+  if (lu.resolved) net_gravity_ = -(lu.rho_s - 1.0) * lu.g * vp;
   liquid_body_force_ = lu.g * phi * (lu.rho_s - 1.0);
-  if (spec.drag_undisturbed)  // issue 22: the particle's own disturbance, measured on the lattice
-    coupling_.set_undisturbed(dilute_self_response(spec.d_over_dx, spec.lambda_over_d, 1.0),
+  if (spec.drag_undisturbed && coupling_)  // issue 22: the particle's own disturbance, measured on the lattice
+    coupling_->set_undisturbed(dilute_self_response(spec.d_over_dx, spec.lambda_over_d, 1.0),
                               std::isinf(lu.lambda) ? 0.0 : exclusion_weight(MappingKernel(lu.lambda), lu.d));
 }
 
@@ -52,11 +56,11 @@ void PeriodicSettling::initialise() {
   build_random_packing(p_, static_cast<std::size_t>(lu_.n_particles), spec_.seed);
   if (spec_.rotation) {
     for (auto* w : {&p_.wx, &p_.wy, &p_.wz}) w->assign(p_.size(), 0.0);  // angular velocities at rest
-    vort_x_.assign(lu_.n_cells, 0.0), vort_y_.assign(lu_.n_cells, 0.0), vort_z_.assign(lu_.n_cells, 0.0);
+    if (coupling_)  // resolved: the torque comes from the boundary force, not the vorticity
+      vort_x_.assign(lu_.n_cells, 0.0), vort_y_.assign(lu_.n_cells, 0.0), vort_z_.assign(lu_.n_cells, 0.0);
   }
   lattice_.initialise(1.0, 0, 0, 0);
-  coupling_.set_has_previous(false);
-  coupling_.map_solids_fraction(p_);
+  if (coupling_) coupling_->set_has_previous(false), coupling_->map_solids_fraction(p_);
   measure_initial_state();
   total_mass_ = liquid_mass0_ + p_.mass * double(p_.size());
   step_ = 0;
@@ -65,10 +69,15 @@ void PeriodicSettling::initialise() {
 LatticeSources PeriodicSettling::lattice_sources(const double body[3]) const {
   LatticeSources src;
   for (int a = 0; a < 3; ++a) src.body_force[a] = body[a];
-  src.force_x = coupling_.force_x(), src.force_y = coupling_.force_y(), src.force_z = coupling_.force_z();
-  src.liquid_fraction = coupling_.liquid_fraction().data();  // weighs the liquid sums
-  src.mass_source = !coupling_.uniform();  // uniform mapping: phi_c constant, the mass source vanishes exactly
-  if (src.mass_source) src.liquid_fraction_prev = coupling_.liquid_fraction_prev().data();
+  if (ib_) {  // the boundary force on every cell; no liquid fraction, no mass source
+    src.force_x = ib_->force_x(), src.force_y = ib_->force_y(), src.force_z = ib_->force_z();
+    src.mass_source = false;
+    return src;
+  }
+  src.force_x = coupling_->force_x(), src.force_y = coupling_->force_y(), src.force_z = coupling_->force_z();
+  src.liquid_fraction = coupling_->liquid_fraction().data();  // weighs the liquid sums
+  src.mass_source = !coupling_->uniform();  // uniform mapping: phi_c constant, the mass source vanishes exactly
+  if (src.mass_source) src.liquid_fraction_prev = coupling_->liquid_fraction_prev().data();
   if (src.mass_source && spec_.mass_remedy) src.mass_correction = mass_correction_;
   return src;
 }
@@ -100,9 +109,9 @@ void PeriodicSettling::rotate() {
         vort_z_[i] = 0.5 * (uy[g.index(xp, y, z)] - uy[g.index(xm, y, z)] - ux[g.index(x, yp, z)] + ux[g.index(x, ym, z)]);
       }
   std::vector<double> ox(p_.size()), oy(p_.size()), oz(p_.size());
-  coupling_.interpolate_field(vort_x_, ox);
-  coupling_.interpolate_field(vort_y_, oy);
-  coupling_.interpolate_field(vort_z_, oz);
+  coupling_->interpolate_field(vort_x_, ox);
+  coupling_->interpolate_field(vort_y_, oy);
+  coupling_->interpolate_field(vort_z_, oz);
   // I dw/dt = pi rho nu d^3 (omega/2 - w_p), I = pi rho_s d^5 / 60: exact relaxation over one step
   const double d = lu_.d, inertia = M_PI * lu_.rho_s * std::pow(d, 5) / 60.0;
   const double a = std::exp(-M_PI * lu_.nu * d * d * d / inertia);
@@ -114,16 +123,17 @@ void PeriodicSettling::rotate() {
 }
 
 void PeriodicSettling::step(bool keep_fields) {
+  if (ib_) return step_resolved(keep_fields);
   const std::size_t N = p_.size();
   ModuleClock clock(timings_);
   WorkSplit::instance().adapt(omp_get_max_threads());  // from the last step's interpolation times
   if (SpatialOrder::due(step_)) order_.sort(p_);  // storage follows space: each thread's own particles
   clock.lap(Module::spatial_sort);
-  clipped_since_row_ += coupling_.map_solids_fraction(p_);                  // phi, phi_c (eq. 10)
+  clipped_since_row_ += coupling_->map_solids_fraction(p_);                  // phi, phi_c (eq. 10)
   clock.lap(Module::map_volume);
   lattice_.bare_velocity(u_bare_x_, u_bare_y_, u_bare_z_);  // j/rho at the start of the step
   clock.lap(Module::lattice_moments);
-  coupling_.interpolate(p_, u_bare_x_, u_bare_y_, u_bare_z_);              // u, phi at particles
+  coupling_->interpolate(p_, u_bare_x_, u_bare_y_, u_bare_z_);              // u, phi at particles
   clock.lap(Module::interpolate);
   std::fill(p_.fx.begin(), p_.fx.end(), net_gravity_);
   std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
@@ -134,12 +144,12 @@ void PeriodicSettling::step(bool keep_fields) {
   if (contacts_) max_overlap_since_row_ = std::max(max_overlap_since_row_, (*contacts_)(p_, *neighbours_));
   clock.lap(Module::contacts);
   const double body[3] = {liquid_body_force_ + correction_[0], correction_[1], correction_[2]};
-  coupling_.apply_drag(p_, drag_, 1.0, body);           // eq. 5 with F_h = F_D (eq. 8), implicit
-  self_correction_since_row_ += coupling_.mean_self_fraction(), ++steps_since_row_;
+  coupling_->apply_drag(p_, drag_, 1.0, body);           // eq. 5 with F_h = F_D (eq. 8), implicit
+  self_correction_since_row_ += coupling_->mean_self_fraction(), ++steps_since_row_;
   clock.lap(Module::drag);
   if (lubrication_) (*lubrication_)(p_, *neighbours_, 1.0, u0x_, u0y_, u0z_);  // radial, all lubricated pairs together (implicit, order-free)
   clock.lap(Module::lubrication);
-  coupling_.spread_drag();                              // -F_D to the lattice (eq. 4)
+  coupling_->spread_drag();                              // -F_D to the lattice (eq. 4)
   clock.lap(Module::spread_force);
 
   lattice_.step(lattice_sources(body), keep_fields || spec_.rotation);  // rotation reads u
@@ -157,13 +167,74 @@ void PeriodicSettling::step(bool keep_fields) {
       p_.z[k] = wrap(p_.z[k] + p_.uz[k], p_.box[2]);
     }
   }
-  coupling_.end_step();
+  coupling_->end_step();
   ++step_;
   clock.lap(Module::integrate);
+  end_step(clock);
+}
 
+void PeriodicSettling::step_resolved(bool keep_fields) {
+  const std::size_t N = p_.size();
+  ModuleClock clock(timings_);
+  WorkSplit::instance().adapt(omp_get_max_threads());
+  if (SpatialOrder::due(step_)) order_.sort(p_);
+  clock.lap(Module::spatial_sort);
+  lattice_.bare_velocity(u_bare_x_, u_bare_y_, u_bare_z_);  // j/rho at the start of the step
+  clock.lap(Module::lattice_moments);
+  std::fill(p_.fx.begin(), p_.fx.end(), net_gravity_);
+  std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
+  std::fill(p_.fz.begin(), p_.fz.end(), 0.0);
+  if (neighbours_) neighbours_->update(p_, SpatialOrder::due(step_));
+  if (lubrication_) u0x_ = p_.ux, u0y_ = p_.uy, u0z_ = p_.uz;
+  clock.lap(Module::neighbour_search);
+  if (contacts_) max_overlap_since_row_ = std::max(max_overlap_since_row_, (*contacts_)(p_, *neighbours_));
+  clock.lap(Module::contacts);
+  // Newton for the excess mass (rho_s - rho) V_p (Uhlmann 2005's rigid-body approximation of the
+  // liquid inside): net weight and contacts first, then the boundary force, implicitly with the
+  // liquid (ImmersedBoundary::force)
+  const double m = p_.mass, inertia = m * lu_.d * lu_.d / 10.0;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < std::int64_t(N); ++k)
+    p_.ux[k] += p_.fx[k] / m, p_.uy[k] += p_.fy[k] / m, p_.uz[k] += p_.fz[k] / m;
+  clock.lap(Module::integrate);
+  const double body[3] = {liquid_body_force_ + correction_[0], correction_[1], correction_[2]};
+  ib_->force(p_, u_bare_x_, u_bare_y_, u_bare_z_, body, 1.0 / m, 1.0 / inertia);  // no slip at the markers
+  clock.lap(Module::immersed_boundary);
+  lattice_.step(lattice_sources(body), keep_fields);
+  for (int a = 0; a < 3; ++a) last_body_[a] = body[a];
+  clock.lap(Module::lattice);
+  if (lubrication_) (*lubrication_)(p_, *neighbours_, 1.0, u0x_, u0y_, u0z_);  // below the grid scale only
+  clock.lap(Module::lubrication);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < std::int64_t(N); ++k) {
+    p_.x[k] = wrap(p_.x[k] + p_.ux[k], p_.box[0]);
+    p_.y[k] = wrap(p_.y[k] + p_.uy[k], p_.box[1]);
+    p_.z[k] = wrap(p_.z[k] + p_.uz[k], p_.box[2]);
+  }
+  ++step_;
+  clock.lap(Module::integrate);
+  end_step(clock);
+}
+
+const std::vector<double>& PeriodicSettling::solids_fraction_field() {
+  if (coupling_) return coupling_->solids_fraction();
+  ib_->liquid_fraction(p_, liquid_);
+  solids_.resize(liquid_.size());
+  for (std::size_t i = 0; i < liquid_.size(); ++i) solids_[i] = 1.0 - liquid_[i];
+  return solids_;
+}
+
+double PeriodicSettling::forced_volume() const {
+  if (ib_) return double(lu_.n_cells);  // the lattice's every cell: the spheres hold liquid too
+  double liquid_volume = 0;
+  for (double v : coupling_->liquid_fraction()) liquid_volume += v;
+  return liquid_volume;
+}
+
+void PeriodicSettling::end_step(ModuleClock& clock) {
   double mom[3], lm;
   measure_momentum(lattice_.sums(), mom, lm);
-  if (spec_.mass_remedy && !coupling_.uniform()) {
+  if (spec_.mass_remedy && coupling_ && !coupling_->uniform()) {
     // Liquid mass (issue 21): the discrete mass source (backward-Euler d phi_c/dt, central grad phi_c)
     // does not match the link-wise streaming flux, and sum phi_c rho drifts (+0.5-2.5% over 150
     // d/u_inf at the base case). The next step adds to every cell the density that brings the sum back
@@ -177,8 +248,7 @@ void PeriodicSettling::step(bool keep_fields) {
     // impulse c of the coming step cancels the momentum now and the drift expected over the step,
     // estimated from the last steps (d_n = P_n+1 - P_n - c_n, smoothed). A plain deadbeat c = -P
     // would always leave one step of drift behind.
-    double liquid_volume = 0;
-    for (double v : coupling_.liquid_fraction()) liquid_volume += v;
+    const double liquid_volume = forced_volume();
     // the impulse this step's correction gave the liquid: its force density on this step's liquid volume
     correction_since_row_ += correction_[0] * liquid_volume;
     for (int a = 0; a < 3; ++a) {
@@ -209,12 +279,12 @@ PeriodicSettling::Memory PeriodicSettling::memory() const {
   const double n = double(lu_.n_cells), N = double(std::max<std::size_t>(1, p_.size()));
   Memory m;
   m.lattice_per_cell = double(lattice_.bytes()) / n;
-  m.coupling_per_cell = double(coupling_.cell_bytes()) / n;
+  m.coupling_per_cell = double(coupling_ ? coupling_->cell_bytes() : ib_->cell_bytes() + bytes(liquid_)) / n;
   m.scene_per_cell = (bytes(u_bare_x_) + bytes(u_bare_y_) + bytes(u_bare_z_) + bytes(vort_x_) + bytes(vort_y_) +
                       bytes(vort_z_)) / n;
   double particles = 0;
   for (const auto* v : p_.arrays()) particles += bytes(*v);
-  particles += double(coupling_.particle_bytes()) + bytes(u0x_) + bytes(u0y_) + bytes(u0z_);
+  particles += double(coupling_ ? coupling_->particle_bytes() : ib_->particle_bytes()) + bytes(u0x_) + bytes(u0y_) + bytes(u0z_);
   particles += double(p_.id.capacity() * sizeof(std::int64_t) + order_.bytes());
   if (neighbours_) particles += double(neighbours_->bytes());
   if (lubrication_) particles += double(lubrication_->bytes());
@@ -247,7 +317,8 @@ Sample PeriodicSettling::sample() {
   Sample s{};
   s.step = step_;
   s.t = double(step_) / lu_.steps_per_time_unit;
-  const auto& phic = coupling_.liquid_fraction();
+  if (ib_) ib_->liquid_fraction(p_, liquid_);  // resolved: the cells' liquid volume, from the spheres
+  const auto& phic = ib_ ? liquid_ : coupling_->liquid_fraction();
   const auto &ux = lattice_.ux(), &uy = lattice_.uy(), &uz = lattice_.uz();
   double w = 0, sx = 0, sxx = 0, syy = 0, szz = 0;
   // The liquid statistics need the fields of the last collision: the driver keeps them on the steps
@@ -267,9 +338,14 @@ Sample PeriodicSettling::sample() {
   s.uy = std::sqrt(syy / w) / U, s.uz = std::sqrt(szz / w) / U;
   const double N = double(p_.size());
   double px = 0, pxx = 0, pyy = 0, pzz = 0, seen = 0;
+  // resolved: the liquid velocity around each sphere filtered over a cube of side d (the grid spacing
+  // of the unresolved runs at d = Delta), the analogue of the unresolved interpolated u_seen
+  std::vector<double> filtered;
+  if (ib_ && lattice_.fields_current()) ib_->filtered_velocity(p_, liquid_, ux, lu_.d, filtered);
+  const std::vector<double>& seen_x = ib_ ? filtered : coupling_->u_seen_x;
   for (std::size_t k = 0; k < p_.size(); ++k) {
     px += p_.ux[k], pyy += p_.uy[k] * p_.uy[k], pzz += p_.uz[k] * p_.uz[k];
-    seen += coupling_.u_seen_x.empty() ? 0.0 : coupling_.u_seen_x[k];
+    seen += seen_x.empty() ? 0.0 : seen_x[k];
   }
   const double mpx = px / N;
   for (std::size_t k = 0; k < p_.size(); ++k) pxx += (p_.ux[k] - mpx) * (p_.ux[k] - mpx);
@@ -296,9 +372,11 @@ void PeriodicSettling::save(io::H5Writer& w) const {
   w.put_i64("step", {step_});
   w.put("populations", lattice_.populations());
   // no rho, u: the next step computes them from the populations (files that have them still load)
-  w.put("liquid_fraction_prev", coupling_.liquid_fraction_prev());
-  w.put("force_x", coupling_.force_x(), lu_.n_cells), w.put("force_y", coupling_.force_y(), lu_.n_cells);
-  w.put("force_z", coupling_.force_z(), lu_.n_cells);
+  if (coupling_) {  // resolved: the boundary force is recomputed from the populations and spheres
+    w.put("liquid_fraction_prev", coupling_->liquid_fraction_prev());
+    w.put("force_x", coupling_->force_x(), lu_.n_cells), w.put("force_y", coupling_->force_y(), lu_.n_cells);
+    w.put("force_z", coupling_->force_z(), lu_.n_cells);
+  }
   w.put("px", p_.x), w.put("py", p_.y), w.put("pz", p_.z);
   w.put("pux", p_.ux), w.put("puy", p_.uy), w.put("puz", p_.uz);
   if (spec_.rotation) w.put("pwx", p_.wx), w.put("pwy", p_.wy), w.put("pwz", p_.wz);
@@ -332,10 +410,12 @@ void PeriodicSettling::load(const io::H5Reader& r) {
   const std::size_t n = lu_.n_cells, N = lu_.n_particles;
   step_ = scalar_i64("step");
   lattice_.set_populations(expect(r.get_f64("populations"), 19 * n, "populations"));
-  coupling_.liquid_fraction_prev_mut() = expect(r.get_f64("liquid_fraction_prev"), n, "liquid_fraction_prev");
-  coupling_.set_has_previous(true);
-  coupling_.set_force(expect(r.get_f64("force_x"), n, "force_x"), expect(r.get_f64("force_y"), n, "force_y"),
-                      expect(r.get_f64("force_z"), n, "force_z"));
+  if (coupling_) {
+    coupling_->liquid_fraction_prev_mut() = expect(r.get_f64("liquid_fraction_prev"), n, "liquid_fraction_prev");
+    coupling_->set_has_previous(true);
+    coupling_->set_force(expect(r.get_f64("force_x"), n, "force_x"), expect(r.get_f64("force_y"), n, "force_y"),
+                        expect(r.get_f64("force_z"), n, "force_z"));
+  }
   p_.resize(N, spec_.rotation);
   p_.x = expect(r.get_f64("px"), N, "px"), p_.y = expect(r.get_f64("py"), N, "py"), p_.z = expect(r.get_f64("pz"), N, "pz");
   p_.ux = expect(r.get_f64("pux"), N, "pux"), p_.uy = expect(r.get_f64("puy"), N, "puy");
@@ -343,7 +423,7 @@ void PeriodicSettling::load(const io::H5Reader& r) {
   if (spec_.rotation) {
     p_.wx = expect(r.get_f64("pwx"), N, "pwx"), p_.wy = expect(r.get_f64("pwy"), N, "pwy");
     p_.wz = expect(r.get_f64("pwz"), N, "pwz");
-    vort_x_.assign(n, 0.0), vort_y_.assign(n, 0.0), vort_z_.assign(n, 0.0);
+    if (coupling_) vort_x_.assign(n, 0.0), vort_y_.assign(n, 0.0), vort_z_.assign(n, 0.0);
   }
   if (r.has("pid")) {  // files written before the spatial sort have none: storage order = id order
     p_.id = r.get_i64("pid");
@@ -382,10 +462,11 @@ void PeriodicSettling::load(const io::H5Reader& r) {
     neighbours_->restore(p_, expect(r.get_f64("neighbour_x"), N, "neighbour_x"),
                          expect(r.get_f64("neighbour_y"), N, "neighbour_y"),
                          expect(r.get_f64("neighbour_z"), N, "neighbour_z"));
+  if (ib_) return;  // the resolved step reads nothing but the populations and the spheres
   // recompute the interpolation state the next step reads (u_seen used by sample())
-  coupling_.map_solids_fraction(p_);
+  coupling_->map_solids_fraction(p_);
   lattice_.bare_velocity(u_bare_x_, u_bare_y_, u_bare_z_);  // j/rho at the start of the step
-  coupling_.interpolate(p_, u_bare_x_, u_bare_y_, u_bare_z_);
+  coupling_->interpolate(p_, u_bare_x_, u_bare_y_, u_bare_z_);
 }
 
 }  // namespace slurry

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "coupling/coupling.hpp"
+#include "coupling/immersed_boundary.hpp"
 #include "lattice/lattice.hpp"
 #include "particles/contacts.hpp"
 #include "particles/neighbour_search.hpp"
@@ -31,11 +32,11 @@ struct Sample {
 
 // Wall time per module of the step (the scene's cost breakdown, printed at the end of a run).
 enum class Module { spatial_sort, map_volume, lattice_moments, interpolate, neighbour_search, contacts, drag, lubrication,
-                    spread_force, lattice, rotation, integrate, diagnostics };
-inline constexpr int kModules = 13;
+                    spread_force, lattice, rotation, integrate, diagnostics, immersed_boundary };
+inline constexpr int kModules = 14;
 inline constexpr const char* kModuleNames[kModules] = {
     "spatial_sort", "map_volume", "lattice_moments", "interpolate", "neighbour_search", "contacts", "drag", "lubrication",
-    "spread_force", "lattice", "rotation", "integrate", "diagnostics"};
+    "spread_force", "lattice", "rotation", "integrate", "diagnostics", "immersed_boundary"};
 struct ModuleTimings { double seconds[kModules] = {}; };
 class ModuleClock {
  public:
@@ -50,6 +51,9 @@ class ModuleClock {
   std::chrono::steady_clock::time_point last_;
 };
 
+// The coupling is one of two modules, as the spec chooses (physics.coupling): the unresolved one of
+// the paper (Coupling: mapping kernel, drag law) or the resolved one (ImmersedBoundary: spheres of
+// 8-24 cells, issue 20). The other is never constructed.
 class PeriodicSettling {
  public:
   PeriodicSettling(const RunSpec& spec, const LatticeUnits& lu);
@@ -76,7 +80,12 @@ class PeriodicSettling {
 
   const Particles& particles() const { return p_; }
   const Lattice& lattice() const { return lattice_; }
-  const Coupling& coupling() const { return coupling_; }
+  const Coupling& coupling() const { return *coupling_; }  // unresolved runs only
+  bool resolved() const { return ib_.has_value(); }
+  const ImmersedBoundary* immersed_boundary() const { return ib_ ? &*ib_ : nullptr; }
+  // Solids fraction per cell for the snapshots: the mapped phi (unresolved) or one minus the
+  // resolved liquid fraction (computed on the call).
+  const std::vector<double>& solids_fraction_field();
   const LatticeUnits& units() const { return lu_; }
   // The uniform liquid body force of the last step (the remedy's correction included), per unit volume.
   const double* last_body_force() const { return last_body_; }
@@ -99,12 +108,18 @@ class PeriodicSettling {
   double max_speed(const LatticeSums& liquid) const;
   void measure_initial_state();  // liquid mass and momentum, largest speed, from the fields as set  // largest liquid or particle speed, lattice units
   void rotate();
+  void step_resolved(bool keep_fields);  // the step of physics.coupling: resolved
+  // The step's end, for either coupling: momentum and mass diagnostics, the remedies, the guards.
+  void end_step(ModuleClock& clock);
+  double forced_volume() const;  // the liquid volume the uniform body force acts on
   RunSpec spec_;
   LatticeUnits lu_;
   Lattice lattice_;
   Particles p_;
   SpatialOrder order_;  // storage order of p_ (re-sorted every SpatialOrder::kInterval steps)
-  Coupling coupling_;
+  std::optional<Coupling> coupling_;        // unresolved
+  std::optional<ImmersedBoundary> ib_;      // resolved
+  std::vector<double> liquid_, solids_;     // resolved: liquid fraction of the last sample, solids of a snapshot
   DragLaw drag_;
   std::optional<NeighbourSearch> neighbours_;
   std::optional<SoftSphereContact> contacts_;

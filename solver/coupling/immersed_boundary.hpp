@@ -1,0 +1,118 @@
+// Resolved coupling (issue 20): spheres of 8-24 cells on the same lattice, by a direct-forcing
+// immersed boundary (Uhlmann 2005, with the multi-direct forcing of Luo et al. 2007 / Breugem 2012).
+// Assumes a fully periodic box (the cell indices wrap on every axis).
+//
+// Each sphere carries N_L Lagrangian markers on a sphere of radius R - r_d (retracted by r_d = 0.3
+// Delta, Breugem 2012), spaced about one cell apart: N_L = round(pi/3 (12 R_m^2 + 1)), each
+// standing for a shell volume dV = pi/3 (12 R_m^2 + 1) / N_L ~ Delta^3. The regularised delta
+// function is Roma et al.'s (1999) three-point kernel (27 cells per marker), the same for
+// interpolation and spreading, so what the markers take from the liquid is what it receives.
+//
+// The step's force field makes the collision's velocity (j + F/2)/rho of Guo's forcing equal the
+// rigid-body velocity U + w x r at the markers, with rho = 1 (the lattice's density departs from 1
+// by ~Ma^2, 1e-3): each of the forcing iterations interpolates the liquid velocity u* = u_bare +
+// b/2 + F/2, adds dF_l = 2 (U_l - u*(X_l)) to the marker's force and spreads dF_l dV to F.
+// The liquid exerts on the sphere H = -sum_l F_l dV and the torque -sum_l r_l x F_l dV.
+//
+// Sums in a fixed order: each marker's interpolation reads fixed cells; spreading goes by z slabs
+// of at least d + 4 cells in two colours (even slabs, then odd ones: slabs of one colour touch
+// disjoint cells), each slab's spheres in storage order on one thread. So any thread count gives
+// the same bytes.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "lattice/lattice.hpp"
+#include "particles/particles.hpp"
+
+namespace slurry {
+
+// Roma, Peskin & Berger (1999) three-point regularised delta, r in cells (support |r| < 1.5).
+inline double roma_delta(double r) {
+  r = r < 0 ? -r : r;
+  if (r <= 0.5) return (1.0 + std::sqrt(1.0 - 3.0 * r * r)) / 3.0;
+  if (r < 1.5) {
+    const double s = 1.0 - r;
+    return (5.0 - 3.0 * r - std::sqrt(std::max(0.0, 1.0 - 3.0 * s * s))) / 6.0;
+  }
+  return 0.0;
+}
+
+class ImmersedBoundary {
+ public:
+  // r_d / Delta: the hydrodynamic-radius calibration, the same for every run. Breugem (2012) retracts
+  // by 0.3 Delta; here that leaves the Stokes drag of a simple-cubic array 6.6% above Zick & Homsy
+  // (1982) at phi = 0.125, d = 12.4 Delta (K = 4.575 for 4.292). 0.42 Delta, fitted at that point,
+  // gives +0.1% there and, unfitted, +0.6% at phi = 0.216, d = 11.9 Delta; +3.7/+5.0% at d ~ 8 and
+  // -1.1/-1.3% at d ~ 16 (tests/validation_resolved.cpp, docs/method.md "Resolved coupling").
+  static constexpr double kRetraction = 0.42;
+  // Forcing iterations: the drag grows with them as the no-slip condition converges (simple-cubic
+  // array, phi = 0.125, d = 12.4 Delta: K = 3.81 / 4.20 / 4.29 after 1 / 2 / 3); the retraction above
+  // is fitted with 3, which costs 3 interpolations and spreadings per marker and step.
+  static constexpr int kForcingIterations = 3;
+  ImmersedBoundary(LatticeGrid grid, double d);
+  // N_L of a sphere of diameter d cells (slurry info, the memory estimate).
+  static int markers_for(double d) { return std::max(1, int(std::lround(shell_volume(d)))); }
+  static double shell_volume(double d) {  // a shell one cell thick around the marker sphere, Delta^3
+    const double rm = 0.5 * d - kRetraction;
+    return M_PI / 3.0 * (12.0 * rm * rm + 1.0);
+  }
+
+  int markers_per_sphere() const { return int(ux_.size()); }
+  double marker_volume() const { return dv_; }
+  double marker_radius() const { return rm_; }
+
+  // The step's force field (force_x() ...) for the spheres p at their positions, given the bare
+  // liquid velocity (j/rho at the start of the step; overwritten with u*) and the uniform body force
+  // b of the step. Implicit in the spheres' velocities: each iteration's force increment also changes
+  // the sphere's velocity and angular velocity by -sum dF dV / mass and the torque / inertia (the
+  // impulse the liquid takes, the sphere loses), so that at the end the markers move with the liquid
+  // they hold. An explicit force (forces computed at the old velocity) diverges in two steps at tau ~
+  // 4 (Re_inf 0.05), where one step's forcing moves more liquid than the sphere's excess mass.
+  // inv_mass = 0: the sphere's velocity is held (a fixed or driven sphere). p.w* are left alone when
+  // empty (no rotation). Sets the force and torque of the step on each sphere.
+  void force(Particles& p, std::vector<double>& ux, std::vector<double>& uy, std::vector<double>& uz,
+             const double body[3], double inv_mass, double inv_inertia);
+  const double* force_x() const { return fx_.data(); }
+  const double* force_y() const { return fy_.data(); }
+  const double* force_z() const { return fz_.data(); }
+  // Per sphere, of the last force(): force and torque the liquid exerts on it (lattice units).
+  std::vector<double> hx, hy, hz, tx, ty, tz;
+  // Largest |U_l - u*(X_l)| over markers after the last iteration (Delta/Delta_t): how well the
+  // no-slip condition holds.
+  double slip_residual() const { return residual_; }
+
+  // Liquid volume fraction per cell, 1 - sum of the spheres' solid fraction clamp(R + 1/2 - r, 0, 1)
+  // (r the distance of the cell centre), each sphere's cells scaled to sum to its volume exactly.
+  void liquid_fraction(const Particles& p, std::vector<double>& out) const;
+  // Per sphere: the liquid velocity averaged over the cube of side `side` around its centre,
+  // weighted by the liquid fraction (the resolved analogue of the unresolved u_seen; box filter with
+  // exact partial cells at the faces). Serial; for the samples.
+  void filtered_velocity(const Particles& p, const std::vector<double>& liquid, const std::vector<double>& ux,
+                         double side, std::vector<double>& out) const;
+
+  std::size_t cell_bytes() const;
+  std::size_t particle_bytes() const;
+
+ public:
+  // A marker's 3 x 3 x 3 cells: weights and wrapped offsets along x, y (times nx), z (times nx ny).
+  struct Stencil { double w[9]; std::int64_t o[9]; };
+
+ private:
+  void stencil_of(double X, double Y, double Z, Stencil& s) const;
+  void spread_slab(int slab);
+  LatticeGrid grid_;
+  double d_, rm_, dv_;
+  std::vector<double> ux_, uy_, uz_;  // unit marker directions (Fibonacci sphere)
+  std::vector<double> fx_, fy_, fz_;  // force field of the step
+  std::vector<double> dfx_, dfy_, dfz_;  // per sphere and marker: this iteration's force increment
+  std::vector<Stencil> stencils_;        // per sphere and marker, for the step
+  int slabs_ = 1;
+  std::vector<int> slab_start_, slab_members_, slab_of_;  // spheres per slab (counting sort, storage order)
+  double residual_ = 0;
+  std::vector<double>* u_work_[3] = {nullptr, nullptr, nullptr};
+};
+
+}  // namespace slurry
