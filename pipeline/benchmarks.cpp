@@ -68,6 +68,17 @@ bool same(const std::string& a, const std::string& b, double tol) {
   return std::abs(u - v) <= tol * std::max(std::abs(u), std::abs(v));
 }
 
+// Unknown keys of a map (the set or one entry) -> SpecError naming the closest allowed key.
+void check_keys(const YAML::Node& n, const std::vector<std::string>& allowed, const char* what, const std::string& file) {
+  if (!n.IsMap()) throw SpecError(fmt::format("{}: a {} must be a map of keys ({} ...)", where(n, file), what, allowed[0]));
+  for (auto it : n) {
+    std::string k = key_name(it.first, file);
+    if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
+      throw SpecError(fmt::format("{}: unknown {} key '{}' (did you mean '{}'?)", where(it.first, file), what, k,
+                                  closest(k, allowed)));
+  }
+}
+
 bool matches(const std::map<std::string, std::string>& m, const FlatSpec& spec, double tol) {
   for (auto& [k, v] : m) {
     auto it = spec.find(k);
@@ -85,12 +96,9 @@ BenchmarkSet parse_benchmark(const std::string& text, const std::string& file) {
   static const std::vector<std::string> allowed{"name", "kind", "description", "source", "model", "observable",
                                                 "definition", "rel_error", "applies", "validity", "entries",
                                                 "match_rel_tol"};
-  for (auto it : r) {
-    std::string k = key_name(it.first, file);
-    if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
-      throw SpecError(fmt::format("{}: unknown benchmark key '{}' (did you mean '{}'?)", where(it.first, file), k,
-                                  closest(k, allowed)));
-  }
+  static const std::vector<std::string> entry_keys{"match", "observable", "value", "error", "definition", "source",
+                                                   "n_eff", "run", "spec", "spec_hash", "solver_version", "command"};
+  check_keys(r, allowed, "benchmark", file);
   b.name = r["name"].as<std::string>();
   b.kind = r["kind"].as<std::string>("");
   b.description = r["description"].as<std::string>("");
@@ -109,6 +117,8 @@ BenchmarkSet parse_benchmark(const std::string& text, const std::string& file) {
     }
   if (auto e = r["entries"])
     for (auto x : e) {
+      check_keys(x, entry_keys, "entry", file);
+      if (!x["value"]) throw SpecError(where(x, file) + ": entry without 'value' (the reference value, a number)");
       BenchEntry be;
       be.observable = x["observable"].as<std::string>(b.observable);
       be.value = x["value"].as<double>();
@@ -116,6 +126,12 @@ BenchmarkSet parse_benchmark(const std::string& text, const std::string& file) {
       be.definition = x["definition"].as<std::string>(b.definition);
       be.source = x["source"].as<std::string>(b.source);
       be.match = read_match(x["match"], file);
+      be.n_eff = x["n_eff"].as<double>(NAN);
+      be.run = x["run"].as<std::string>("");
+      be.spec = x["spec"].as<std::string>("");
+      be.spec_hash = x["spec_hash"].as<std::string>("");
+      be.solver_version = x["solver_version"].as<std::string>("");
+      be.command = x["command"].as<std::string>("");
       b.entries.push_back(be);
     }
   if (!b.model.empty() && b.model != "a3_uniform_mapping" && b.model != "richardson_zaki" &&
@@ -140,6 +156,44 @@ std::string default_benchmark_dir() {
   return std::string(SLURRY_SOURCE_DIR) + "/reports/benchmarks";
 }
 
+std::optional<Reference> reference_for(const BenchmarkSet& b, const FlatSpec& spec, const std::string& observable) {
+  std::optional<Reference> out;
+  double sum = 0, err2 = 0;
+  int n = 0;
+  for (auto& ref : references_for(b, spec)) {
+    if (ref.observable != observable) continue;
+    if (!out) out = ref;
+    else if (out->run != ref.run) out->run.clear();  // several runs: no single one to name
+    sum += ref.value, err2 += ref.error * ref.error, ++n;
+  }
+  if (out) out->value = sum / n, out->error = std::sqrt(err2) / n;
+  return out;
+}
+
+bool computed_by_this_project(const BenchmarkSet& b) {
+  std::string s = b.source;
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s.find("slurry") != std::string::npos;
+}
+
+std::vector<const BenchmarkSet*> resolved_preference(const std::vector<BenchmarkSet>& b) {
+  auto rank = [](const BenchmarkSet& s) { return computed_by_this_project(s) ? 0 : s.name == "paper_resolved" ? 1 : 2; };
+  std::vector<const BenchmarkSet*> out;
+  for (auto& s : b)
+    if (s.kind == "resolved_simulation") out.push_back(&s);
+  std::stable_sort(out.begin(), out.end(), [&](auto* x, auto* y) {
+    return rank(*x) != rank(*y) ? rank(*x) < rank(*y) : x->name < y->name;
+  });
+  return out;
+}
+
+std::optional<Reference> preferred_resolved_reference(const std::vector<BenchmarkSet>& b, const FlatSpec& spec,
+                                                      const std::string& observable) {
+  for (auto* s : resolved_preference(b))
+    if (auto r = reference_for(*s, spec, observable)) return r;
+  return std::nullopt;
+}
+
 std::vector<Reference> references_for(const BenchmarkSet& b, const FlatSpec& spec) {
   std::vector<Reference> out;
   std::string note;
@@ -151,7 +205,7 @@ std::vector<Reference> references_for(const BenchmarkSet& b, const FlatSpec& spe
   if (b.model.empty()) {
     for (auto& e : b.entries)
       if (matches(e.match, spec, b.match_rel_tol))
-        out.push_back({b.name, b.kind, e.observable, e.definition, e.source, note, e.value, e.error});
+        out.push_back({b.name, b.kind, e.observable, e.definition, e.source, note, e.value, e.error, e.run});
     return out;
   }
   if (!matches(b.applies, spec, b.match_rel_tol)) return out;
@@ -169,7 +223,7 @@ std::vector<Reference> references_for(const BenchmarkSet& b, const FlatSpec& spe
   } else if (b.model == "garside_al_dibouni") {
     v = garside_al_dibouni(phi, re);
   }
-  out.push_back({b.name, b.kind, b.observable, def, b.source, note, v, b.rel_error * v});
+  out.push_back({b.name, b.kind, b.observable, def, b.source, note, v, b.rel_error * v, ""});
   return out;
 }
 

@@ -2,7 +2,9 @@
 // simulations, the paper, later this project's own sets) and computed models (eq. A3, hindered-
 // settling correlations) with ranges of validity. Format: reports/benchmarks/README.md.
 #pragma once
+#include <cmath>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +17,11 @@ struct BenchEntry {
   std::string observable, definition, source;
   double value = 0, error = 0;
   std::map<std::string, std::string> match;  // key path -> canonical value
+  // Provenance of a value computed by this project (`campaign benchmark export`); optional, empty
+  // (n_eff NaN) in hand-written sets: effective samples behind `value`, the run id, its spec.yaml
+  // and the FNV-1a 64 of its canonical text, the solver version and the command that ran it.
+  double n_eff = NAN;
+  std::string run, spec, spec_hash, solver_version, command;
 };
 
 struct BenchmarkSet {
@@ -31,12 +38,25 @@ struct BenchmarkSet {
 struct Reference {
   std::string set, kind, observable, definition, source, note;
   double value = 0, error = 0;
+  std::string run;  // the entry's run id (sets exported by this project), else empty
 };
 
 std::vector<BenchmarkSet> load_benchmarks(const std::string& dir);
 BenchmarkSet parse_benchmark(const std::string& yaml_text, const std::string& file);
 // References of one set for a run's resolved spec (none if it does not match).
 std::vector<Reference> references_for(const BenchmarkSet& b, const FlatSpec& spec);
+// The reference of one observable: the mean of the set's entries matching the run (several runs or
+// seeds at that point), error sqrt(sum e^2)/n; nullopt where none matches.
+std::optional<Reference> reference_for(const BenchmarkSet& b, const FlatSpec& spec, const std::string& observable);
+// A set computed by this project: its source names it ("slurry", any case).
+bool computed_by_this_project(const BenchmarkSet& b);
+// The resolved_simulation sets in the order `cost` and `report` try them by default: this project's
+// own (by name), then paper_resolved, then any other.
+std::vector<const BenchmarkSet*> resolved_preference(const std::vector<BenchmarkSet>& b);
+// The `observable` reference (reference_for) of the first set of resolved_preference() that has one
+// for the run; nullopt where none has.
+std::optional<Reference> preferred_resolved_reference(const std::vector<BenchmarkSet>& b, const FlatSpec& spec,
+                                                      const std::string& observable);
 // Default benchmark directory: $SLURRY_BENCHMARKS or <source>/reports/benchmarks.
 std::string default_benchmark_dir();
 

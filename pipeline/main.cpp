@@ -14,7 +14,9 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "benchmark_export.hpp"
 #include "benchmarks.hpp"
+#include "calibrate.hpp"
 #include "campaign_spec.hpp"
 #include "database.hpp"
 #include "executor.hpp"
@@ -123,6 +125,14 @@ std::pair<std::string, ExecutorOptions> resolve_executor(const ExecFlags& f, con
   if (!named && !stored.first.empty() && stored.first != "local")
     spdlog::info("executor {} (as at the last submit; --executor local to run here)", name);
   return {name, o};
+}
+
+// A campaign spec as `campaign submit` takes it: relative to the source tree or the working
+// directory where it lies inside one of them, else absolute.
+std::string submit_path(const std::string& spec) {
+  for (const std::string base : {std::string(SLURRY_SOURCE_DIR), fs::current_path().string()})
+    if (std::string rel = relative_if_inside(spec, base); rel != spec) return rel;
+  return spec;
 }
 
 SubmitOptions make_opts(const Globals& g, const char* argv0, bool need_solver) {
@@ -275,8 +285,25 @@ int main(int argc, char** argv) {
 
   auto* cost = app.add_subcommand("cost", "Core-seconds per d/u_inf against error, per setting, with the Pareto front");
   cost->add_option("campaign", camp, "Campaign name or spec")->required();
-  cost->add_option("--benchmark", bench, "Benchmark for the error column (default paper_resolved, then eq. A3, then Garside & Al-Dibouni)");
+  cost->add_option("--benchmark", bench, "Benchmark for the error column (default: a resolved set that matches, this project's own before paper_resolved; then eq. A3, then Garside & Al-Dibouni)");
   cost->add_option("--format", format, "table|csv|json|md");
+
+  std::string weights, set_name;
+  bool force = false;
+  auto* calibrate_cmd = app.add_subcommand("calibrate", "Per d/Delta, the lambda/d closest to a benchmark set over slip and fluctuations, with its cost");
+  calibrate_cmd->add_option("campaign", camp, "Campaign name or spec")->required();
+  calibrate_cmd->add_option("--benchmark", bench, "Benchmark set (default: this project's resolved set that matches, then paper_resolved)");
+  calibrate_cmd->add_option("--weights", weights, "Observables of the norm and their weights (default us=1,ux=1,uyz=1,upx=1,upyz=1)");
+  calibrate_cmd->add_option("--format", format, "table|csv|json|md");
+
+  auto* benchmark_cmd = app.add_subcommand("benchmark", "Benchmark sets from a campaign's runs");
+  benchmark_cmd->require_subcommand(1);
+  auto* bexport = benchmark_cmd->add_subcommand("export", "Write the done runs' statistics as a benchmark set NAME.yaml");
+  bexport->add_option("campaign", camp, "Campaign name or spec")->required();
+  bexport->add_option("--name", set_name, "Name of the set (letters, digits, _ and -; the file is NAME.yaml)")->required();
+  bexport->add_option("--out", out_dir, "Directory (default --benchmarks, else $SLURRY_BENCHMARKS or reports/benchmarks)");
+  bexport->add_option("--where", where, "Only the runs passing this filter (the stable columns of `results`)");
+  bexport->add_flag("--force", force, "Overwrite an existing NAME.yaml");
 
   auto* report = app.add_subcommand("report", "Markdown report with tables and PNG plots (gnuplot)");
   report->add_option("campaign", camp, "Campaign name or spec")->required();
@@ -450,10 +477,22 @@ int main(int argc, char** argv) {
                                  fmt_num(c->peak_rss_bytes), fmt_num(c->simulated), c->attempts);
       return kOk;
     }
-    if (*results || *compare || *cost || *report) {
+    if (*results || *compare || *cost || *report || *calibrate_cmd || *bexport) {
       Located l = locate(g, camp);
       Db db(l.db);
       auto v = load_views(db, l.name);
+      if (*bexport) {
+        ExportOptions eo;
+        eo.name = set_name;
+        eo.campaign = l.name;
+        eo.where = where;
+        eo.base_dir = fs::current_path().string();
+        eo.command = "campaign submit " + submit_path(l.spec ? l.spec->path : stored_spec(db, l.name).path);
+        const std::string path = write_benchmark(out_dir.empty() ? bench_dir() : out_dir, set_name,
+                                                 export_benchmark(filter_views(v, where), eo), force);
+        spdlog::info("wrote {} (benchmark set '{}'; `campaign compare {} --benchmark {}`)", path, set_name, l.name, set_name);
+        return kOk;
+      }
       if (*results) {
         Table full = filter_rows(results_table(v), where);
         if (!columns.empty()) std::cout << select_columns(full, columns).render(format);
@@ -469,6 +508,12 @@ int main(int argc, char** argv) {
         else std::cout << compare_headline(full) << "\n" << compare_view(full, keys).render("table")
                        << "\nvalue, reference: / u_inf (dimensionless) ± one standard error; dev_%: (value - reference) / reference\n"
                           "in %; z: the deviation over the combined error. Source and every column: --format md|csv|json.\n";
+        return kOk;
+      }
+      if (*calibrate_cmd) {
+        Calibration c = calibrate(v, b, bench, weights.empty() ? default_weights() : parse_weights(weights));
+        if (format != "table") std::cout << c.table.render(format);
+        else std::cout << calibrate_headline(c) << "\n" << calibrate_view(c).render("table") << "\n" << calibrate_legend();
         return kOk;
       }
       if (*cost) {

@@ -167,21 +167,40 @@ Table filter_rows(const Table& t, const std::string& where) {
   return out;
 }
 
+std::vector<RunView> filter_views(const std::vector<RunView>& v, const std::string& where) {
+  if (trim(where).empty()) return v;
+  const Table t = filter_rows(results_table(v), where);
+  std::set<std::string> keep;
+  for (auto& r : t.rows) keep.insert(r[0]);  // column "run"
+  std::vector<RunView> out;
+  for (auto& r : v)
+    if (keep.count(r.row.id)) out.push_back(r);
+  return out;
+}
+
+const BenchmarkSet& require_benchmark(const std::vector<BenchmarkSet>& b, const std::string& name) {
+  std::vector<std::string> names;
+  for (auto& s : b) {
+    if (s.name == name) return s;
+    names.push_back(s.name);
+  }
+  throw UsageError(fmt::format("--benchmark: unknown benchmark set '{}' (did you mean '{}'? the sets are the files of "
+                               "the benchmark directory, --benchmarks DIR)", name, closest(name, names)));
+}
+
+double core_s_per_d_over_u_inf(const RunView& r) {
+  if (!r.cost || !(r.cost->simulated > 0) || (r.row.state != "done" && r.row.state != "not_steady")) return NAN;
+  return r.cost->core_seconds / r.cost->simulated;
+}
+
 Table compare_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>& b, const std::string& only) {
   Table t;
   t.columns = {"run", "status"};
   auto keys = swept_keys(v);
   t.columns.insert(t.columns.end(), keys.begin(), keys.end());
   t.columns.insert(t.columns.end(), {"benchmark", "kind", "observable", "value", "err", "reference", "ref_err",
-                                     "deviation_pct", "z", "note", "source"});
-  bool found = only.empty();
-  for (auto& set : b)
-    if (set.name == only) found = true;
-  if (!found) {
-    std::vector<std::string> names;
-    for (auto& s : b) names.push_back(s.name);
-    throw UsageError(fmt::format("unknown benchmark '{}' (did you mean '{}'?)", only, closest(only, names)));
-  }
+                                     "deviation_pct", "z", "note", "source", "ref_run"});
+  if (!only.empty()) require_benchmark(b, only);
   for (auto& r : v)
     for (auto& set : b) {
       if (!only.empty() && set.name != only) continue;
@@ -191,17 +210,18 @@ Table compare_table(const std::vector<RunView>& v, const std::vector<BenchmarkSe
         for (auto& k : keys) row.push_back(r.spec.count(k) ? r.spec.at(k) : "");
         row.insert(row.end(), {set.name, set.kind, ref.observable});
         if (s) {
-          double dev = 100 * (s->mean - ref.value) / ref.value;
+          // No relative deviation from a reference of 0 (e.g. a fluctuation that vanishes).
+          double dev = ref.value != 0 ? 100 * (s->mean - ref.value) / ref.value : NAN;
           double sig = std::sqrt(s->err * s->err + ref.error * ref.error);
           // No z-score when both errors vanish (a deterministic run against an exact reference).
           bool has_sig = sig > 1e-9 * std::abs(ref.value);
-          row.insert(row.end(), {n4(s->mean), n4(s->err), n4(ref.value), n4(ref.error), fmt::format("{:+.3g}", dev),
+          row.insert(row.end(), {n4(s->mean), n4(s->err), n4(ref.value), n4(ref.error),
+                                 std::isnan(dev) ? "" : fmt::format("{:+.3g}", dev),
                                  has_sig ? fmt::format("{:+.2f}", (s->mean - ref.value) / sig) : ""});
         } else {
           row.insert(row.end(), {"", "", n4(ref.value), n4(ref.error), "", ""});
         }
-        row.push_back(ref.note);
-        row.push_back(ref.source);
+        row.insert(row.end(), {ref.note, ref.source, ref.run});
         t.add(row);
       }
     }
@@ -226,7 +246,7 @@ Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>&
   std::vector<Setting> settings;
   for (auto& r : v) {
     auto* s = r.stat("us");
-    if (!s || !r.cost || !(r.cost->simulated > 0) || (r.row.state != "done" && r.row.state != "not_steady")) continue;
+    if (!s || std::isnan(core_s_per_d_over_u_inf(r))) continue;
     std::vector<std::string> key;
     for (auto& k : setting_keys) key.push_back(r.spec.at(k));
     auto it = std::find_if(settings.begin(), settings.end(), [&](const Setting& x) { return x.key == key; });
@@ -244,13 +264,17 @@ Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>&
       settings.push_back(ns);
       it = settings.end() - 1;
     }
-    it->cost += r.cost->core_seconds / r.cost->simulated;
+    it->cost += core_s_per_d_over_u_inf(r);
     it->us += s->mean;
     it->err2 += s->err * s->err;
     it->n++;
   }
-  std::vector<std::string> order{benchmark.empty() ? "paper_resolved" : benchmark, "uniform_mapping_a3",
-                                 "garside_al_dibouni"};
+  // The benchmark named, else the resolved sets (this project's first, then the paper's); then the models.
+  std::vector<std::string> order;
+  if (!benchmark.empty()) order.push_back(require_benchmark(b, benchmark).name);
+  else
+    for (auto* set : resolved_preference(b)) order.push_back(set->name);
+  order.insert(order.end(), {"uniform_mapping_a3", "garside_al_dibouni"});
   for (auto& st : settings) {
     st.cost /= st.n;
     st.us /= st.n;
@@ -259,8 +283,8 @@ Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>&
       if (!std::isnan(st.ref)) break;
       for (auto& set : b)
         if (set.name == name)
-          for (auto& ref : references_for(set, st.spec))
-            if (ref.observable == "us" && std::isnan(st.ref)) st.bench = name, st.ref = ref.value, st.ref_err = ref.error;
+          if (auto ref = reference_for(set, st.spec, "us"); ref && std::isnan(st.ref))
+            st.bench = name, st.ref = ref->value, st.ref_err = ref->error;
     }
     if (!std::isnan(st.ref)) st.dev = 100 * (st.us - st.ref) / st.ref;
   }

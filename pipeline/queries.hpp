@@ -28,6 +28,12 @@ Table status_table(const std::vector<RunView>& v);
 Table results_table(const std::vector<RunView>& v);
 // "col OP value [and col OP value ...]" with OP in = == != < <= > >=. Throws UsageError.
 Table filter_rows(const Table& t, const std::string& where);
+// The runs whose rows of results_table pass filter_rows(where) (all for an empty filter).
+std::vector<RunView> filter_views(const std::vector<RunView>& v, const std::string& where);
+// The set of that name; UsageError naming it and the closest name otherwise.
+const BenchmarkSet& require_benchmark(const std::vector<BenchmarkSet>& b, const std::string& name);
+// A finished (done or not_steady) run's CPU core-seconds per d/u_inf simulated; NaN otherwise.
+double core_s_per_d_over_u_inf(const RunView& r);
 Table compare_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>& b, const std::string& only);
 Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>& b, const std::string& benchmark);
 

@@ -228,15 +228,12 @@ std::string write_report(const std::string& campaign, const std::vector<RunView>
     }
     std::string title;
     for (auto& k : keys) title += fmt::format("{}={} ", k.substr(k.rfind('.') + 1), r.spec.at(k));
-    // The paper's resolved us, with its error as a band, where it applies to this run.
+    // The resolved us (this project's set, else the paper's), with its error as a band, where it applies.
     std::string ref_band;
-    for (auto& set : b)
-      if (set.name == "paper_resolved")
-        for (auto& ref : references_for(set, r.spec))
-          if (ref.observable == "us")
-            ref_band = fmt::format("'+' u 1:({}):({}) w filledcurves fs transparent solid 0.2 noborder lc rgb 'gray' "
-                                   "t 'paper_resolved {} ± {}', ",
-                                   ref.value - ref.error, ref.value + ref.error, fmt_num(ref.value, 3), fmt_num(ref.error, 2));
+    if (auto ref = preferred_resolved_reference(b, r.spec, "us"))
+      ref_band = fmt::format("'+' u 1:({}):({}) w filledcurves fs transparent solid 0.2 noborder lc rgb 'gray' "
+                             "t '{} {} ± {}', ", ref->value - ref->error, ref->value + ref->error, ref->set,
+                             fmt_num(ref->value, 3), fmt_num(ref->error, 2));
     std::string body = fmt::format(
         "set title '{} {}'\nset xlabel 't u_inf/d'\nset ylabel 'velocity / u_inf'\nset key outside right\n"
         "set arrow from {},graph 0 to {},graph 1 nohead dt 2 lc rgb 'black'\n"
@@ -278,16 +275,23 @@ std::string write_report(const std::string& campaign, const std::vector<RunView>
       for (int i = 0; i < 4; ++i) plot_f[i] += fmt::format("'{}' u 1:{}:{} w yerrorlines t 'd/Delta={}', ", name, 6 + 2 * i, 7 + 2 * i, res);
     }
     // Reference lines for the base parameters of the first run.
-    std::string refs;
-    if (!v.empty())
+    // The resolved set's us and us_seen (this project's set, else the paper's), then the correlations.
+    std::vector<Reference> lines;
+    if (!v.empty()) {
+      for (auto o : {"us", "us_seen"})
+        if (auto ref = preferred_resolved_reference(b, v.front().spec, o)) lines.push_back(*ref);
       for (auto& set : b)
-        for (auto& ref : references_for(set, v.front().spec))
-          if (ref.observable == "us" && (set.name == "paper_resolved" || set.kind == "correlation")) {
-            if (ref.error > 0)  // the benchmark's band: reference ± its error
-              refs += fmt::format("'+' u 1:({}):({}) w filledcurves fs transparent solid 0.15 noborder lc rgb 'gray' t '{} ± {}', ",
-                                  ref.value - ref.error, ref.value + ref.error, set.name, fmt_num(ref.error, 2));
-            refs += fmt::format("{} w l dt 4 t '{} {}', ", ref.value, set.name, fmt_num(ref.value, 3));
-          }
+        if (set.kind == "correlation")
+          if (auto ref = reference_for(set, v.front().spec, "us")) lines.push_back(*ref);
+    }
+    std::string refs;
+    for (auto& ref : lines) {
+      const std::string what = ref.set + (ref.observable == "us" ? "" : " " + ref.observable);
+      if (ref.error > 0)  // the benchmark's band: reference ± its error
+        refs += fmt::format("'+' u 1:({}):({}) w filledcurves fs transparent solid 0.15 noborder lc rgb 'gray' t '{} ± {}', ",
+                            ref.value - ref.error, ref.value + ref.error, what, fmt_num(ref.error, 2));
+      refs += fmt::format("{} w l dt 4 t '{} {}', ", ref.value, what, fmt_num(ref.value, 3));
+    }
     FlatSpec uni = v.empty() ? FlatSpec{} : v.front().spec;
     if (!uni.empty()) {
       uni["numerics.lambda_over_d"] = "inf";
@@ -360,8 +364,8 @@ std::string write_report(const std::string& campaign, const std::vector<RunView>
   ccols.insert(ccols.end(), keys.begin(), keys.end());
   for (auto c : {"benchmark", "observable", "value", "err", "reference", "ref_err", "deviation_pct", "z", "note"}) ccols.push_back(c);
   md += "## Comparison with benchmarks\n\n" + md_escape_cols(cmp, ccols) + "\n";
-  md += "## Cost and accuracy\n\nCore-seconds per d/u_inf simulated; error against the benchmark (paper_resolved where it "
-        "applies, else eq. A3, else Garside & Al-Dibouni) and against the finest setting (largest d/Delta) of the same "
+  md += "## Cost and accuracy\n\nCore-seconds per d/u_inf simulated; error against the benchmark (a resolved set where one "
+        "applies: this project's own first, then paper_resolved; else eq. A3, else Garside & Al-Dibouni) and against the finest setting (largest d/Delta) of the same "
         "lambda/d; `pareto` marks the settings no other setting beats in both cost and error.\n\n" +
         cost.render("md") + "\n";
   md += "## Plots\n\n" + plots_md;

@@ -141,6 +141,12 @@ std::string fmt_num(double x, int sig) {
   return fmt::format("{:.{}g}", x, sig);
 }
 
+std::string relative_if_inside(const std::string& path, const std::string& base) {
+  if (base.empty()) return path;
+  auto rel = std::filesystem::path(path).lexically_normal().lexically_relative(std::filesystem::path(base).lexically_normal());
+  return rel.empty() || rel.begin()->string() == ".." ? path : rel.string();
+}
+
 double parse_fraction(const std::string& s) {
   std::string t = trim(s);
   bool pct = !t.empty() && t.back() == '%';

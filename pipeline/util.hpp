@@ -43,6 +43,8 @@ std::string closest(const std::string& word, const std::vector<std::string>& can
 std::string tail_file(const std::string& path, int lines);
 // Formats a double with `sig` significant digits ("" for NaN).
 std::string fmt_num(double x, int sig = 4);
+// `path` relative to `base` where it lies inside it, else `path` unchanged.
+std::string relative_if_inside(const std::string& path, const std::string& base);
 // "2%" -> 0.02, "0.02" -> 0.02. Throws UsageError.
 double parse_fraction(const std::string& s);
 
