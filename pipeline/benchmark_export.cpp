@@ -95,13 +95,12 @@ std::string export_benchmark(const std::vector<RunView>& v, const ExportOptions&
   y += "entries:\n";
   int n = 0;
   for (auto* r : done) {
-    const FlatSpec full = resolve(r->spec);
     std::vector<std::string> keys = benchmark_match_keys();
     if (!resolved)  // unresolved sets: the run's numerics too, else every setting would match every run
       for (auto& [k, val] : r->params)
         if (k != "run.seed" && std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
     std::string match;
-    for (auto& k : keys) match += fmt::format("{}{}: {}", match.empty() ? "" : ", ", k, full.at(k));
+    for (auto& k : keys) match += fmt::format("{}{}: {}", match.empty() ? "" : ", ", k, r->value(k));
     for (auto& obs : observables_of(*r)) {
       const StatRow& s = r->stats.at(obs);
       if (!std::isfinite(s.mean) || !std::isfinite(s.err)) {

@@ -117,13 +117,12 @@ Calibration calibrate(const std::vector<RunView>& v, const std::vector<Benchmark
   std::vector<Setting> settings;
   for (auto& r : v) {
     if (!finished(r)) continue;
-    const FlatSpec full = resolve(r.spec);
     std::vector<std::string> key;
-    for (auto& k : skeys) key.push_back(full.at(k));
+    for (auto& k : skeys) key.push_back(r.value(k));
     auto it = std::find_if(settings.begin(), settings.end(), [&](auto& s) { return s.key == key; });
     if (it == settings.end()) settings.push_back({key, {}, {}, {}, 0}), it = settings.end() - 1;
     std::string point;
-    for (auto& k : physical) point += full.at(k) + "|";
+    for (auto& k : physical) point += r.value(k) + "|";
     it->spec_of.emplace(point, &r);
     for (auto& [o, w] : c.weights)
       if (auto* s = r.stat(o)) it->points[point][o].add(s->mean, s->err);
@@ -165,7 +164,7 @@ Calibration calibrate(const std::vector<RunView>& v, const std::vector<Benchmark
     std::vector<std::string> row = s.key;
     row.insert(row.end(), {std::to_string(s.runs), std::to_string(s.points.size()),
                            s.cost.n ? fmt_num(s.cost.m(), 4) : "", pct(norm),
-                           norm > 0 ? pct(std::sqrt(var) / (wsum * norm), 2) : ""});
+                           norm > 0 ? pct(std::sqrt(var) / (wsum * norm)) : ""});
     for (auto& [o, w] : c.weights) row.push_back(dev.count(o) ? pct(dev[o].m()) : "");
     std::string note;
     for (auto& [o, n] : missing) note += fmt::format("{}{} missing at {} point(s)", note.empty() ? "" : "; ", o, n);

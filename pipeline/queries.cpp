@@ -18,6 +18,13 @@ const StatRow* RunView::stat(const std::string& o) const {
   return it == stats.end() ? nullptr : &it->second;
 }
 
+std::string RunView::value(const std::string& key) const {
+  auto it = spec.find(key);
+  if (it != spec.end()) return it->second;
+  static const FlatSpec defaults = resolve({});
+  return defaults.at(key);
+}
+
 std::vector<RunView> load_views(Db& db, const std::string& campaign) {
   std::vector<RunView> out;
   for (auto& r : db.runs(campaign)) {

@@ -19,6 +19,8 @@ struct RunView {
   std::map<std::string, StatRow> stats;
   std::optional<CostRow> cost;
   const StatRow* stat(const std::string& o) const;
+  // The run's value of a key; the schema's default where its spec (an older schema's) lacks it.
+  std::string value(const std::string& key) const;
 };
 
 std::vector<RunView> load_views(Db& db, const std::string& campaign);

@@ -13,7 +13,7 @@ function(pipeline_test name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 foreach(t pipe_unit_expansion pipe_unit_identity pipe_unit_statistics pipe_unit_benchmarks pipe_unit_database
-          pipe_unit_tables)
+          pipe_unit_tables pipe_unit_benchmark_export pipe_unit_calibrate)
   pipeline_test(${t} unit)
 endforeach()
 # The end-to-end tests need python3 (standard library only) for the fake solver.
