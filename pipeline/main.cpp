@@ -277,24 +277,24 @@ int main(int argc, char** argv) {
   auto* columns_opt = results->add_option("--columns", columns, "Only these columns, by their stable names (e.g. run,us,us_err,tau_int_us)");
   results->add_flag("--all", all_columns, "Every column (the stable names of CSV/JSON)")->excludes(columns_opt);
 
-  auto* compare = app.add_subcommand("compare", "Each run against the benchmark values matching its parameters");
-  compare->add_option("campaign", camp, "Campaign name or spec")->required();
-  compare->add_option("--benchmark", bench, "Only this benchmark set");
-  compare->add_option("--format", format, "table|csv|json|md");
+  // compare, cost, calibrate: a campaign against a benchmark set, in a format.
+  auto against_benchmark = [&](const char* name, const char* what, const char* bench_help) {
+    auto* c = app.add_subcommand(name, what);
+    c->add_option("campaign", camp, "Campaign name or spec")->required();
+    c->add_option("--benchmark", bench, bench_help);
+    c->add_option("--format", format, "table|csv|json|md");
+    return c;
+  };
+  auto* compare = against_benchmark("compare", "Each run against the benchmark values matching its parameters", "Only this benchmark set");
   compare->add_option("--where", where, "Filter rows");
-
-  auto* cost = app.add_subcommand("cost", "Core-seconds per d/u_inf against error, per setting, with the Pareto front");
-  cost->add_option("campaign", camp, "Campaign name or spec")->required();
-  cost->add_option("--benchmark", bench, "Benchmark for the error column (default: a resolved set that matches, this project's own before paper_resolved; then eq. A3, then Garside & Al-Dibouni)");
-  cost->add_option("--format", format, "table|csv|json|md");
-
+  auto* cost = against_benchmark("cost", "Core-seconds per d/u_inf against error, per setting, with the Pareto front",
+                                 "Benchmark for the error column (default: a resolved set that matches, this project's own "
+                                 "before paper_resolved; then eq. A3, then Garside & Al-Dibouni)");
   std::string weights, set_name;
   bool force = false;
-  auto* calibrate_cmd = app.add_subcommand("calibrate", "Per d/Delta, the lambda/d closest to a benchmark set over slip and fluctuations, with its cost");
-  calibrate_cmd->add_option("campaign", camp, "Campaign name or spec")->required();
-  calibrate_cmd->add_option("--benchmark", bench, "Benchmark set (default: this project's resolved set that matches, then paper_resolved)");
+  auto* calibrate_cmd = against_benchmark("calibrate", "Per d/Delta, the lambda/d closest to a benchmark set over slip and fluctuations, with its cost",
+                                          "Benchmark set (default: this project's resolved set that matches, then paper_resolved)");
   calibrate_cmd->add_option("--weights", weights, "Observables of the norm and their weights (default us=1,ux=1,uyz=1,upx=1,upyz=1)");
-  calibrate_cmd->add_option("--format", format, "table|csv|json|md");
 
   auto* benchmark_cmd = app.add_subcommand("benchmark", "Benchmark sets from a campaign's runs");
   benchmark_cmd->require_subcommand(1);
