@@ -96,6 +96,8 @@ Weights parse_weights(const std::string& text) {
 
 Calibration calibrate(const std::vector<RunView>& v, const std::vector<BenchmarkSet>& b, const std::string& benchmark,
                       const Weights& weights) {
+  if (std::none_of(v.begin(), v.end(), finished))
+    throw UsageError(fmt::format("no finished run (done or not_steady, with statistics) to calibrate ({})", state_counts(v)));
   Calibration c;
   const BenchmarkSet& set = choose_set(v, b, benchmark);
   c.set = set.name;
@@ -198,11 +200,15 @@ std::string calibrate_headline(const Calibration& c) {
   const int res = t.col(kRes), lam = t.col(kLam), norm = t.col("norm_pct"), err = t.col("norm_err_pct"),
             cost = t.col("core_s_per_d_over_u_inf"), best = t.col("best");
   int n = 0;
-  for (auto& r : t.rows)
-    if (r[best] == "yes")
-      s += fmt::format("best at d/Delta = {}: lambda/d = {} (norm {}%, {} core-s per d/u_inf)\n", r[res], r[lam],
+  for (auto& r : t.rows) {
+    if (r[best] != "yes") continue;
+    std::string group = "d/Delta = " + r[res];  // and the other setting keys, between lambda/d and runs
+    for (int i = lam + 1; i < t.col("runs"); ++i) group += fmt::format(", {} = {}", t.columns[i], r[i]);
+    s += fmt::format("best at {}: lambda/d = {} (norm {}%, {} core-s per d/u_inf)\n", group, r[lam],
                        value_pm(std::stod(r[norm]), r[err].empty() ? NAN : std::stod(r[err])),
-                       r[cost].empty() ? "?" : r[cost]), ++n;
+                       r[cost].empty() ? "?" : r[cost]);
+    ++n;
+  }
   if (n == 0) s += "No setting has a norm yet: no finished run has the weighted observables at a point of the set.\n";
   return s;
 }

@@ -13,6 +13,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "calibrate.hpp"
 #include "series.hpp"
 #include "util.hpp"
 #include "views.hpp"
@@ -201,6 +202,16 @@ std::string write_report(const std::string& campaign, const std::vector<RunView>
     md += "\n![cost against accuracy](cost_accuracy.png)\n\nEach point is a setting (swept keys without `run.seed`); error bars: one "
           "standard error of `us` in % of the reference; red: the Pareto front (no other setting is both cheaper and more "
           "accurate). Reproduce: `campaign report " + campaign + "`; the data is `cost_accuracy.dat`.\n";
+  // Per d/Delta, the lambda/d closest to the resolved set (where the campaign sweeps it and one matches).
+  if (std::find(keys.begin(), keys.end(), "numerics.lambda_over_d") != keys.end()) {
+    try {
+      Calibration cal = calibrate(v, b, "", default_weights());
+      md += "\n## Calibration of lambda/d\n\n```\n" + calibrate_headline(cal) + "```\n\n" + calibrate_view(cal).render("md") +
+            "\n" + calibrate_legend() + "Reproduce: `campaign calibrate " + campaign + "`.\n";
+    } catch (const UsageError& e) {
+      md += "\n## Calibration of lambda/d\n\nNot computed: " + std::string(e.what()) + ".\n";
+    }
+  }
   md += "\n# Detail\n\n";
   std::map<std::string, int> counts;
   for (auto& r : v) counts[r.row.state]++;

@@ -11,6 +11,7 @@
 
 #include "calibrate.hpp"
 #include "pipe_test_util.hpp"
+#include "report.hpp"
 #include "util.hpp"
 
 using namespace slurry::pipe;
@@ -93,6 +94,10 @@ TEST(Calibrate, TheArgminPerResolutionIsTheConstructedBestWidth) {
   EXPECT_NE(head.find("best at d/Delta = 1: lambda/d = 2 "), std::string::npos) << head;
   EXPECT_NE(head.find("best at d/Delta = 2: lambda/d = 1.5 "), std::string::npos) << head;
   EXPECT_NE(head.find("us 1, ux 1, uyz 1, upx 1, upyz 1"), std::string::npos) << "the weights are printed:\n" << head;
+  // The report carries the same answer.
+  const std::string md = read_file(write_report("u", load_views(db, "u"), {ref_set("slurry_test", "slurry")}, t.path + "/report"));
+  EXPECT_NE(md.find("## Calibration of lambda/d"), std::string::npos);
+  EXPECT_NE(md.find("best at d/Delta = 2: lambda/d = 1.5 "), std::string::npos) << md;
 }
 
 TEST(Calibrate, OneWeightedObservableGivesItsDeviationAndError) {
