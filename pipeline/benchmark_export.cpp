@@ -83,7 +83,7 @@ std::string export_benchmark(const std::vector<RunView>& v, const ExportOptions&
                                  o.campaign, n_resolved, done.size() - n_resolved));
   const bool resolved = n_resolved > 0;
   std::string y = fmt::format(
-      "# Written by `campaign benchmark export {} --name {}{}` on {}; reference format: README.md here.\n"
+      "# Written by `campaign benchmark export {} --name {}{}` on {}; format: reports/benchmarks/README.md.\n"
       "name: {}\nkind: {}\n", o.campaign, o.name, o.where.empty() ? "" : " --where '" + o.where + "'", now_iso(), o.name,
       resolved ? "resolved_simulation" : "unresolved_simulation");
   y += "description: " + q(fmt::format("{} simulations of this project: the {} done run(s) of campaign {}{}, one entry per "

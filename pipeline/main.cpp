@@ -487,7 +487,8 @@ int main(int argc, char** argv) {
         eo.campaign = l.name;
         eo.where = where;
         eo.base_dir = fs::current_path().string();
-        eo.command = "campaign submit " + submit_path(l.spec ? l.spec->path : stored_spec(db, l.name).path);
+        auto info = db.campaign_info(l.name);  // [0]: the spec file as submitted
+        eo.command = "campaign submit " + submit_path(l.spec ? l.spec->path : info ? (*info)[0] : l.name + ".yaml");
         const std::string path = write_benchmark(out_dir.empty() ? bench_dir() : out_dir, set_name,
                                                  export_benchmark(filter_views(v, where), eo), force);
         spdlog::info("wrote {} (benchmark set '{}'; `campaign compare {} --benchmark {}`)", path, set_name, l.name, set_name);
