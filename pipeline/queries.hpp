@@ -19,6 +19,8 @@ struct RunView {
   std::map<std::string, StatRow> stats;
   std::optional<CostRow> cost;
   const StatRow* stat(const std::string& o) const;
+  // The run's value of a key; the schema's default where its spec (an older schema's) lacks it.
+  std::string value(const std::string& key) const;
 };
 
 std::vector<RunView> load_views(Db& db, const std::string& campaign);
@@ -28,6 +30,12 @@ Table status_table(const std::vector<RunView>& v);
 Table results_table(const std::vector<RunView>& v);
 // "col OP value [and col OP value ...]" with OP in = == != < <= > >=. Throws UsageError.
 Table filter_rows(const Table& t, const std::string& where);
+// The runs whose rows of results_table pass filter_rows(where) (all for an empty filter).
+std::vector<RunView> filter_views(const std::vector<RunView>& v, const std::string& where);
+// The set of that name; UsageError naming it and the closest name otherwise.
+const BenchmarkSet& require_benchmark(const std::vector<BenchmarkSet>& b, const std::string& name);
+// A finished (done or not_steady) run's CPU core-seconds per d/u_inf simulated; NaN otherwise.
+double core_s_per_d_over_u_inf(const RunView& r);
 Table compare_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>& b, const std::string& only);
 Table cost_table(const std::vector<RunView>& v, const std::vector<BenchmarkSet>& b, const std::string& benchmark);
 
