@@ -193,3 +193,21 @@ TEST(Lubrication, LoadedColumnOfTouchingSpheresDoesNotSinkIn) {
   EXPECT_NEAR(late_max, static_bottom, 0.02 * static_bottom);
   EXPECT_LT(max_overlap, 2.0 * static_bottom);
 }
+
+// Resolved coupling: the law acts below one grid spacing only, as the unresolved law minus its value
+// there (the lattice resolves the gap's flow above it): zero at and above s_c, continuous at s_c,
+// the same 1/s singularity, and the same saturation at d/100.
+TEST(Lubrication, BelowTheGridScaleOnlyWithACutOffGap) {
+  const double d = 12.0, nu = 0.3;
+  Lubrication unresolved{nu}, resolved{nu};
+  resolved.cutoff_gap = 1.0;
+  EXPECT_EQ(resolved.coefficient(1.0, d), 0.0);
+  EXPECT_EQ(resolved.coefficient(1.5, d), 0.0);
+  EXPECT_LT(resolved.coefficient(0.999999, d), 1e-4 * resolved.coefficient(0.5, d));  // continuous at s_c
+  EXPECT_GT(unresolved.coefficient(1.0, d), 0.0);  // d/10 = 1.2 Delta: the unresolved law still acts at 1 Delta
+  // the difference of the two laws is the constant 3/8 pi nu d^2 (1/s_c - 10/d) wherever both act
+  const double shift = 3.0 / 8.0 * M_PI * nu * d * d * (1.0 / 1.0 - 10.0 / d);
+  for (double s : {0.05, 0.2, 0.5, 0.9})
+    EXPECT_NEAR(unresolved.coefficient(s, d) - resolved.coefficient(s, d), shift, 1e-9 * shift) << "s " << s;
+  EXPECT_EQ(resolved.coefficient(0.0, d), resolved.coefficient(0.01 * d, d));  // saturated
+}

@@ -63,9 +63,13 @@ TEST_P(ZickHomsy, DragOfASimpleCubicArray) {
   EXPECT_LT(std::abs(err), tol) << "K " << K;
 }
 
-// Zick & Homsy (1982), Table 2, simple cubic: K = 4.292 at phi = 0.125, 7.442 at 0.216.
+// Zick & Homsy (1982), Table 2, simple cubic: K = 4.292 at phi = 0.125, 7.442 at 0.216; and the dilute
+// limit, one sphere of d = 12 Delta in a cube of 45 cells (phi = 0.01), against Hasimoto's (1959)
+// series K = 1 / (1 - 1.7601 phi^(1/3) + phi - 1.5593 phi^2) = 1.585 (its next terms are O(phi^(8/3)),
+// ~1e-5 here).
 INSTANTIATE_TEST_SUITE_P(Resolutions, ZickHomsy,
-                         ::testing::Values(ArrayCase{0.125, 13, 4.292}, ArrayCase{0.125, 20, 4.292},
+                         ::testing::Values(ArrayCase{0.01, 45, 1.0 / (1.0 - 1.7601 * std::cbrt(0.01) + 0.01 - 1.5593e-4)},
+                                           ArrayCase{0.125, 13, 4.292}, ArrayCase{0.125, 20, 4.292},
                                            ArrayCase{0.125, 26, 4.292}, ArrayCase{0.216, 11, 7.442},
                                            ArrayCase{0.216, 16, 7.442}, ArrayCase{0.216, 21, 7.442}),
                          [](const ::testing::TestParamInfo<ArrayCase>& i) {

@@ -229,3 +229,30 @@ TEST(Restart, ResumeRefusesAnAutoVelocityOtherThanTheRunsOwn) {
   EXPECT_EQ(series, slurp(dir / "series.csv"));  // nothing written
   fs::remove_all(base);
 }
+
+// Resolved coupling (issue 20): restart files hold the populations and the spheres; the boundary force is recomputed from them, so
+// half a run, a resume and the other half give the series and the state of the run straight through.
+TEST(ResolvedRestart, HalfPlusResumeEqualsStraight) {
+  const fs::path base = fresh_dir("resolved");
+  fs::create_directories(base);
+  std::ofstream(base / "spec.yaml") << "physics: {coupling: resolved, rotation: true}\n"
+                                       "numerics: {d_over_dx: 8}\nsuspension: {d_over_nx: 0.25, solids_fraction: 0.25}\n"
+                                       "run: {duration: 1.0, sample_every: 0.05, restart_every: 0.25, progress_every: 1000, threads: 2}\n";
+  const std::string spec = (base / "spec.yaml").string();
+  ASSERT_EQ(kFinished, run_new(spec, (base / "straight").string(), {}));
+  ASSERT_EQ(kFinished, run_new(spec, (base / "split").string(), {"run.duration=0.5"}));
+  ASSERT_EQ(kFinished, run_resume((base / "split").string(), {"run.duration=1.0"}));
+  const std::string series = slurp(base / "straight" / "series.csv");
+  EXPECT_EQ(series, slurp(base / "split" / "series.csv"));
+  EXPECT_EQ(series.find("nan"), std::string::npos) << series.substr(0, 400);
+  io::H5Reader a(newest_restart(base / "straight").string(), "slurry-restart", 1),
+      b(newest_restart(base / "split").string(), "slurry-restart", 1);
+  EXPECT_EQ(a.get_i64("step"), b.get_i64("step"));
+  EXPECT_FALSE(a.has("force_x"));  // nothing of the unresolved coupling is written
+  for (const char* name : {"populations", "px", "py", "pz", "pux", "puy", "puz", "pwx", "pwy", "pwz", "correction"}) {
+    const auto va = a.get_f64(name), vb = b.get_f64(name);
+    ASSERT_EQ(va.size(), vb.size()) << name;
+    EXPECT_EQ(0, std::memcmp(va.data(), vb.data(), va.size() * sizeof(double))) << name << " differs";
+  }
+  fs::remove_all(base);
+}

@@ -291,9 +291,12 @@ std::string schema_markdown() {
     } else if (ks.type == "boolean") {
       allowed = "true, false";
     } else {
-      allowed = range_text(s) + (ks.type == "number_or_inf" ? " or inf" : ks.type == "number_or_auto" ? " or auto" : "");
+      allowed = range_text(s) + (ks.type == "number_or_inf" ? " or inf" : ks.type == "number_or_auto" ? " or auto"
+                                 : ks.type == "number_triple" ? " each" : "");
     }
-    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k, ks.type, s["default"].as<std::string>(), allowed,
+    YAML::Emitter def;  // a list default (number_triple) in flow style
+    def << YAML::Flow << s["default"];
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k, ks.type, def.c_str(), allowed,
                        ks.unit, s["doc"] ? s["doc"].as<std::string>() : "");
   }
   return out;
