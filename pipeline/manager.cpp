@@ -244,7 +244,9 @@ double Manager::predict(const PlannedRun& p, unsigned threads) {
       const double w = std::floor(2.0 * n["lambda_lattice"].as<double>()) + 2.0;
       stencil = w * w * w;
     }
-    const double one_thread = steps * (cells * kCostPerCell + parts * (kCostPerParticle + kCostPerStencilCell * stencil));
+    const double markers = n["markers_per_sphere"] ? n["markers_per_sphere"].as<double>() : 0.0;  // resolved runs
+    const double one_thread = steps * (cells * kCostPerCell + parts * (kCostPerParticle + kCostPerStencilCell * stencil +
+                                                                      cost_rates::kPerMarker * markers));
     return one_thread * cost_rates::thread_cost_factor(threads) + parts * kCostStartPerParticle;
   } catch (...) {
     return -1;
