@@ -275,7 +275,7 @@ std::string status_hint(const std::string& campaign, const std::vector<RunView>&
   if (n["not_steady"])
     add(fmt::format("`campaign resume {} --until-error 2%` extends the {} run(s) not steady by their end", campaign, n["not_steady"]));
   if (n["done"] + n["not_steady"])
-    add(fmt::format("`campaign results {0}`, `campaign compare {0}`, `campaign cost {0}`, `campaign report {0}`", campaign));
+    add(fmt::format("`campaign results {0}`, `campaign compare {0}`,\n      `campaign cost {0}`, `campaign report {0}`", campaign));
   return s;
 }
 

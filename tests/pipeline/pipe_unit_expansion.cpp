@@ -79,9 +79,11 @@ TEST(Expansion, UnknownRunKeyNamesPathLineAndClosestKey) {
 }
 
 TEST(Expansion, TypeAndRangeErrorsAreRefused) {
-  std::string e = error_of("name: t\nsweep:\n  numerics.d_over_dx: [1, 3]\n");
+  // the schema's range covers both couplings (0.75-2 unresolved, 8-24 resolved); the solver refuses a
+  // value outside its mode's range when submit asks it about each run (ShippedCampaignsAreValid)
+  std::string e = error_of("name: t\nsweep:\n  numerics.d_over_dx: [1, 30]\n");
   EXPECT_NE(e.find("spec.yaml:3:"), std::string::npos) << e;
-  EXPECT_NE(e.find("outside [0.75, 2]"), std::string::npos) << e;
+  EXPECT_NE(e.find("outside [0.75, 24]"), std::string::npos) << e;
   e = error_of("name: t\nbase: {physics: {contacts: maybe}}\n");
   EXPECT_NE(e.find("not a boolean"), std::string::npos) << e;
   e = error_of("name: t\nbase: {physics: {drag: {reynolds: hydraulic}}}\n");

@@ -1,3 +1,3 @@
-# expect: exit=2 contains="numerics.d_over_dx = 3: outside the allowed range [0.75, 2.0]"
+# expect: exit=2 contains="numerics.d_over_dx = 3: physics.coupling: unresolved takes d/Delta in [0.75, 2]"
 numerics:
   d_over_dx: 3

@@ -1,3 +1,3 @@
-# expect: exit=2 contains="suspension.d_over_nx = 0.001: outside the allowed range [0.005, 0.25]"
+# expect: exit=2 contains="suspension.d_over_nx = 0.001: outside the allowed range [0.005, 1.0)"
 suspension:
   d_over_nx: 0.001
