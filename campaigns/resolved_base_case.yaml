@@ -2,15 +2,15 @@
 # 24 x 12 x 12 d, spheres resolved by d = 12 Delta (physics.coupling: resolved, docs/method.md
 # "Resolved coupling"). The paper reports us ~ 0.135 u_inf. 5.97 M cells, 2310 spheres of 392
 # markers, 240 steps per d/u_inf at the auto u_inf_lattice 0.05 (Mach 0.087), 1.46 GB.
-# Cost measured 2026-12-23 on 2 cores: 2.1 steps/s (the immersed boundary 86% of the step), so
-# 20 d/u_inf is ~40 min; until_error extends it by resuming. campaigns/resolved_base_case_d8.yaml
-# is the same case at d = 8 Delta (3.7 steps/s, 171 steps per d/u_inf).
+# Cost measured 2026-12-23 on 2 cores: 2.1 steps/s (the immersed boundary 86% of the step). us needs
+# ~40 d/u_inf to relax from the random packing (resolved_base_case_d8.yaml), so 60 d/u_inf: ~2 h
+# here. Not yet run; in half this box (resolved_resolution.yaml) d = 12 Delta gives us = 0.1338.
 name: resolved_base_case
 description: "Resolved base case: phi 0.35, Re_inf 1.85, rho_s/rho 4, 24 x 12 x 12 d, d = 12 Delta."
 base:
   suspension: {solids_fraction: 0.35, density_ratio: 4.0, re_inf: 1.85, d_over_nx: 0.041666666666666667}
   numerics: {d_over_dx: 12.0}
   physics: {coupling: resolved, rotation: true}
-  run: {duration: 20.0, sample_every: 0.05, restart_every: 2.0, snapshot_every: 20.0, seed: 1}
+  run: {duration: 60.0, sample_every: 0.05, restart_every: 2.0, snapshot_every: 20.0, seed: 1}
 until_error: 5%
-max_extend_factor: 4
+max_extend_factor: 2
