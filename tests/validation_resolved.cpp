@@ -144,3 +144,35 @@ TEST(ResolvedSpec, BoxShapeNamesTheSideThatIsNotWhole) {
   msg = test::spec_error_message([] { test::spec_with({"suspension.box_shape=[1, -1, 1]"}); });
   EXPECT_NE(msg.find("(0.0, 64.0]"), std::string::npos) << msg;
 }
+
+// One sphere of d = 8 Delta settling at Re_inf 1.85 in a periodic cube of 12 d, against eq. A1 (the
+// Schiller-Naumann u_inf the lattice's gravity is derived from). The periodic images slow a sphere by
+// Hasimoto's 1 - 2.8373 a/L in Stokes flow (0.88 here), but at Re_inf 1.85 the Oseen wake screens them:
+// the same sphere measured 0.900 / 0.968 / 0.991 / 0.999 u_inf in cubes of 6 / 9 / 12 / 16 d
+// (2026-12-23), so the box factor at 12 d is 0.99 +- 0.01 and the test takes 1. 3%: the issue's
+// tolerance, which also covers the +4-5% Stokes drag of d = 8 Delta (Zick & Homsy above) were it to
+// persist at this Re. 30 d/u_inf (4800 steps on 885 k cells, ~60 s on one thread): the slip is
+// steady to 0.2% after 20.
+TEST(ResolvedLoneSphere, SettlesAtUinfAtReynolds185) {
+  const double L = 12, phi = (M_PI / 6.0) / (L * L * L);
+  const RunSpec spec = test::spec_with({"physics.coupling=resolved", "suspension.box_shape=[1, 1, 1]", "numerics.d_over_dx=8",
+                                        fmt::format("suspension.d_over_nx={:.17g}", 1.0 / L),
+                                        fmt::format("suspension.solids_fraction={:.17g}", phi * 1.0000001),
+                                        "suspension.re_inf=1.85", "physics.contacts=false", "physics.lubrication=false",
+                                        "physics.rotation=true"});
+  const LatticeUnits lu = derive_lattice_units(spec);
+  ASSERT_EQ(lu.n_particles, 1);
+  PeriodicSettling scene(spec, lu);
+  scene.initialise();
+  const long steps = std::lround(30.0 * lu.steps_per_time_unit), every = std::lround(0.5 * lu.steps_per_time_unit);
+  double sum = 0;
+  int n = 0;
+  for (long s = 1; s <= steps; ++s) {
+    scene.step(s % every == 0);
+    if (s % every == 0 && s > 2 * steps / 3) sum += scene.sample().us / (1.0 - lu.solids_fraction), ++n;
+  }
+  ASSERT_TRUE(scene.failure().empty()) << scene.failure();
+  const double u = sum / n;
+  std::printf("lone sphere d = 8 Delta, Re_inf 1.85, cube of 12 d: %.4f u_inf\n", u);
+  EXPECT_NEAR(u, 1.0, 0.03);
+}
