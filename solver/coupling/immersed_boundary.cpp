@@ -6,7 +6,8 @@
 namespace slurry {
 
 namespace {
-inline int wrap_index(int i, int n) { return i < 0 ? i + n : (i >= n ? i - n : i); }
+inline int wrap_index(int i, int n) { return i < 0 ? i + n : (i >= n ? i - n : i); }  // i in [-n, 2n)
+inline int wrap_any(int i, int n) { return (i % n + n) % n; }
 }  // namespace
 
 ImmersedBoundary::ImmersedBoundary(LatticeGrid grid, double d) : grid_(grid), d_(d) {
@@ -58,7 +59,6 @@ void ImmersedBoundary::force(Particles& p, std::vector<double>& ux, std::vector<
   for (std::int64_t i = 0; i < n; ++i) fx_[i] = fy_[i] = fz_[i] = 0.0;
   for (auto* v : {&hx, &hy, &hz, &tx, &ty, &tz}) v->assign(N, 0.0);
   dfx_.resize(std::size_t(N) * M), dfy_.resize(std::size_t(N) * M), dfz_.resize(std::size_t(N) * M);
-  u_work_[0] = &ux, u_work_[1] = &uy, u_work_[2] = &uz;
   // spheres per slab, in storage order
   slab_start_.assign(slabs_ + 1, 0);
   slab_of_.resize(N);
@@ -79,8 +79,7 @@ void ImmersedBoundary::force(Particles& p, std::vector<double>& ux, std::vector<
       stencil_of(wrap(p.x[k] + rm_ * ux_[l], p.box[0]), wrap(p.y[k] + rm_ * uy_[l], p.box[1]),
                  wrap(p.z[k] + rm_ * uz_[l], p.box[2]), stencils_[std::size_t(k) * M + l]);
   for (int it = 0; it < kForcingIterations; ++it) {
-    double residual = 0;
-#pragma omp parallel for schedule(static) reduction(max : residual)
+#pragma omp parallel for schedule(static)
     for (int k = 0; k < N; ++k) {
       double Hx = 0, Hy = 0, Hz = 0, Tx = 0, Ty = 0, Tz = 0;
       for (int l = 0; l < M; ++l) {
@@ -91,7 +90,6 @@ void ImmersedBoundary::force(Particles& p, std::vector<double>& ux, std::vector<
         double Ux = p.ux[k], Uy = p.uy[k], Uz = p.uz[k];
         if (rot) Ux += p.wy[k] * rz - p.wz[k] * ry, Uy += p.wz[k] * rx - p.wx[k] * rz, Uz += p.wx[k] * ry - p.wy[k] * rx;
         const double ex = Ux - vx, ey = Uy - vy, ez = Uz - vz;
-        residual = std::max(residual, std::sqrt(ex * ex + ey * ey + ez * ez));
         const double gx = 2.0 * ex * dv_, gy = 2.0 * ey * dv_, gz = 2.0 * ez * dv_;  // dF_l dV
         const std::size_t m = std::size_t(k) * M + l;
         dfx_[m] = gx, dfy_[m] = gy, dfz_[m] = gz;
@@ -102,23 +100,19 @@ void ImmersedBoundary::force(Particles& p, std::vector<double>& ux, std::vector<
       p.ux[k] += Hx * inv_mass, p.uy[k] += Hy * inv_mass, p.uz[k] += Hz * inv_mass;
       if (rot) p.wx[k] += Tx * inv_inertia, p.wy[k] += Ty * inv_inertia, p.wz[k] += Tz * inv_inertia;
     }
-    residual_ = residual;
     if (slabs_ == 1) {
-      spread_slab(0);
+      spread_slab(0, ux.data(), uy.data(), uz.data());
     } else {
       for (int colour = 0; colour < 2; ++colour) {
 #pragma omp parallel for schedule(dynamic, 1)
-        for (int s = colour; s < slabs_; s += 2) spread_slab(s);
+        for (int s = colour; s < slabs_; s += 2) spread_slab(s, ux.data(), uy.data(), uz.data());
       }
     }
   }
 }
 
-void ImmersedBoundary::spread_slab(int slab) {
+void ImmersedBoundary::spread_slab(int slab, double* __restrict vx, double* __restrict vy, double* __restrict vz) {
   const int M = markers_per_sphere();
-  double* __restrict vx = u_work_[0]->data();
-  double* __restrict vy = u_work_[1]->data();
-  double* __restrict vz = u_work_[2]->data();
   for (int e = slab_start_[slab]; e < slab_start_[slab + 1]; ++e) {
     const int k = slab_members_[e];
     for (int l = 0; l < M; ++l) {
@@ -148,9 +142,8 @@ void ImmersedBoundary::liquid_fraction(const Particles& p, std::vector<double>& 
           const double dx = i0 + a + 0.5 - p.x[k], dy = j0 + b + 0.5 - p.y[k], dz = k0 + c + 0.5 - p.z[k];
           const double s = std::clamp(R + 0.5 - std::sqrt(dx * dx + dy * dy + dz * dz), 0.0, 1.0);
           if (s == 0.0) continue;
-          const int x = ((i0 + a) % grid_.nx + grid_.nx) % grid_.nx, y = ((j0 + b) % grid_.ny + grid_.ny) % grid_.ny;
-          const int z = ((k0 + c) % grid_.nz + grid_.nz) % grid_.nz;
-          cells.emplace_back(grid_.index(x, y, z), s), sum += s;
+          cells.emplace_back(grid_.index(wrap_any(i0 + a, grid_.nx), wrap_any(j0 + b, grid_.ny), wrap_any(k0 + c, grid_.nz)), s);
+          sum += s;
         }
     const double scale = vp / sum;
     for (const auto& [i, s] : cells) out[i] += s * scale;
@@ -174,7 +167,7 @@ void ImmersedBoundary::filtered_velocity(const Particles& p, const std::vector<d
         for (int a = int(std::floor(x - h)); a <= int(std::floor(x + h)); ++a) {
           const double o = overlap(a, x - h, x + h) * oyz;
           if (o == 0.0) continue;
-          const auto i = grid_.index(((a % nx) + nx) % nx, ((b % ny) + ny) % ny, ((c % nz) + nz) % nz);
+          const auto i = grid_.index(wrap_any(a, nx), wrap_any(b, ny), wrap_any(c, nz));
           w += o * liquid[i], s += o * liquid[i] * u[i];
         }
       }

@@ -80,9 +80,6 @@ class ImmersedBoundary {
   const double* force_z() const { return fz_.data(); }
   // Per sphere, of the last force(): force and torque the liquid exerts on it (lattice units).
   std::vector<double> hx, hy, hz, tx, ty, tz;
-  // Largest |U_l - u*(X_l)| over markers after the last iteration (Delta/Delta_t): how well the
-  // no-slip condition holds.
-  double slip_residual() const { return residual_; }
 
   // Liquid volume fraction per cell, 1 - sum of the spheres' solid fraction clamp(R + 1/2 - r, 0, 1)
   // (r the distance of the cell centre), each sphere's cells scaled to sum to its volume exactly.
@@ -102,7 +99,7 @@ class ImmersedBoundary {
 
  private:
   void stencil_of(double X, double Y, double Z, Stencil& s) const;
-  void spread_slab(int slab);
+  void spread_slab(int slab, double* vx, double* vy, double* vz);  // into F, and F/2 into u*
   LatticeGrid grid_;
   double d_, rm_, dv_;
   std::vector<double> ux_, uy_, uz_;  // unit marker directions (Fibonacci sphere)
@@ -111,8 +108,6 @@ class ImmersedBoundary {
   std::vector<Stencil> stencils_;        // per sphere and marker, for the step
   int slabs_ = 1;
   std::vector<int> slab_start_, slab_members_, slab_of_;  // spheres per slab (counting sort, storage order)
-  double residual_ = 0;
-  std::vector<double>* u_work_[3] = {nullptr, nullptr, nullptr};
 };
 
 }  // namespace slurry

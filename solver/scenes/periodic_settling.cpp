@@ -122,6 +122,17 @@ void PeriodicSettling::rotate() {
   }
 }
 
+void PeriodicSettling::contact_forces(ModuleClock& clock) {
+  std::fill(p_.fx.begin(), p_.fx.end(), net_gravity_);
+  std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
+  std::fill(p_.fz.begin(), p_.fz.end(), 0.0);
+  if (neighbours_) neighbours_->update(p_, SpatialOrder::due(step_));  // a search after each re-sort
+  if (lubrication_) u0x_ = p_.ux, u0y_ = p_.uy, u0z_ = p_.uz;  // start-of-step velocities
+  clock.lap(Module::neighbour_search);
+  if (contacts_) max_overlap_since_row_ = std::max(max_overlap_since_row_, (*contacts_)(p_, *neighbours_));
+  clock.lap(Module::contacts);
+}
+
 void PeriodicSettling::step(bool keep_fields) {
   if (ib_) return step_resolved(keep_fields);
   const std::size_t N = p_.size();
@@ -135,14 +146,7 @@ void PeriodicSettling::step(bool keep_fields) {
   clock.lap(Module::lattice_moments);
   coupling_->interpolate(p_, u_bare_x_, u_bare_y_, u_bare_z_);              // u, phi at particles
   clock.lap(Module::interpolate);
-  std::fill(p_.fx.begin(), p_.fx.end(), net_gravity_);
-  std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
-  std::fill(p_.fz.begin(), p_.fz.end(), 0.0);
-  if (neighbours_) neighbours_->update(p_, SpatialOrder::due(step_));  // a search after each re-sort
-  if (lubrication_) u0x_ = p_.ux, u0y_ = p_.uy, u0z_ = p_.uz;  // start-of-step velocities
-  clock.lap(Module::neighbour_search);
-  if (contacts_) max_overlap_since_row_ = std::max(max_overlap_since_row_, (*contacts_)(p_, *neighbours_));
-  clock.lap(Module::contacts);
+  contact_forces(clock);  // net weight, contacts; the start-of-step velocities for lubrication
   const double body[3] = {liquid_body_force_ + correction_[0], correction_[1], correction_[2]};
   coupling_->apply_drag(p_, drag_, 1.0, body);           // eq. 5 with F_h = F_D (eq. 8), implicit
   self_correction_since_row_ += coupling_->mean_self_fraction(), ++steps_since_row_;
@@ -181,14 +185,7 @@ void PeriodicSettling::step_resolved(bool keep_fields) {
   clock.lap(Module::spatial_sort);
   lattice_.bare_velocity(u_bare_x_, u_bare_y_, u_bare_z_);  // j/rho at the start of the step
   clock.lap(Module::lattice_moments);
-  std::fill(p_.fx.begin(), p_.fx.end(), net_gravity_);
-  std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
-  std::fill(p_.fz.begin(), p_.fz.end(), 0.0);
-  if (neighbours_) neighbours_->update(p_, SpatialOrder::due(step_));
-  if (lubrication_) u0x_ = p_.ux, u0y_ = p_.uy, u0z_ = p_.uz;
-  clock.lap(Module::neighbour_search);
-  if (contacts_) max_overlap_since_row_ = std::max(max_overlap_since_row_, (*contacts_)(p_, *neighbours_));
-  clock.lap(Module::contacts);
+  contact_forces(clock);
   // Newton for the excess mass (rho_s - rho) V_p (Uhlmann 2005's rigid-body approximation of the
   // liquid inside): net weight and contacts first, then the boundary force, implicitly with the
   // liquid (ImmersedBoundary::force)

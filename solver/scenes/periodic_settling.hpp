@@ -109,6 +109,9 @@ class PeriodicSettling {
   void measure_initial_state();  // liquid mass and momentum, largest speed, from the fields as set  // largest liquid or particle speed, lattice units
   void rotate();
   void step_resolved(bool keep_fields);  // the step of physics.coupling: resolved
+  // Either coupling's step: p.f = net weight plus contacts, the Verlet list updated (a search after
+  // each re-sort), and the start-of-step velocities that lubrication needs.
+  void contact_forces(ModuleClock& clock);
   // The step's end, for either coupling: momentum and mass diagnostics, the remedies, the guards.
   void end_step(ModuleClock& clock);
   double forced_volume() const;  // the liquid volume the uniform body force acts on
