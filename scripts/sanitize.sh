@@ -12,6 +12,10 @@
 #   solver runs are the same code as the campaign tests that stay in. They step
 #   the same lattice, coupling, contact and remedy code as the validation tests that stay in
 #   (ShearWave, LatticeSources, Restart, Packing), only for many more steps.
+#   The resolved validation runs Resolutions/ZickHomsy.* (10-60 s each in Release, 100-380 s under
+#   ASan on CI) and ResolvedLoneSphere.* (~45 s in Release, past the 900 s timeout under ASan on CI,
+#   2026-12-24): the immersed boundary's code stays covered by ResolvedConservation,
+#   ResolvedCoupling.SameBytesForAnyThreadCount and ResolvedRestart, which step it with moving spheres.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -24,7 +28,7 @@ echo "sanitize: build $((SECONDS - T0)) s" >&2
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=0
 export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-EXCLUDE='^(Momentum\.|StabilityWindow\.|Extremes/StabilityCorner\.|Corners/UniformMapping\.|QuickCampaignEndsDone$|ReadmeTutorial$)'
+EXCLUDE='^(Momentum\.|StabilityWindow\.|Extremes/StabilityCorner\.|Corners/UniformMapping\.|Resolutions/ZickHomsy\.|ResolvedLoneSphere\.|QuickCampaignEndsDone$|ReadmeTutorial$)'
 cd build-asan
 ctest --output-on-failure -j 2 --timeout 900 -LE slurm -E "$EXCLUDE" "$@"
 echo "sanitize: total $((SECONDS - T0)) s" >&2
