@@ -48,17 +48,13 @@ inline void for_stencil_cells(const ImmersedBoundary::Stencil& s, F&& f) {
     }
 }
 
-void ImmersedBoundary::force(Particles& p, std::vector<double>& ux, std::vector<double>& uy,
-                             std::vector<double>& uz, const double body[3], double inv_mass, double inv_inertia) {
-  const int N = int(p.size()), M = markers_per_sphere();
+void ImmersedBoundary::force(Particles& p, const std::vector<double>& ux, const std::vector<double>& uy,
+                             const std::vector<double>& uz, const double body[3], double inv_mass, double inv_inertia) {
+  const int N = int(p.size());
   const std::int64_t n = grid_.n();
-  // u* = u_bare + b/2 + F/2: the arrays hold u_bare + F/2 (spreading adds F/2 to them), and the
-  // uniform b/2 is added to each interpolated value (the kernel's weights sum to 1)
-  const double bx = 0.5 * body[0], by = 0.5 * body[1], bz = 0.5 * body[2];
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) fx_[i] = fy_[i] = fz_[i] = 0.0;
   for (auto* v : {&hx, &hy, &hz, &tx, &ty, &tz}) v->assign(N, 0.0);
-  dfx_.resize(std::size_t(N) * M), dfy_.resize(std::size_t(N) * M), dfz_.resize(std::size_t(N) * M);
   // spheres per slab, in storage order
   slab_start_.assign(slabs_ + 1, 0);
   slab_of_.resize(N);
@@ -71,57 +67,64 @@ void ImmersedBoundary::force(Particles& p, std::vector<double>& ux, std::vector<
     std::vector<int> fill(slab_start_.begin(), slab_start_.end() - 1);
     for (int k = 0; k < N; ++k) slab_members_[fill[slab_of[k]]++] = k;
   }
-  const bool rot = !p.wx.empty();
-  stencils_.resize(std::size_t(N) * M);
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < N; ++k)  // the markers' cells and weights, once a step
-    for (int l = 0; l < M; ++l)
-      stencil_of(wrap(p.x[k] + rm_ * ux_[l], p.box[0]), wrap(p.y[k] + rm_ * uy_[l], p.box[1]),
-                 wrap(p.z[k] + rm_ * uz_[l], p.box[2]), stencils_[std::size_t(k) * M + l]);
-  for (int it = 0; it < kForcingIterations; ++it) {
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < N; ++k) {
-      double Hx = 0, Hy = 0, Hz = 0, Tx = 0, Ty = 0, Tz = 0;
-      for (int l = 0; l < M; ++l) {
-        const double rx = rm_ * ux_[l], ry = rm_ * uy_[l], rz = rm_ * uz_[l];
-        double vx = bx, vy = by, vz = bz;
-        for_stencil_cells(stencils_[std::size_t(k) * M + l],
-                          [&](std::int64_t c, double w) { vx += w * ux[c], vy += w * uy[c], vz += w * uz[c]; });
-        double Ux = p.ux[k], Uy = p.uy[k], Uz = p.uz[k];
-        if (rot) Ux += p.wy[k] * rz - p.wz[k] * ry, Uy += p.wz[k] * rx - p.wx[k] * rz, Uz += p.wx[k] * ry - p.wy[k] * rx;
-        const double ex = Ux - vx, ey = Uy - vy, ez = Uz - vz;
-        const double gx = 2.0 * ex * dv_, gy = 2.0 * ey * dv_, gz = 2.0 * ez * dv_;  // dF_l dV
-        const std::size_t m = std::size_t(k) * M + l;
-        dfx_[m] = gx, dfy_[m] = gy, dfz_[m] = gz;
-        Hx -= gx, Hy -= gy, Hz -= gz;
-        Tx -= ry * gz - rz * gy, Ty -= rz * gx - rx * gz, Tz -= rx * gy - ry * gx;
-      }
-      hx[k] += Hx, hy[k] += Hy, hz[k] += Hz, tx[k] += Tx, ty[k] += Ty, tz[k] += Tz;
-      p.ux[k] += Hx * inv_mass, p.uy[k] += Hy * inv_mass, p.uz[k] += Hz * inv_mass;
-      if (rot) p.wx[k] += Tx * inv_inertia, p.wy[k] += Ty * inv_inertia, p.wz[k] += Tz * inv_inertia;
-    }
-    if (slabs_ == 1) {
-      spread_slab(0, ux.data(), uy.data(), uz.data());
-    } else {
-      for (int colour = 0; colour < 2; ++colour) {
+  const Arrays a{ux.data(), uy.data(), uz.data()};
+  if (slabs_ == 1) {
+    force_slab(0, p, a, body, inv_mass, inv_inertia);
+  } else {
+    for (int colour = 0; colour < 2; ++colour) {
 #pragma omp parallel for schedule(dynamic, 1)
-        for (int s = colour; s < slabs_; s += 2) spread_slab(s, ux.data(), uy.data(), uz.data());
-      }
+      for (int s = colour; s < slabs_; s += 2) force_slab(s, p, a, body, inv_mass, inv_inertia);
     }
   }
 }
 
-void ImmersedBoundary::spread_slab(int slab, double* __restrict vx, double* __restrict vy, double* __restrict vz) {
+// One slab's spheres in storage order, each through all its forcing iterations before the next
+// (block Gauss-Seidel): a sphere's 3 x 3 x 3 stencils of ~M x 27 cells stay in cache over its
+// iterations, where sweeping every sphere per iteration fetched the six fields from memory 3 times.
+void ImmersedBoundary::force_slab(int slab, Particles& p, const Arrays& u, const double body[3], double inv_mass,
+                                  double inv_inertia) {
+  const double* __restrict vx = u.x;
+  const double* __restrict vy = u.y;
+  const double* __restrict vz = u.z;
+  double* __restrict Fx = fx_.data();
+  double* __restrict Fy = fy_.data();
+  double* __restrict Fz = fz_.data();
   const int M = markers_per_sphere();
+  // u* = u_bare + b/2 + F/2, interpolated as u_bare + F/2 plus the uniform b/2 (the kernel's
+  // weights sum to 1)
+  const double bx = 0.5 * body[0], by = 0.5 * body[1], bz = 0.5 * body[2];
+  const bool rot = !p.wx.empty();
+  thread_local std::vector<Stencil> st;
+  thread_local std::vector<double> dfx, dfy, dfz;  // this iteration's dF_l dV per marker
+  st.resize(M), dfx.resize(M), dfy.resize(M), dfz.resize(M);
   for (int e = slab_start_[slab]; e < slab_start_[slab + 1]; ++e) {
     const int k = slab_members_[e];
-    for (int l = 0; l < M; ++l) {
-      const std::size_t m = std::size_t(k) * M + l;
-      const double gx = dfx_[m], gy = dfy_[m], gz = dfz_[m];
-      for_stencil_cells(stencils_[m], [&](std::int64_t c, double w) {
-        fx_[c] += w * gx, fy_[c] += w * gy, fz_[c] += w * gz;
-        vx[c] += 0.5 * w * gx, vy[c] += 0.5 * w * gy, vz[c] += 0.5 * w * gz;
-      });
+    for (int l = 0; l < M; ++l)  // the markers' cells and weights
+      stencil_of(wrap(p.x[k] + rm_ * ux_[l], p.box[0]), wrap(p.y[k] + rm_ * uy_[l], p.box[1]),
+                 wrap(p.z[k] + rm_ * uz_[l], p.box[2]), st[l]);
+    for (int it = 0; it < kForcingIterations; ++it) {
+      double Hx = 0, Hy = 0, Hz = 0, Tx = 0, Ty = 0, Tz = 0;
+      for (int l = 0; l < M; ++l) {
+        const double rx = rm_ * ux_[l], ry = rm_ * uy_[l], rz = rm_ * uz_[l];
+        double sx = bx, sy = by, sz = bz;
+        for_stencil_cells(st[l], [&](std::int64_t c, double w) {
+          sx += w * (vx[c] + 0.5 * Fx[c]), sy += w * (vy[c] + 0.5 * Fy[c]), sz += w * (vz[c] + 0.5 * Fz[c]);
+        });
+        double Ux = p.ux[k], Uy = p.uy[k], Uz = p.uz[k];
+        if (rot) Ux += p.wy[k] * rz - p.wz[k] * ry, Uy += p.wz[k] * rx - p.wx[k] * rz, Uz += p.wx[k] * ry - p.wy[k] * rx;
+        const double ex = Ux - sx, ey = Uy - sy, ez = Uz - sz;
+        const double fx = 2.0 * ex * dv_, fy = 2.0 * ey * dv_, fz = 2.0 * ez * dv_;  // dF_l dV
+        dfx[l] = fx, dfy[l] = fy, dfz[l] = fz;
+        Hx -= fx, Hy -= fy, Hz -= fz;
+        Tx -= ry * fz - rz * fy, Ty -= rz * fx - rx * fz, Tz -= rx * fy - ry * fx;
+      }
+      hx[k] += Hx, hy[k] += Hy, hz[k] += Hz, tx[k] += Tx, ty[k] += Ty, tz[k] += Tz;
+      p.ux[k] += Hx * inv_mass, p.uy[k] += Hy * inv_mass, p.uz[k] += Hz * inv_mass;
+      if (rot) p.wx[k] += Tx * inv_inertia, p.wy[k] += Ty * inv_inertia, p.wz[k] += Tz * inv_inertia;
+      for (int l = 0; l < M; ++l) {  // spread into F
+        const double fx = dfx[l], fy = dfy[l], fz = dfz[l];
+        for_stencil_cells(st[l], [&](std::int64_t c, double w) { Fx[c] += w * fx, Fy[c] += w * fy, Fz[c] += w * fz; });
+      }
     }
   }
 }
@@ -181,7 +184,7 @@ std::size_t ImmersedBoundary::cell_bytes() const {
 }
 
 std::size_t ImmersedBoundary::particle_bytes() const {
-  std::size_t b = (dfx_.capacity() + dfy_.capacity() + dfz_.capacity()) * sizeof(double) + stencils_.capacity() * sizeof(Stencil);
+  std::size_t b = std::size_t(markers_per_sphere()) * (3 * sizeof(double) + sizeof(Stencil));  // one sphere's, per thread
   for (const auto* v : {&hx, &hy, &hz, &tx, &ty, &tz}) b += v->capacity() * sizeof(double);
   return b + (slab_members_.capacity() + slab_start_.capacity()) * sizeof(int) + slab_of_.capacity() * sizeof(int);
 }

@@ -2,22 +2,27 @@
 // immersed boundary (Uhlmann 2005, with the multi-direct forcing of Luo et al. 2007 / Breugem 2012).
 // Assumes a fully periodic box (the cell indices wrap on every axis).
 //
-// Each sphere carries N_L Lagrangian markers on a sphere of radius R - r_d (retracted by r_d = 0.3
-// Delta, Breugem 2012), spaced about one cell apart: N_L = round(pi/3 (12 R_m^2 + 1)), each
-// standing for a shell volume dV = pi/3 (12 R_m^2 + 1) / N_L ~ Delta^3. The regularised delta
-// function is Roma et al.'s (1999) three-point kernel (27 cells per marker), the same for
-// interpolation and spreading, so what the markers take from the liquid is what it receives.
+// Each sphere carries N_L Lagrangian markers on a sphere of radius R - r_d (retracted by r_d =
+// kRetraction Delta, calibrated below; Breugem 2012 has 0.3), spaced about one cell apart:
+// N_L = round(pi/3 (12 R_m^2 + 1)), each standing for a shell volume dV = pi/3 (12 R_m^2 + 1) / N_L
+// ~ Delta^3. The regularised delta function is Roma et al.'s (1999) three-point kernel (27 cells
+// per marker), the same for interpolation and spreading, so what the markers take from the liquid
+// is what it receives.
 //
 // The step's force field makes the collision's velocity (j + F/2)/rho of Guo's forcing equal the
 // rigid-body velocity U + w x r at the markers, with rho = 1 (the lattice's density departs from 1
 // by ~Ma^2, 1e-3): each of the forcing iterations interpolates the liquid velocity u* = u_bare +
 // b/2 + F/2, adds dF_l = 2 (U_l - u*(X_l)) to the marker's force and spreads dF_l dV to F.
 // The liquid exerts on the sphere H = -sum_l F_l dV and the torque -sum_l r_l x F_l dV.
+// The iterations go sphere by sphere (block Gauss-Seidel: each sphere's iterations see the force
+// its predecessors spread), not sweep by sweep over all spheres (Jacobi, Breugem 2012): the same
+// fixed point, and a sphere's ~27 M cells stay in cache over its iterations (1.7x faster at d = 12
+// Delta, docs/performance.md "The resolved step"). A lone sphere's force is the same either way.
 //
-// Sums in a fixed order: each marker's interpolation reads fixed cells; spreading goes by z slabs
-// of at least d + 4 cells in two colours (even slabs, then odd ones: slabs of one colour touch
-// disjoint cells), each slab's spheres in storage order on one thread. So any thread count gives
-// the same bytes.
+// Sums in a fixed order: spheres go by z slabs of at least d + 4 cells in two colours (even slabs,
+// then odd ones: the cells a sphere of one slab reads and writes are disjoint from those of the
+// other slabs of its colour), each slab's spheres in storage order on one thread. So any thread
+// count gives the same bytes.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -65,7 +70,7 @@ class ImmersedBoundary {
   double marker_radius() const { return rm_; }
 
   // The step's force field (force_x() ...) for the spheres p at their positions, given the bare
-  // liquid velocity (j/rho at the start of the step; overwritten with u*) and the uniform body force
+  // liquid velocity (j/rho at the start of the step) and the uniform body force
   // b of the step. Implicit in the spheres' velocities: each iteration's force increment also changes
   // the sphere's velocity and angular velocity by -sum dF dV / mass and the torque / inertia (the
   // impulse the liquid takes, the sphere loses), so that at the end the markers move with the liquid
@@ -73,7 +78,7 @@ class ImmersedBoundary {
   // 4 (Re_inf 0.05), where one step's forcing moves more liquid than the sphere's excess mass.
   // inv_mass = 0: the sphere's velocity is held (a fixed or driven sphere). p.w* are left alone when
   // empty (no rotation). Sets the force and torque of the step on each sphere.
-  void force(Particles& p, std::vector<double>& ux, std::vector<double>& uy, std::vector<double>& uz,
+  void force(Particles& p, const std::vector<double>& ux, const std::vector<double>& uy, const std::vector<double>& uz,
              const double body[3], double inv_mass, double inv_inertia);
   const double* force_x() const { return fx_.data(); }
   const double* force_y() const { return fy_.data(); }
@@ -99,13 +104,12 @@ class ImmersedBoundary {
 
  private:
   void stencil_of(double X, double Y, double Z, Stencil& s) const;
-  void spread_slab(int slab, double* vx, double* vy, double* vz);  // into F, and F/2 into u*
+  struct Arrays { const double *x, *y, *z; };  // u_bare on every cell
+  void force_slab(int slab, Particles& p, const Arrays& u, const double body[3], double inv_mass, double inv_inertia);
   LatticeGrid grid_;
   double d_, rm_, dv_;
   std::vector<double> ux_, uy_, uz_;  // unit marker directions (Fibonacci sphere)
   std::vector<double> fx_, fy_, fz_;  // force field of the step
-  std::vector<double> dfx_, dfy_, dfz_;  // per sphere and marker: this iteration's force increment
-  std::vector<Stencil> stencils_;        // per sphere and marker, for the step
   int slabs_ = 1;
   std::vector<int> slab_start_, slab_members_, slab_of_;  // spheres per slab (counting sort, storage order)
 };
