@@ -167,7 +167,7 @@ int do_submit(const CampaignSpec& c, SubmitOptions o, bool dry, const std::strin
       row.push_back(p.predicted_core_s >= 0 ? fmt_num(p.predicted_core_s, 3) : "?");
       row.push_back(std::to_string(p.threads));
       row.push_back(p.note);
-      if (p.predicted_core_s > 0 && p.action != "done" && p.action != "skip" && p.action != "running")
+      if (p.predicted_core_s > 0 && p.action != "done" && p.action != "skip" && p.action != "running" && p.action != "held")
         total += p.predicted_core_s, widest = std::max(widest, p.threads);
       t.add(row);
     }
@@ -239,6 +239,9 @@ int main(int argc, char** argv) {
   submit->add_flag("--dry-run", dry, "Print runs, ids, actions and predicted cost; run nothing");
   submit->add_option("--until-error", until, "Extend runs until the relative error of us is below this (e.g. 2%)");
   submit->add_option("--progress-every", progress_every, "Seconds between progress lines (0: none)");
+  submit->add_option("--where", where,
+                     "Run only the runs passing this filter on their spec keys or id, e.g. 'suspension.re_inf=1.85' "
+                     "(the others wait, planned 'held')");
 
   auto* status = app.add_subcommand("status", "Runs by state with progress; exit 3 while any is unfinished or failed");
   status->add_option("campaign", camp, "Campaign name or spec (default: all under --runs-dir)");
@@ -325,6 +328,7 @@ int main(int argc, char** argv) {
       o.jobs = jobs;
       o.progress_every = progress_every;
       o.dry_run = dry;
+      o.where = where;
       if (!until.empty()) o.until_error = parse_fraction(until);
       auto [engine, eo] = resolve_executor(ef_submit, g.db.empty() ? paths_for(c).db : g.db, c.name, jobs, jobs_opt->count() > 0);
       return do_submit(c, o, dry, engine, eo, ef_submit.wait);

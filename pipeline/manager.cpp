@@ -12,12 +12,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <thread>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "identity.hpp"
+#include "queries.hpp"
 #include "util.hpp"
 
 namespace fs = std::filesystem;
@@ -253,6 +255,13 @@ double Manager::predict(const PlannedRun& p, unsigned threads) {
   }
 }
 
+namespace {
+bool actionable(const std::string& action) {  // the plan's actions that run the solver
+  return action == "new" || action == "resume" || action == "rerun" || action == "retry" || action == "retry-resume" ||
+         action == "extend";
+}
+}  // namespace
+
 std::vector<PlannedRun> Manager::plan() {
   auto orphans = db_->recover_orphans();
   for (auto& o : orphans) spdlog::warn("run {}: orphaned by a dead manager, now interrupted (resumable)", o);
@@ -323,10 +332,32 @@ std::vector<PlannedRun> Manager::plan() {
                                    : fmt::format("{} job {} ({})", row->executor, row->job_id, row->job_state);
     }
   }
+  if (!trim(opts_.where).empty()) hold_unselected();
   if (predicted > 0 && actual > 0)  // calibrate the cost model on this campaign's finished runs
     for (auto& p : planned_)
       if (p.predicted_core_s > 0) p.predicted_core_s *= actual / predicted;
   return planned_;
+}
+
+// submit --where: a table of the planned runs (id and every resolved spec key) filtered like the
+// rows of `campaign results`; the runs left out that would have run are held.
+void Manager::hold_unselected() {
+  Table t;
+  t.columns = {"id"};
+  for (auto& [k, v] : planned_.front().plan.spec) t.columns.push_back(k);
+  for (auto& p : planned_) {
+    std::vector<std::string> row{p.id};
+    for (auto& c : t.columns)
+      if (c != "id") row.push_back(p.plan.spec.count(c) ? p.plan.spec.at(c) : "");
+    t.add(row);
+  }
+  const Table kept = filter_rows(t, opts_.where);
+  if (kept.rows.empty())
+    throw UsageError(fmt::format("--where '{}' selects none of the campaign's {} run(s)", opts_.where, planned_.size()));
+  std::set<std::string> ids;
+  for (auto& r : kept.rows) ids.insert(r[0]);
+  for (auto& p : planned_)
+    if (!ids.count(p.id) && actionable(p.action)) p.action = "held", p.note = "not selected by --where";
 }
 
 std::optional<double> Manager::extended_duration(const std::string& id, const StatRow& s, double t_end, std::string& why) {
@@ -700,14 +731,18 @@ int Manager::run() {
     int n_extend = 0, n_resubmit = 0;
   };
   std::vector<Queued> queue;
+  int not_selected = 0;
   for (auto& p : planned_)
-    if (p.action == "new" || p.action == "resume" || p.action == "rerun" || p.action == "retry" ||
-        p.action == "retry-resume" || p.action == "extend")
+    if (actionable(p.action))
       queue.push_back({p});
+    else if (p.action == "held")
+      ++not_selected;
     else if (p.action == "skip")
       spdlog::warn("run {}: {}", p.id, p.note);
     else if (p.action == "running" && !p.note.empty() && !p.note.starts_with("held by") && !p.note.starts_with(exec_->name() + " "))
       spdlog::warn("run {}: in {}; follow it with `campaign status` or the executor that holds it", p.id, p.note);
+  if (not_selected)
+    spdlog::info("{} run(s) not selected by --where '{}' wait (a submit without it runs them)", not_selected, opts_.where);
   started_ = now_unix();
   live_on_ = opts_.progress_every > 0 && ::isatty(2);
   collect();  // jobs already in the batch system: followed like the ones submitted now
@@ -798,6 +833,7 @@ int Manager::run() {
     auto row = db_->run(p.id);
     const bool in_job = row && row->state == "running" && !row->job_id.empty();
     if (in_job) ++held;
+    if (p.action == "held") continue;  // not selected by --where: neither run nor counted against the exit code
     if (!row || (row->state != "done" && row->state != "not_steady" && !(detached && !opts_.wait && in_job))) ++bad;
     if (row && row->state == "not_steady") ++nsteady;
   }

@@ -30,6 +30,9 @@ struct SubmitOptions {
   bool wait = true;
   int max_resubmits = 50;  // per run and submit, for runs a batch system keeps interrupting
   std::string db_path;     // --db: the database elsewhere than <root>/campaign.db
+  // --where: only the runs whose spec keys (or id) pass this filter (queries.hpp filter_rows) run; the
+  // others are planned "held" and keep their state, so a later submit runs them
+  std::string where;
 };
 
 // The solver: --solver, $SLURRY_BIN, next to the campaign binary (../solver/slurry), PATH.
@@ -119,6 +122,7 @@ class Manager {
   // share per run.
   unsigned threads_for(const PlannedRun& p) const;
   static bool executor_threads(const PlannedRun& p) { return p.plan.spec.at("run.threads") == "0"; }
+  void hold_unselected();  // submit --where
 };
 
 // Sends stop requests to a running manager's loop (signal handler side).

@@ -50,7 +50,7 @@ std::string submit_summary(const std::string& campaign, const std::map<std::stri
   std::string s = fmt::format("campaign {}: {} run(s) in {}: {} done, {} not steady, {} failed", campaign, total,
                               human_duration(wall_s), n("done"), n("not_steady"), failed);
   if (n("diverged")) s += fmt::format(" ({} diverged)", n("diverged"));
-  if (other) s += fmt::format(", {} unfinished (interrupted, cancelled or running)", other);
+  if (other) s += fmt::format(", {} unfinished (pending, interrupted, cancelled or running)", other);
   s += fmt::format("\n  results: {} (database {})\n", root, db);
   s += fmt::format("  next:    campaign results {}", campaign);
   if (n("not_steady")) s += fmt::format("\n           campaign resume {} --until-error 2%   (extends the runs not steady)", campaign);

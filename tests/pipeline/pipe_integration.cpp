@@ -2,6 +2,7 @@
 // idempotent submit, two concurrent managers, SIGKILL of the manager or of a solver and resume,
 // diverged runs, --until-error extension.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -126,6 +127,31 @@ TEST(Pipeline, SubmitRunsEverythingAndIsIdempotent) {
   EXPECT_NE(read_file(c.dir.path + "/compare.csv").find("uniform_mapping_a3"), std::string::npos);
   EXPECT_EQ(c.run("cost idem > cost.md"), 0);
   EXPECT_NE(read_file(c.dir.path + "/cost.md").find("pareto"), std::string::npos);
+}
+
+// submit --where runs only the selected runs; the others stay pending, planned "held", and a
+// submit without it runs them. A filter that selects nothing, or names no key, is refused.
+TEST(Pipeline, SubmitWhereRunsOnlyTheSelectedRuns) {
+  Campaign c("sel", spec_text("sel", "  numerics.lambda_over_d: [1.5, inf]\n  run.seed: [1, 2]\n", 5, 1));
+  ASSERT_EQ(c.run("submit spec.yaml --where 'run.seed=2' --progress-every 0"), 0);
+  {
+    Db db(c.db());
+    int done = 0;
+    for (auto& r : db.runs("sel")) {
+      auto spec = YAML::Load(r.spec);
+      const bool selected = spec["run"]["seed"].as<int>() == 2;
+      EXPECT_EQ(r.state, selected ? "done" : "pending") << r.id;
+      done += r.state == "done";
+    }
+    EXPECT_EQ(done, 2);
+  }
+  ASSERT_EQ(c.run("submit spec.yaml --dry-run --where 'numerics.lambda_over_d=inf' > dry.txt"), 0);
+  const std::string dry = read_file(c.dir.path + "/dry.txt");
+  EXPECT_NE(dry.find(" held "), std::string::npos) << dry;
+  EXPECT_EQ(c.run("submit spec.yaml --where 'run.seed=7'"), kUsage);
+  EXPECT_EQ(c.run("submit spec.yaml --where 'seed=2'"), kUsage);
+  ASSERT_EQ(c.run("submit spec.yaml --progress-every 0"), 0);
+  expect_complete_without_restart_from_scratch(c, 4);
 }
 
 // Rows of a dry-run table (idx run action <swept keys> predicted_core_s threads note), split at
