@@ -24,7 +24,8 @@ std::string definition_of(const std::string& o) {
   static const std::map<std::string, std::string> d{
       {"us", "superficial slip (1 - phi)|<u_x> - <u_px>|"},
       {"us_seen", "slip seen at the particles: (1 - phi)|mean over particles of the liquid u_x at the particle - <u_px>| "
-                  "(resolved runs: the liquid velocity filtered around each particle centre)"},
+                  "(resolved runs: the liquid coarse-grained onto cells of side ~d, the unresolved grid at d = Delta, and "
+                  "interpolated at each particle centre with the mapping kernel of half width lambda_over_d d)"},
       {"ux", "liquid velocity fluctuation along gravity sqrt(<u_x^2> - <u_x>^2)"},
       {"uy", "liquid velocity fluctuation across gravity sqrt(<u_y^2>)"},
       {"uz", "liquid velocity fluctuation across gravity sqrt(<u_z^2>)"},
@@ -107,7 +108,12 @@ std::string export_benchmark(const std::vector<RunView>& v, const ExportOptions&
         spdlog::warn("run {}: {} has no finite mean and error; left out", r->row.id, obs);
         continue;
       }
-      y += fmt::format("  - match: {{{}}}\n    observable: {}\n    value: {}\n    error: {}\n", match, obs, s.mean, s.err);
+      // a resolved us_seen is the liquid seen through the kernel of the run's lambda_over_d: it is a
+      // reference for unresolved runs of that lambda_over_d only
+      const std::string m = resolved && obs == "us_seen"
+                                ? fmt::format("{}, numerics.lambda_over_d: {}", match, r->value("numerics.lambda_over_d"))
+                                : match;
+      y += fmt::format("  - match: {{{}}}\n    observable: {}\n    value: {}\n    error: {}\n", m, obs, s.mean, s.err);
       if (std::isfinite(s.n_eff)) y += fmt::format("    n_eff: {}\n", s.n_eff);
       y += fmt::format("    run: {}\n    spec: {}\n    spec_hash: {}\n    solver_version: {}\n    command: {}\n    definition: {}\n",
                        q(r->row.id), q(relative_if_inside((fs::path(r->row.dir) / "spec.yaml").string(), o.base_dir)),

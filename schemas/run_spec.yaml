@@ -52,7 +52,7 @@ keys:
     values: [unresolved, resolved]
     default: unresolved
     unit: "-"
-    doc: "unresolved: the paper's method, spheres of 0.75-2 cells coupled through the mapping kernel. resolved: spheres of 8-24 cells resolved on the same lattice by a direct-forcing immersed boundary (docs/method.md 'Resolved coupling'); numerics.lambda_over_d, physics.drag.*, physics.mass_remedy and physics.max_solids_fraction_cell do not apply there (slurry info lists them under ignored_keys), lubrication acts below the grid scale only."
+    doc: "unresolved: the paper's method, spheres of 0.75-2 cells coupled through the mapping kernel. resolved: spheres of 8-24 cells resolved on the same lattice by a direct-forcing immersed boundary (docs/method.md 'Resolved coupling'); physics.drag.*, physics.mass_remedy and physics.max_solids_fraction_cell do not apply there (slurry info lists them under ignored_keys), numerics.lambda_over_d only sets the filter of us_seen, lubrication acts below the grid scale only."
   numerics.d_over_dx:
     type: number
     default: 1.0
@@ -66,7 +66,7 @@ keys:
     min: 1.0
     max: 3.0
     unit: "-"
-    doc: "Mapping-kernel half width over diameter (eq. 9); 'inf' selects uniform mapping (Appendix A)."
+    doc: "Mapping-kernel half width over diameter (eq. 9); 'inf' selects uniform mapping (Appendix A). With physics.coupling: resolved the spheres are not mapped; the key sets the kernel with which us_seen interpolates the liquid coarse-grained onto cells of side ~d (the unresolved grid at d = Delta), so that us_seen compares with the unresolved runs' at the same lambda_over_d."
   numerics.u_inf_lattice:
     type: number_or_auto
     default: auto

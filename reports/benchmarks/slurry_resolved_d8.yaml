@@ -1,4 +1,5 @@
 # Written by `campaign benchmark export resolved_base_case_d8 --name slurry_resolved_d8` on 2026-12-24T00:10:59Z; format: reports/benchmarks/README.md.
+# Edited 2026-12-24: its us_seen entry (the liquid averaged over a cube of side d around each centre, the definition of 2026-12-23) is removed; resolved runs now write us_seen through the mapping kernel of their lambda_over_d (docs/method.md 'Resolved coupling'), which this run predates.
 name: slurry_resolved_d8
 kind: resolved_simulation
 description: "Particle-resolved simulations of this project: the 1 done run(s) of campaign resolved_base_case_d8, one entry per run and observable."
@@ -16,17 +17,6 @@ entries:
     solver_version: "slurry 0.1.0"
     command: "campaign submit campaigns/resolved_base_case_d8.yaml"
     definition: "superficial slip (1 - phi)|<u_x> - <u_px>|, / u_inf (dimensionless)"
-  - match: {suspension.solids_fraction: 0.35, suspension.re_inf: 1.85, suspension.density_ratio: 4}
-    observable: us_seen
-    value: 0.049120978790844226
-    error: 3.815837842338735e-05
-    n_eff: 27.037608025156786
-    run: "1fc3a57be25bacdf"
-    spec: "runs/resolved_base_case_d8/1fc3a57be25bacdf/spec.yaml"
-    spec_hash: "a5fb1221ea8ba246"
-    solver_version: "slurry 0.1.0"
-    command: "campaign submit campaigns/resolved_base_case_d8.yaml"
-    definition: "slip seen at the particles: (1 - phi)|mean over particles of the liquid u_x at the particle - <u_px>| (resolved runs: the liquid velocity filtered around each particle centre), / u_inf (dimensionless)"
   - match: {suspension.solids_fraction: 0.35, suspension.re_inf: 1.85, suspension.density_ratio: 4}
     observable: ux
     value: 0.2636263537266415

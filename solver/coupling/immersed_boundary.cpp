@@ -154,31 +154,6 @@ void ImmersedBoundary::liquid_fraction(const Particles& p, std::vector<double>& 
   for (auto& v : out) v = std::max(0.0, 1.0 - v);
 }
 
-void ImmersedBoundary::filtered_velocity(const Particles& p, const std::vector<double>& liquid,
-                                         const std::vector<double>& u, double side, std::vector<double>& out) const {
-  out.assign(p.size(), 0.0);
-  const double h = 0.5 * side;
-  const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
-  auto overlap = [](int i, double lo, double hi) { return std::max(0.0, std::min(i + 1.0, hi) - std::max(double(i), lo)); };
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const double x = p.x[k], y = p.y[k], z = p.z[k];
-    double w = 0, s = 0;
-    for (int c = int(std::floor(z - h)); c <= int(std::floor(z + h)); ++c) {
-      const double oz = overlap(c, z - h, z + h);
-      for (int b = int(std::floor(y - h)); b <= int(std::floor(y + h)); ++b) {
-        const double oyz = overlap(b, y - h, y + h) * oz;
-        for (int a = int(std::floor(x - h)); a <= int(std::floor(x + h)); ++a) {
-          const double o = overlap(a, x - h, x + h) * oyz;
-          if (o == 0.0) continue;
-          const auto i = grid_.index(wrap_any(a, nx), wrap_any(b, ny), wrap_any(c, nz));
-          w += o * liquid[i], s += o * liquid[i] * u[i];
-        }
-      }
-    }
-    out[k] = w > 0 ? s / w : 0.0;
-  }
-}
-
 std::size_t ImmersedBoundary::cell_bytes() const {
   return (fx_.capacity() + fy_.capacity() + fz_.capacity()) * sizeof(double);
 }

@@ -89,11 +89,6 @@ class ImmersedBoundary {
   // Liquid volume fraction per cell, 1 - sum of the spheres' solid fraction clamp(R + 1/2 - r, 0, 1)
   // (r the distance of the cell centre), each sphere's cells scaled to sum to its volume exactly.
   void liquid_fraction(const Particles& p, std::vector<double>& out) const;
-  // Per sphere: the liquid velocity averaged over the cube of side `side` around its centre,
-  // weighted by the liquid fraction (the resolved analogue of the unresolved u_seen; box filter with
-  // exact partial cells at the faces). Serial; for the samples.
-  void filtered_velocity(const Particles& p, const std::vector<double>& liquid, const std::vector<double>& ux,
-                         double side, std::vector<double>& out) const;
 
   std::size_t cell_bytes() const;
   std::size_t particle_bytes() const;

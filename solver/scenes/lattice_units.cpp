@@ -53,6 +53,7 @@ LatticeUnits derive_unchecked(const RunSpec& s) {
     throw SpecError(fmt::format("suspension.solids_fraction = {}: gives no particle in a box of {} cells",
                                 s.solids_fraction, lu.n_cells));
   lu.solids_fraction = double(lu.n_particles) * vp / double(lu.n_cells);
+  // resolved: the spheres are not mapped; the kernel only filters us_seen, periodically (UnresolvedView)
   lu.lambda = std::isinf(s.lambda_over_d) || lu.resolved ? INFINITY : s.lambda_over_d * lu.d;
   if (!std::isinf(lu.lambda) && 2 * lu.lambda >= std::min(lu.ny, lu.nz))
     throw SpecError(fmt::format("numerics.lambda_over_d = {}: the kernel width 2 lambda = {:.3g} cells must be "
@@ -234,10 +235,11 @@ std::string lattice_units_json(const RunSpec& s, const LatticeUnits& lu) {
   std::string resolved;
   if (lu.resolved)
     resolved = fmt::format(", \"coupling\": \"resolved\", \"cells_per_diameter\": {}, \"markers_per_sphere\": {}, "
-                           "\"lubrication_cutoff_gap_lattice\": {}, \"ignored_keys\": [\"numerics.lambda_over_d\", "
+                           "\"lubrication_cutoff_gap_lattice\": {}, \"us_seen_lambda_over_d\": {}, \"ignored_keys\": ["
                            "\"physics.drag.beta\", \"physics.drag.reynolds\", \"physics.drag.velocity\", "
                            "\"physics.mass_remedy\", \"physics.max_solids_fraction_cell\"]",
-                           lu.d, lu.markers_per_sphere, lu.lubrication_cutoff_gap);
+                           lu.d, lu.markers_per_sphere, lu.lubrication_cutoff_gap,
+                           std::isinf(s.lambda_over_d) ? std::string("\"inf\"") : fmt::format("{}", s.lambda_over_d));
   return fmt::format(
       "{{\"scene\": \"{}\", \"cells\": [{}, {}, {}], \"n_cells\": {}, \"particles\": {}, "
       "\"solids_fraction_actual\": {:.6f}, \"d_lattice\": {}, \"lambda_lattice\": {}, \"tau\": {:.6f}, "

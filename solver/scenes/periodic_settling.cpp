@@ -17,8 +17,10 @@ namespace slurry {
 PeriodicSettling::PeriodicSettling(const RunSpec& spec, const LatticeUnits& lu)
     : spec_(spec), lu_(lu), lattice_({lu.nx, lu.ny, lu.nz}, lu.tau, spec.trt_magic),
       drag_{lu.nu, lu.d, spec.drag_beta, spec.drag_superficial_re} {
-  if (lu.resolved) ib_.emplace(LatticeGrid{lu.nx, lu.ny, lu.nz}, lu.d);
-  else coupling_.emplace(LatticeGrid{lu.nx, lu.ny, lu.nz}, lu.lambda, spec.max_solids_fraction_cell);
+  if (lu.resolved) {
+    ib_.emplace(LatticeGrid{lu.nx, lu.ny, lu.nz}, lu.d);
+    view_.emplace(LatticeGrid{lu.nx, lu.ny, lu.nz}, lu.d, spec.lambda_over_d);
+  } else coupling_.emplace(LatticeGrid{lu.nx, lu.ny, lu.nz}, lu.lambda, spec.max_solids_fraction_cell);
   p_.diameter = lu.d;
   p_.mass = lu.particle_mass;
   p_.box[0] = lu.nx, p_.box[1] = lu.ny, p_.box[2] = lu.nz;
@@ -276,7 +278,7 @@ PeriodicSettling::Memory PeriodicSettling::memory() const {
   const double n = double(lu_.n_cells), N = double(std::max<std::size_t>(1, p_.size()));
   Memory m;
   m.lattice_per_cell = double(lattice_.bytes()) / n;
-  m.coupling_per_cell = double(coupling_ ? coupling_->cell_bytes() : ib_->cell_bytes() + bytes(liquid_)) / n;
+  m.coupling_per_cell = double(coupling_ ? coupling_->cell_bytes() : ib_->cell_bytes() + bytes(liquid_) + view_->bytes()) / n;
   m.scene_per_cell = (bytes(u_bare_x_) + bytes(u_bare_y_) + bytes(u_bare_z_) + bytes(vort_x_) + bytes(vort_y_) +
                       bytes(vort_z_)) / n;
   double particles = 0;
@@ -335,10 +337,11 @@ Sample PeriodicSettling::sample() {
   s.uy = std::sqrt(syy / w) / U, s.uz = std::sqrt(szz / w) / U;
   const double N = double(p_.size());
   double px = 0, pxx = 0, pyy = 0, pzz = 0, seen = 0;
-  // resolved: the liquid velocity around each sphere filtered over a cube of side d (the grid spacing
-  // of the unresolved runs at d = Delta), the analogue of the unresolved interpolated u_seen
+  // resolved: the analogue of the unresolved interpolated u_seen, the liquid coarse-grained onto cells
+  // of side ~d (the unresolved grid at d = Delta) and interpolated with the kernel of half width
+  // lambda_over_d x d (UnresolvedView)
   std::vector<double> filtered;
-  if (ib_ && lattice_.fields_current()) ib_->filtered_velocity(p_, liquid_, ux, lu_.d, filtered);
+  if (view_ && lattice_.fields_current()) view_->velocity_x(p_, liquid_, ux, filtered);
   const std::vector<double>& seen_x = ib_ ? filtered : coupling_->u_seen_x;
   for (std::size_t k = 0; k < p_.size(); ++k) {
     px += p_.ux[k], pyy += p_.uy[k] * p_.uy[k], pzz += p_.uz[k] * p_.uz[k];

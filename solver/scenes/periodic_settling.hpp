@@ -10,6 +10,7 @@
 
 #include "coupling/coupling.hpp"
 #include "coupling/immersed_boundary.hpp"
+#include "coupling/unresolved_view.hpp"
 #include "lattice/lattice.hpp"
 #include "particles/contacts.hpp"
 #include "particles/neighbour_search.hpp"
@@ -122,6 +123,7 @@ class PeriodicSettling {
   SpatialOrder order_;  // storage order of p_ (re-sorted every SpatialOrder::kInterval steps)
   std::optional<Coupling> coupling_;        // unresolved
   std::optional<ImmersedBoundary> ib_;      // resolved
+  std::optional<UnresolvedView> view_;      // resolved: us_seen, the liquid as the unresolved grid sees it
   std::vector<double> liquid_, solids_;     // resolved: liquid fraction of the last sample, solids of a snapshot
   DragLaw drag_;
   std::optional<NeighbourSearch> neighbours_;

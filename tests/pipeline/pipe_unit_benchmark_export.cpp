@@ -1,5 +1,6 @@
 // `campaign benchmark export` and `compare` against an exported set: the export reads back entry by
-// entry (values, errors, provenance), matches on the physical point only, refuses what it cannot
+// entry (values, errors, provenance), matches on the physical point only (a resolved us_seen also on
+// its filter's lambda_over_d), refuses what it cannot
 // write; compare gives one row per run and observable of the set.
 #include <gtest/gtest.h>
 
@@ -89,8 +90,15 @@ TEST(BenchmarkExport, ResolvedRunsMatchUnresolvedRunsAtTheSamePhysicalPoint) {
   v[0].spec["physics.coupling"] = "resolved";  // the key the resolved mode brings (schema not needed here)
   BenchmarkSet set = parse_benchmark(export_benchmark(v, opts("res")), "test_set.yaml");
   EXPECT_EQ(set.kind, "resolved_simulation");
-  FlatSpec other_numerics = resolve({{"numerics.d_over_dx", "2"}, {"numerics.lambda_over_d", "3"}});
-  EXPECT_EQ(references_for(set, other_numerics).size(), observables().size());
+  // Every observable matches unresolved runs of any numerics at the same point, except us_seen: the
+  // resolved liquid seen through the kernel of the run's lambda_over_d (1.5, the default) matches
+  // only unresolved runs of that lambda_over_d.
+  FlatSpec same_lambda = resolve({{"numerics.d_over_dx", "2"}, {"numerics.lambda_over_d", "1.5"}});
+  EXPECT_EQ(references_for(set, same_lambda).size(), observables().size());
+  FlatSpec other_lambda = resolve({{"numerics.d_over_dx", "2"}, {"numerics.lambda_over_d", "3"}});
+  const auto refs = references_for(set, other_lambda);
+  EXPECT_EQ(refs.size(), observables().size() - 1);
+  for (auto& r : refs) EXPECT_NE(r.observable, "us_seen");
   FlatSpec other_phi = resolve({{"suspension.solids_fraction", "0.3"}});
   EXPECT_TRUE(references_for(set, other_phi).empty());
   // Mixed kinds are refused, naming the campaign and the way out.
@@ -168,7 +176,8 @@ TEST(BenchmarkExport, CommandLineWritesOnceAndRefusesOverwrite) {
 TEST(Compare, OneRowPerRunAndObservableOfTheSet) {
   pipetest::TempDir t("compare_all_obs");
   Db db(t.path + "/c.db");
-  fake_run(db, "ref", {{"run.seed", "1"}}, all_observables(1.0));
+  // the resolved run's us_seen is filtered with lambda/d 2: it is compared with the lambda/d 2 run only
+  fake_run(db, "ref", {{"run.seed", "5"}, {"numerics.lambda_over_d", "2"}}, all_observables(1.0));
   auto ref_views = load_views(db, "ref");
   ref_views[0].spec["physics.coupling"] = "resolved";
   BenchmarkSet set = parse_benchmark(export_benchmark(ref_views, opts("ref")), "test_set.yaml");
@@ -177,7 +186,9 @@ TEST(Compare, OneRowPerRunAndObservableOfTheSet) {
   fake_run(db, "u", {{"numerics.lambda_over_d", "2"}}, few);
   fake_run(db, "u", {{"numerics.lambda_over_d", "3"}}, all_observables(0.9));
   Table c = compare_table(load_views(db, "u"), {set}, "test_set");
-  ASSERT_EQ(c.rows.size(), 2 * observables().size());
+  ASSERT_EQ(c.rows.size(), 2 * observables().size() - 1);
+  for (auto& r : c.rows)
+    EXPECT_FALSE(r[c.col("observable")] == "us_seen" && r[c.col("numerics.lambda_over_d")] == "3");
   const FakeStats ref = all_observables(1.0);
   for (auto& r : c.rows) {
     const std::string obs = r[c.col("observable")], lam = r[c.col("numerics.lambda_over_d")];
