@@ -5,8 +5,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <string>
 
+#include "periodic_images.hpp"
 #include "scene_helpers.hpp"
 
 using namespace slurry;
@@ -147,32 +150,74 @@ TEST(ResolvedSpec, BoxShapeNamesTheSideThatIsNotWhole) {
 
 // One sphere of d = 8 Delta settling at Re_inf 1.85 in a periodic cube of 12 d, against eq. A1 (the
 // Schiller-Naumann u_inf the lattice's gravity is derived from). The periodic images slow a sphere by
-// Hasimoto's 1 - 2.8373 a/L in Stokes flow (0.88 here), but at Re_inf 1.85 the Oseen wake screens them:
-// the same sphere measured 0.900 / 0.968 / 0.991 / 0.999 u_inf in cubes of 6 / 9 / 12 / 16 d
-// (2026-12-23), so the box factor at 12 d is 0.99 +- 0.01 and the test takes 1. 3%: the issue's
-// tolerance, which also covers the +4-5% Stokes drag of d = 8 Delta (Zick & Homsy above) were it to
-// persist at this Re. 30 d/u_inf (4800 steps on 885 k cells, ~60 s on one thread): the slip is
-// steady to 0.2% after 20.
-TEST(ResolvedLoneSphere, SettlesAtUinfAtReynolds185) {
-  const double L = 12, phi = (M_PI / 6.0) / (L * L * L);
-  const RunSpec spec = test::spec_with({"physics.coupling=resolved", "suspension.box_shape=[1, 1, 1]", "numerics.d_over_dx=8",
-                                        fmt::format("suspension.d_over_nx={:.17g}", 1.0 / L),
+namespace {
+bool long_run() {
+  const char* env = std::getenv("SLURRY_LONG");
+  return env && std::string(env) == "1";
+}
+
+// One sphere of d Delta settling at Re_inf in a periodic cube of L d: its mean speed over the last
+// third of `duration` d/u_inf, over u_inf (eq. A1: Schiller-Naumann, so 1 for a sphere alone).
+double lone_sphere_speed(double d, double L, double re_inf, double duration) {
+  const double phi = (M_PI / 6.0) / (L * L * L);
+  const RunSpec spec = test::spec_with({"physics.coupling=resolved", "suspension.box_shape=[1, 1, 1]",
+                                        fmt::format("numerics.d_over_dx={}", d), fmt::format("suspension.d_over_nx={:.17g}", 1.0 / L),
                                         fmt::format("suspension.solids_fraction={:.17g}", phi * 1.0000001),
-                                        "suspension.re_inf=1.85", "physics.contacts=false", "physics.lubrication=false",
-                                        "physics.rotation=true"});
+                                        fmt::format("suspension.re_inf={}", re_inf), "physics.contacts=false",
+                                        "physics.lubrication=false", "physics.rotation=true"});
   const LatticeUnits lu = derive_lattice_units(spec);
-  ASSERT_EQ(lu.n_particles, 1);
+  EXPECT_EQ(lu.n_particles, 1);
   PeriodicSettling scene(spec, lu);
   scene.initialise();
-  const long steps = std::lround(30.0 * lu.steps_per_time_unit), every = std::lround(0.5 * lu.steps_per_time_unit);
+  const long steps = std::lround(duration * lu.steps_per_time_unit), every = std::lround(0.5 * lu.steps_per_time_unit);
   double sum = 0;
   int n = 0;
   for (long s = 1; s <= steps; ++s) {
     scene.step(s % every == 0);
     if (s % every == 0 && s > 2 * steps / 3) sum += scene.sample().us / (1.0 - lu.solids_fraction), ++n;
   }
-  ASSERT_TRUE(scene.failure().empty()) << scene.failure();
-  const double u = sum / n;
-  std::printf("lone sphere d = 8 Delta, Re_inf 1.85, cube of 12 d: %.4f u_inf\n", u);
-  EXPECT_NEAR(u, 1.0, 0.03);
+  EXPECT_TRUE(scene.failure().empty()) << scene.failure();
+  return sum / n;
+}
+}  // namespace
+
+// The box factor at finite Re (tests/periodic_images.hpp): the images' Oseenlets, summed like
+// Hasimoto's Stokeslets, reproduce his sums in Stokes flow (-3.78306 / L for a cube, 2.8373 x 4/3;
+// -0.16250 / d for the 48 x 24 x 24 d cell by Ewald summation, BoxFactor.HasimotoEwaldSum), to the
+// 1e-5 of the extrapolation in the regularisation width.
+TEST(BoxFactor, OseenImagesAreHasimotosInStokesFlow) {
+  EXPECT_NEAR(test::periodic_oseen_s(1, 1, 1, 0.0), -3.78306, 2e-5);
+  EXPECT_NEAR(test::periodic_oseen_s(12, 12, 12, 0.0) * 12, -3.78306, 2e-5);
+  EXPECT_NEAR(test::periodic_oseen_s(48, 24, 24, 0.0), -0.16250, 2e-5);
+  // At Re_inf 1.85 the wake of the image straight upstream carries liquid along with the sphere:
+  // the factor of a cube of 12 d is 1.0245 where Hasimoto's series gives 0.882.
+  std::printf("Oseen box factor, cube of 9 / 12 / 16 d at Re_inf 1.85: %.4f / %.4f / %.4f\n",
+              test::oseen_box_factor(9, 9, 9, 1.85), test::oseen_box_factor(12, 12, 12, 1.85),
+              test::oseen_box_factor(16, 16, 16, 1.85));
+}
+
+// The periodicity correction at Re_inf 1.85, at d = 8 Delta: the speed in a cube of 9 d over that in
+// a cube of 12 d against the ratio of their Oseen box factors, 1.0060 / 1.0245 = 0.982; the drag's
+// resolution error at d = 8 (+3.7% in the Stokes arrays above) cancels in the ratio. Measured
+// (2026-12-24): 0.968 / 0.991 = 0.977 (and in cubes of 6 / 16 d: 0.900 / 0.999, against Oseen
+// 0.955 / 1.034). 1.5%: three times the 0.5% measured at 9 d, below the 2.5% by which the Oseen sum
+// misses at 6 d, where the neighbours sit in each other's near field. ~70 s on one thread.
+TEST(ResolvedLoneSphere, BoxFactorAtReynolds185FollowsTheOseenImages) {
+  const double u9 = lone_sphere_speed(8, 9, 1.85, 30), u12 = lone_sphere_speed(8, 12, 1.85, 30);
+  const double f9 = test::oseen_box_factor(9, 9, 9, 1.85), f12 = test::oseen_box_factor(12, 12, 12, 1.85);
+  std::printf("lone sphere d = 8 Delta, Re_inf 1.85: %.4f u_inf in a cube of 9 d, %.4f in 12 d; ratio %.4f, Oseen %.4f\n",
+              u9, u12, u9 / u12, f9 / f12);
+  EXPECT_NEAR(u9 / u12, f9 / f12, 0.015);
+}
+
+// A lone sphere at Re_inf 1.85 against Schiller-Naumann (eq. A1: u_inf) times the periodic box
+// factor, at d = 12 Delta (the drag's resolution error there: +0.1% in the Stokes arrays above), in a
+// cube of 9 d (Oseen factor 1.0060): the 3%. Hasimoto's Stokes factor (0.842) does not apply
+// at this Re. 30 d/u_inf (steady to 0.2% after 20); ~7 min on 2 threads, so SLURRY_LONG=1 only.
+TEST(ResolvedLoneSphere, SettlesAtSchillerNaumannTimesTheOseenBoxFactor) {
+  if (!long_run()) GTEST_SKIP() << "SLURRY_LONG=1 runs it (d = 12 Delta, ~7 min)";
+  const double u = lone_sphere_speed(12, 9, 1.85, 30), f = test::oseen_box_factor(9, 9, 9, 1.85);
+  std::printf("lone sphere d = 12 Delta, Re_inf 1.85, cube of 9 d: %.4f u_inf, Schiller-Naumann x Oseen box factor %.4f (%+.2f%%)\n",
+              u, f, 100 * (u / f - 1));
+  EXPECT_NEAR(u / f, 1.0, 0.03);
 }
