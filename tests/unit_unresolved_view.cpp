@@ -32,8 +32,9 @@ Particles random_spheres(int count, double d, const int n[3], unsigned seed) {
 // With d a whole number of fine cells the coarse cells tile the fine ones. A fine field constant on
 // each coarse cell (random values, liquid everywhere) coarse-grains to those values, and the view
 // must then give, particle by particle, Coupling::interpolate's u_seen on the coarse grid (spheres of
-// diameter 1 coarse cell, lambda in coarse cells), for local and uniform mapping. Tolerance 1e-13:
-// the two sum the same weights in different orders.
+// diameter 1 coarse cell, lambda in coarse cells), for local and uniform mapping (with liquid in
+// every cell the mean liquid velocity is the cells' mean). Tolerance 1e-13: the two sum the same
+// weights in different orders.
 TEST(UnresolvedView, IsTheUnresolvedInterpolationOfTheCoarseField) {
   const double d = 8;
   const int n[3] = {48, 32, 40}, nc[3] = {6, 4, 5};

@@ -57,12 +57,12 @@ void UnresolvedView::velocity_x(const Particles& p, const std::vector<double>& l
       }
     }
   }
-  for (std::size_t m = 0; m < sum_l_.size(); ++m) sum_lu_[m] = sum_l_[m] > 0 ? sum_lu_[m] / sum_l_[m] : 0.0;
-  if (std::isinf(lambda_over_d_)) {  // uniform mapping: every particle sees the mean over the cells
-    const double mean = std::accumulate(sum_lu_.begin(), sum_lu_.end(), 0.0) / double(sum_lu_.size());
-    std::fill(out.begin(), out.end(), mean);
+  if (std::isinf(lambda_over_d_)) {  // uniform mapping: every particle sees the mean liquid velocity
+    const double lu = std::accumulate(sum_lu_.begin(), sum_lu_.end(), 0.0), l = std::accumulate(sum_l_.begin(), sum_l_.end(), 0.0);
+    std::fill(out.begin(), out.end(), l > 0 ? lu / l : 0.0);
     return;
   }
+  for (std::size_t m = 0; m < sum_l_.size(); ++m) sum_lu_[m] = sum_l_[m] > 0 ? sum_lu_[m] / sum_l_[m] : 0.0;
   // eq. 10 on the coarse grid: the kernel's half width lambda_over_d x d in coarse cells of each axis
   MappingKernel kx(lambda_over_d_ * d_ / h_[0]), ky(lambda_over_d_ * d_ / h_[1]), kz(lambda_over_d_ * d_ / h_[2]);
   std::vector<double> wx(kx.width()), wy(ky.width()), wz(kz.width());

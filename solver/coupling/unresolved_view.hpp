@@ -3,7 +3,8 @@
 // fraction) onto a coarse grid of cells of side h ~ d, the unresolved grid of the paper's base case
 // (d = Delta), and interpolated at each sphere's centre with the clipped-polynomial mapping kernel of
 // half width lambda (eqs. 9-10), as Coupling::interpolate does on the unresolved grid. lambda = inf:
-// the mean of the coarse cells' velocities (uniform mapping, as Coupling::interpolate).
+// the mean liquid velocity, which is what uniform mapping interpolates (its liquid fraction is the
+// same in every cell), so that us_seen = us as in the unresolved runs.
 // Assumes a fully periodic box. The coarse grid has round(n / d) cells per axis (at least one), so h
 // is d to within the box's rounding; a fine cell that straddles a coarse face is split by its overlap.
 #pragma once
