@@ -10,10 +10,12 @@ namespace slurry::cost_rates {
 inline constexpr double kPerCell = 0.0182e-6;        // s per cell and step: lattice, coupling fields, diagnostics
 inline constexpr double kPerParticle = 0.232e-6;     // s per particle and step: drag, neighbours, contacts, lubrication
 inline constexpr double kPerStencilCell = 2.69e-9;   // s per particle, stencil cell and step: map, interpolate, spread
-// physics.coupling: resolved: s per immersed-boundary marker and step (3 forcing iterations of 27 cells),
-// from the resolved base case at phi 0.35 on 2 threads (2026-12-23): 6.9e-7 at d = 8 Delta (2310 spheres x
-// 170 markers, the boundary 78% of 0.27 s a step), 5.9e-7 at d = 12 (x 392, 86% of 0.48 s), as 1-thread s.
-inline constexpr double kPerMarker = 6.4e-7;
+// physics.coupling: resolved: s per immersed-boundary marker and step (3 forcing iterations of 27 cells,
+// sphere by sphere), from resolved base-case runs at phi 0.35 on 2 threads (2026-12-24), their
+// core-seconds per step as 1-thread s less the cell and particle terms: 1.8e-7 at d = 8 Delta (12 x 6 x 6
+// d, 289 spheres x 162 markers), 2.2e-7 at d = 12 (24 x 12 x 12 d, 2310 x 392). 6.4e-7 before the
+// sphere-by-sphere iterations.
+inline constexpr double kPerMarker = 2.0e-7;
 // A run on T threads costs T / S(T) times the core-seconds of one on 1 thread, with the speedup
 // S(T) = 1 + kSpeedupPerExtraThread (T - 1): S(2) = 1.3, a middle value of the 1.03-1.62x the 2-core
 // development VM gave (why, and what it predicts: docs/campaigns.md, Cost model). Only T = 2 has
