@@ -213,9 +213,10 @@ TEST(ResolvedLoneSphere, BoxFactorAtReynolds185FollowsTheOseenImages) {
 // A lone sphere at Re_inf 1.85 against Schiller-Naumann (eq. A1: u_inf) times the periodic box
 // factor, at d = 12 Delta (the drag's resolution error there: +0.1% in the Stokes arrays above), in a
 // cube of 9 d (Oseen factor 1.0060): the 3%. Hasimoto's Stokes factor (0.842) does not apply
-// at this Re. 30 d/u_inf (steady to 0.2% after 20); ~7 min on 2 threads, so SLURRY_LONG=1 only.
+// at this Re. Measured (2026-12-24): 0.9836 u_inf, -2.2% (at d = 8 Delta 0.9682: the resolution
+// error). 30 d/u_inf (steady to 0.2% after 20); ~4 min on one thread, so SLURRY_LONG=1 only.
 TEST(ResolvedLoneSphere, SettlesAtSchillerNaumannTimesTheOseenBoxFactor) {
-  if (!long_run()) GTEST_SKIP() << "SLURRY_LONG=1 runs it (d = 12 Delta, ~7 min)";
+  if (!long_run()) GTEST_SKIP() << "SLURRY_LONG=1 runs it (d = 12 Delta, ~4 min)";
   const double u = lone_sphere_speed(12, 9, 1.85, 30), f = test::oseen_box_factor(9, 9, 9, 1.85);
   std::printf("lone sphere d = 12 Delta, Re_inf 1.85, cube of 9 d: %.4f u_inf, Schiller-Naumann x Oseen box factor %.4f (%+.2f%%)\n",
               u, f, 100 * (u / f - 1));
