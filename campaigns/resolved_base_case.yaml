@@ -2,9 +2,11 @@
 # 24 x 12 x 12 d, spheres resolved by d = 12 Delta (physics.coupling: resolved, docs/method.md
 # "Resolved coupling"). The paper reports us ~ 0.135 u_inf. 5.97 M cells, 2310 spheres of 392
 # markers, 240 steps per d/u_inf at the auto u_inf_lattice 0.05 (Mach 0.087), 1.46 GB.
-# Cost measured 2026-12-23 on 2 cores: 2.1 steps/s (the immersed boundary 86% of the step). us needs
-# ~40 d/u_inf to relax from the random packing (resolved_base_case_d8.yaml), so 60 d/u_inf: ~2 h
-# here. Not yet run; in half this box (resolved_resolution.yaml) d = 12 Delta gives us = 0.1338.
+# Cost on 2 cores (2026-12-24, sphere-by-sphere forcing): 4.1 steps/s, the immersed boundary ~70% of
+# the step. us relaxes from the random packing over ~40 d/u_inf, so the 60 d/u_inf below end not
+# steady and until_error extends the run to 120 d/u_inf (28800 steps, ~2 h here alone). The run of
+# 2026-12-24 gave us = 0.1387 +- 0.0007 over t = 40-65 (interim, block means) and was interrupted at
+# t ~ 100 by the session's end; `campaign submit` resumes it.
 name: resolved_base_case
 description: "Resolved base case: phi 0.35, Re_inf 1.85, rho_s/rho 4, 24 x 12 x 12 d, d = 12 Delta."
 base:
