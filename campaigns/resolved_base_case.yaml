@@ -5,7 +5,8 @@
 # Cost on 2 cores (2026-12-24, sphere-by-sphere forcing): 4.1 steps/s, the immersed boundary ~70% of
 # the step. us relaxes from the random packing over ~40 d/u_inf, so the 60 d/u_inf below end not
 # steady and until_error extends the run to 120 d/u_inf (28800 steps, ~2 h here alone). The run of
-# 2026-12-24 gave us = 0.1381 +- 0.0003 over t = 40-100 (interim, block means of 10 d/u_inf).
+# 2026-12-24 (extended to 120): us = 0.1379 +- 0.0002, window from 45 d/u_inf, steady; set
+# reports/benchmarks/slurry_resolved_d12.yaml.
 name: resolved_base_case
 description: "Resolved base case: phi 0.35, Re_inf 1.85, rho_s/rho 4, 24 x 12 x 12 d, d = 12 Delta."
 base:
