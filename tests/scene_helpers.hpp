@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 
 #include <fmt/format.h>
@@ -15,6 +16,12 @@
 #include "scenes/periodic_settling.hpp"
 
 namespace slurry::test {
+
+// SLURRY_LONG=1 in the environment: the long validation points run too (docs/testing.md).
+inline bool long_run() {
+  const char* env = std::getenv("SLURRY_LONG");
+  return env && std::string(env) == "1";
+}
 
 // Restores the OpenMP thread count on leaving the scope; with an argument, sets it for the scope.
 struct ThreadGuard {

@@ -151,11 +151,6 @@ TEST(ResolvedSpec, BoxShapeNamesTheSideThatIsNotWhole) {
 // One sphere of d = 8 Delta settling at Re_inf 1.85 in a periodic cube of 12 d, against eq. A1 (the
 // Schiller-Naumann u_inf the lattice's gravity is derived from). The periodic images slow a sphere by
 namespace {
-bool long_run() {
-  const char* env = std::getenv("SLURRY_LONG");
-  return env && std::string(env) == "1";
-}
-
 // One sphere of d Delta settling at Re_inf in a periodic cube of L d: its mean speed over the last
 // third of `duration` d/u_inf, over u_inf (eq. A1: Schiller-Naumann, so 1 for a sphere alone).
 double lone_sphere_speed(double d, double L, double re_inf, double duration) {
@@ -216,7 +211,7 @@ TEST(ResolvedLoneSphere, BoxFactorAtReynolds185FollowsTheOseenImages) {
 // at this Re. Measured (2026-12-24): 0.9836 u_inf, -2.2% (at d = 8 Delta 0.9682: the resolution
 // error). 30 d/u_inf (steady to 0.2% after 20); ~4 min on one thread, so SLURRY_LONG=1 only.
 TEST(ResolvedLoneSphere, SettlesAtSchillerNaumannTimesTheOseenBoxFactor) {
-  if (!long_run()) GTEST_SKIP() << "SLURRY_LONG=1 runs it (d = 12 Delta, ~4 min)";
+  if (!test::long_run()) GTEST_SKIP() << "SLURRY_LONG=1 runs it (d = 12 Delta, ~4 min)";
   const double u = lone_sphere_speed(12, 9, 1.85, 30), f = test::oseen_box_factor(9, 9, 9, 1.85);
   std::printf("lone sphere d = 12 Delta, Re_inf 1.85, cube of 9 d: %.4f u_inf, Schiller-Naumann x Oseen box factor %.4f (%+.2f%%)\n",
               u, f, 100 * (u / f - 1));

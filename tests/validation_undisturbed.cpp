@@ -21,10 +21,7 @@ int box_cells(const AlphaCase& c) { return std::max(24, 2 * int(std::ceil(4.0 * 
 class SelfResponseTable : public ::testing::TestWithParam<AlphaCase> {};
 
 // Regenerates the table: run with --gtest_filter='*SelfResponseTable*' and read the printed alpha.
-bool long_run() {
-  const char* env = std::getenv("SLURRY_LONG");
-  return env && std::string(env) == "1";
-}
+using test::long_run;
 
 // The default suite re-measures four entries (a few seconds each); SLURRY_LONG=1 all sixteen.
 TEST_P(SelfResponseTable, MatchesTheCompiledTable) {
