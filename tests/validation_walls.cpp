@@ -275,3 +275,55 @@ TEST(Walls, SmagorinskyOffIsThePlainStep) {
   EXPECT_THROW(b.set_smagorinsky(-0.1), std::invalid_argument);
   EXPECT_THROW(b.set_smagorinsky(1.5), std::invalid_argument);
 }
+
+namespace {
+// A box walled on all three axes (the tank's: no-slip sides and floor, free-slip lid) with a moving
+// liquid and a phi_c field: the populations of the liquid cells after `steps`.
+std::vector<double> liquid_after(const std::vector<double>* phic, const std::vector<double>* phic_prev, int steps) {
+  const LatticeGrid grid{9, 8, 10};
+  BoxWalls w;
+  for (int a = 0; a < 3; ++a) w.low[a] = w.high[a] = WallKind::no_slip;
+  w.high[2] = WallKind::free_slip;
+  Lattice lat(grid, 0.8, 3.0 / 16.0);
+  lat.set_walls(w);
+  lat.initialise(1.0, 0.01, -0.02, 0.015);  // every cell moving: the wall cells' normal velocity is not 0
+  LatticeSources src;
+  if (phic) src.liquid_fraction = phic->data(), src.liquid_fraction_prev = phic_prev->data();
+  for (int t = 0; t < steps; ++t) lat.step(src);
+  std::vector<double> out;
+  const std::vector<double> f = lat.populations();
+  for (int q = 0; q < 19; ++q)
+    for (int z = 1; z < grid.nz; ++z)
+      for (int y = 1; y < grid.ny; ++y)
+        for (int x = 1; x < grid.nx; ++x) out.push_back(f[q * grid.n() + grid.index(x, y, z)]);
+  return out;
+}
+std::vector<double> phic_field(double solid_value, double amplitude, double shift) {
+  const LatticeGrid grid{9, 8, 10};
+  std::vector<double> p(grid.n());
+  for (int z = 0; z < grid.nz; ++z)
+    for (int y = 0; y < grid.ny; ++y)
+      for (int x = 0; x < grid.nx; ++x)
+        p[grid.index(x, y, z)] = x == 0 || y == 0 || z == 0 ? solid_value
+                                 : 0.7 + amplitude * std::sin(0.9 * x + 0.5 * y - 0.7 * z + shift);
+  return p;
+}
+}  // namespace
+
+// The mass source's grad phi_c at a wall (issue 23): the solid plane's phi_c (1: no particle maps
+// volume there) is not read; the liquid cell's own value, its mirror image across the wall, stands
+// in. (1) With phi_c uniform in the liquid and steady, the mass source vanishes at every liquid cell,
+// next to the walls too, so the step is the single-phase one to round-off (reading the solid
+// plane's 1 instead gave the wall cells a source of ~(0.3/2)(u_n/0.7) ~ 2e-3 of rho a step).
+// (2) Whatever the solid plane holds, the liquid's populations are the same bytes.
+TEST(Walls, MassSourceReadsNoSolidPlane) {
+  const test::ThreadGuard one(1);
+  const auto uniform = phic_field(1.0, 0.0, 0.0);
+  const auto plain = liquid_after(nullptr, nullptr, 6), with_phi = liquid_after(&uniform, &uniform, 6);
+  double worst = 0;
+  for (std::size_t i = 0; i < plain.size(); ++i) worst = std::max(worst, std::abs(with_phi[i] - plain[i]));
+  EXPECT_LT(worst, 1e-15);  // populations ~0.02-0.3: a few ulps
+  const auto now1 = phic_field(1.0, 0.1, 0.0), before1 = phic_field(1.0, 0.1, 0.2);
+  const auto now2 = phic_field(0.25, 0.1, 0.0), before2 = phic_field(0.4, 0.1, 0.2);
+  EXPECT_EQ(liquid_after(&now1, &before1, 6), liquid_after(&now2, &before2, 6));
+}

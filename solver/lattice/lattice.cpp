@@ -252,8 +252,9 @@ void Lattice::step(const LatticeSources& s, bool write_fields) {
   // share boundaries.
   WorkSplit& split = WorkSplit::lattice();
   split.adapt(omp_get_max_threads());
-  const lattice_rows::StepPlanes shared{grid_, stride_, p, pop(), c, &s, phi, field_force, nullptr, nullptr, nullptr,
-                                        plane_sums_.data()};
+  lattice_rows::StepPlanes shared{grid_, stride_, p, pop(), c, &s, phi, field_force, nullptr, nullptr, nullptr,
+                                  plane_sums_.data()};
+  if (walls_) for (int a = 0; a < 3; ++a) shared.walled[a] = walls_->walls().walled(a);
 #pragma omp parallel
   {
   const double t0 = omp_get_wtime();

@@ -33,6 +33,9 @@ struct StepPlanes {
   bool phi, field_force;     // with the mass source; with a per-cell force
   double *buffer, *ghost, *source;  // the thread's row buffer parts (null where absent)
   LatticeSums* plane_sums;   // per z plane
+  // Walled axes (lattice/walls.hpp: plane 0 solid): grad phi_c of the mass source at the liquid cells
+  // next to a wall reads the cell's own phi_c for the solid neighbour (the wall's mirror image).
+  bool walled[3] = {false, false, false};
 };
 
 void planes_avx2(const StepPlanes& a, int z0, int z1);

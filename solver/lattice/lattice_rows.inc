@@ -404,12 +404,17 @@ void SLURRY_PLANES(const StepPlanes& a, int z0, int z1) {
       cr.source = source;  // the row's S, from its start (as rho_out)
       if (buffer) cr.rho = buffer, cr.ux = buffer + nx, cr.uy = buffer + 2 * nx, cr.uz = buffer + 3 * nx;
       else cr.rho += row, cr.ux += row, cr.uy += row, cr.uz += row;
-      const std::int64_t rym = g.index(0, wrap(y - 1, ny), z), ryp = g.index(0, wrap(y + 1, ny), z);
-      const std::int64_t rzm = g.index(0, y, wrap(z - 1, nz)), rzp = g.index(0, y, wrap(z + 1, nz));
+      std::int64_t rym = g.index(0, wrap(y - 1, ny), z), ryp = g.index(0, wrap(y + 1, ny), z);
+      std::int64_t rzm = g.index(0, y, wrap(z - 1, nz)), rzp = g.index(0, y, wrap(z + 1, nz));
+      // at a wall the solid plane's phi_c is not the liquid's: the mirror image across the wall
+      // (zero normal gradient of phi_c) stands in for it, on the rows of y, z = 1 and n - 1
+      if (a.walled[1]) rym = y == 1 ? row : rym, ryp = y == ny - 1 ? row : ryp;
+      if (a.walled[2]) rzm = z == 1 ? row : rzm, rzp = z == nz - 1 ? row : rzp;
       if (ghost) {
         const double* ph = a.src->liquid_fraction + row;
         ghost[0] = ph[nx - 1], ghost[nx + 1] = ph[0];
         for (int x = 0; x < nx; ++x) ghost[x + 1] = ph[x];
+        if (a.walled[0]) ghost[1] = ph[1], ghost[nx + 1] = ph[nx - 1];  // cells x = 1 and nx - 1
       }
       row_offsets(g, a.stride, a.parity, y, z, rd, wr);
       if (aligned_row) {
