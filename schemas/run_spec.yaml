@@ -47,6 +47,46 @@ keys:
     unit: "-"
     scene: stirred_tank
     doc: "Smagorinsky constant C (nu_t = (C Delta)^2 |S|, Hou et al. 1996); 0: no sub-grid model (stable only at pi Re / D <= 50)."
+  tank.solids_fraction:
+    type: number
+    default: 0.0
+    min: 0.0
+    max: 0.25
+    unit: "-"
+    scene: stirred_tank
+    doc: "Overall solids fraction N pi d^3 / (6 W^2 H) (paper: 0.138); 0: the liquid alone. The particles start as a bed on the floor (tank.bed_fraction) and use numerics.lambda_over_d, physics.contact_time_steps, physics.max_solids_fraction_cell, physics.contacts, physics.lubrication and physics.drag.* as the periodic box does."
+  tank.shields:
+    type: number
+    default: 48.0
+    min_exclusive: 0.0
+    max: 1.0e4
+    unit: "-"
+    scene: stirred_tank
+    doc: "Shields number rho n^2 D^2 / (g d (rho_s - rho)) (paper: 48); fixes gravity g in lattice units."
+  tank.d_over_D:
+    type: number
+    default: 0.0229
+    min_exclusive: 0.0
+    max: 0.1
+    unit: "-"
+    scene: stirred_tank
+    doc: "Particle diameter over the impeller diameter (paper: 0.0229, d = Delta at W = 110). d = d_over_D x 0.4 W must lie in [0.75, 2] cells; a smaller tank keeps the Archimedes number Re^2 (d/D)^2 / theta by scaling tank.reynolds with 1/d_over_D."
+  tank.density_ratio:
+    type: number
+    default: 2.5
+    min_exclusive: 1.0
+    max: 20.0
+    unit: "-"
+    scene: stirred_tank
+    doc: "Particle to liquid density ratio rho_s / rho (paper: 2.5)."
+  tank.bed_fraction:
+    type: number
+    default: 0.5
+    min: 0.3
+    max: 0.55
+    unit: "-"
+    scene: stirred_tank
+    doc: "Solids fraction of the initial bed, a seeded random packing against the floor (run.seed); the packing's box (W - d)^2 x (h - d) holds the centres d/2 off the walls, so the bed's top is h = N V_p / (bed_fraction (W - d)^2) + d, and h + d/2 must stay below the blades. A particle whose centre is more than d/2 above h (clear of the initial bed) counts as suspended."
   suspension.solids_fraction:
     type: number
     default: 0.35

@@ -98,10 +98,8 @@ std::vector<fs::path> restart_files(const fs::path& dir) {
 // What differs between the scenes the driver runs: the series' columns and row, the time unit.
 void append_sample(io::SeriesWriter& w, PeriodicSettling& s) { w.append(s.sample()); }
 void append_sample(io::SeriesWriter& w, TankScene& s) { w.append_row(s.sample_row()); }
-template <class S> constexpr const char* series_header() {
-  if constexpr (std::is_same_v<S, TankScene>) return TankScene::kSeriesHeader;
-  else return io::kSeriesHeader;
-}
+std::string series_header(const PeriodicSettling&) { return io::kSeriesHeader; }
+std::string series_header(const TankScene& s) { return s.series_header(); }
 template <class S> constexpr const char* time_unit() {
   if constexpr (std::is_same_v<S, TankScene>) return TankScene::kTimeUnit;
   else return "d/u_inf";
@@ -268,7 +266,7 @@ int start(Driver<S>& d) {
   d.scene = std::make_unique<S>(d.spec, d.lu);
   d.scene->initialise();
   write_atomic(d.dir / "spec.yaml", resolved_spec_text(d.spec, d.lu));
-  d.series = std::make_unique<io::SeriesWriter>((d.dir / "series.csv").string(), -1, 0, series_header<S>());
+  d.series = std::make_unique<io::SeriesWriter>((d.dir / "series.csv").string(), -1, 0, series_header(*d.scene).c_str());
   append_sample(*d.series, *d.scene);
   return d.loop();
 }
@@ -285,7 +283,7 @@ int resume(Driver<S>& d, const std::string& dir_s, const std::vector<std::string
       auto pos = r.get_i64("series_position");
       auto cost = r.get_f64("cost");
       d.cpu_before = cost.at(0), d.wall_before = cost.at(1);
-      d.series = std::make_unique<io::SeriesWriter>((d.dir / "series.csv").string(), pos.at(1), pos.at(0), series_header<S>());
+      d.series = std::make_unique<io::SeriesWriter>((d.dir / "series.csv").string(), pos.at(1), pos.at(0), series_header(*d.scene).c_str());
       spdlog::info("resuming from {} at step {}", it->filename().string(), d.scene->steps_done());
       loaded = true;
     } catch (const std::runtime_error& e) {  // CorruptFile, or IoError for a file that vanished
@@ -296,7 +294,7 @@ int resume(Driver<S>& d, const std::string& dir_s, const std::vector<std::string
   if (!loaded) {
     spdlog::warn("{}: no valid restart file; starting the run from the beginning", dir_s);
     d.scene->initialise();
-    d.series = std::make_unique<io::SeriesWriter>((d.dir / "series.csv").string(), -1, 0, series_header<S>());
+    d.series = std::make_unique<io::SeriesWriter>((d.dir / "series.csv").string(), -1, 0, series_header(*d.scene).c_str());
     append_sample(*d.series, *d.scene);
   }
   // spec.yaml is written once; a resume rewrites it only to record an extension or retuning

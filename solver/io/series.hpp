@@ -15,7 +15,7 @@ inline constexpr const char* kSeriesHeader =
 class SeriesWriter {
  public:
   // Opens path for appending; if bytes >= 0 the file is first truncated to that length (resume).
-  // header: the scene's columns (the periodic box's kSeriesHeader, or TankScene::kSeriesHeader).
+  // header: the scene's columns (the periodic box's kSeriesHeader, or TankScene::series_header()).
   SeriesWriter(const std::string& path, std::int64_t truncate_to, std::int64_t rows = 0,
                const char* header = kSeriesHeader);
   ~SeriesWriter();

@@ -373,6 +373,11 @@ RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::stri
   r.tank_reynolds = num("tank.reynolds");
   r.tank_tip_speed = num("tank.tip_speed_lattice");
   r.tank_smagorinsky = num("tank.smagorinsky");
+  r.tank_solids_fraction = num("tank.solids_fraction");
+  r.tank_shields = num("tank.shields");
+  r.tank_d_over_D = num("tank.d_over_D");
+  r.tank_density_ratio = num("tank.density_ratio");
+  r.tank_bed_fraction = num("tank.bed_fraction");
   r.duration = num("run.duration");
   r.seed = val["run.seed"].as<unsigned long long>();
   r.sample_every = num("run.sample_every");

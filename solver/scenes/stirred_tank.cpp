@@ -76,6 +76,8 @@ Lattice tank_lattice(const TankGeometry& g, double re, double tip, double smagor
 
 StirredTankLiquid::StirredTankLiquid(const TankGeometry& g, double re, double tip_speed, double smagorinsky, int iterations)
     : g_(g),
+      re_(re),
+      tip_(tip_speed),
       n_(tank_revolutions_per_step(g, tip_speed)),
       lattice_(tank_lattice(g, re, tip_speed, smagorinsky)),
       impeller_(lattice_.grid(), pitched_blade_impeller(g),
@@ -90,16 +92,24 @@ StirredTankLiquid::StirredTankLiquid(const TankGeometry& g, double re, double ti
   fx_.assign(n, 0.0), fy_.assign(n, 0.0), fz_.assign(n, 0.0);
 }
 
-void StirredTankLiquid::step() {
-  lattice_.bare_velocity(ux_, uy_, uz_);
-  std::fill(fx_.begin(), fx_.end(), 0.0), std::fill(fy_.begin(), fy_.end(), 0.0), std::fill(fz_.begin(), fz_.end(), 0.0);
+void StirredTankLiquid::step(const LatticeSources* particles, bool keep_fields) {
+  if (particles) {  // the coupling's force field is part of the velocity the markers see
+    const auto n = std::ptrdiff_t(fx_.size());
+    std::copy(particles->force_x, particles->force_x + n, fx_.begin());
+    std::copy(particles->force_y, particles->force_y + n, fy_.begin());
+    std::copy(particles->force_z, particles->force_z + n, fz_.begin());
+  } else {
+    std::fill(fx_.begin(), fx_.end(), 0.0), std::fill(fy_.begin(), fy_.end(), 0.0), std::fill(fz_.begin(), fz_.end(), 0.0);
+  }
+  prepare_step();
   const double omega = 2.0 * M_PI * n_;
   impeller_.set_motion(omega * double(step_), omega);
   const double none[3] = {0, 0, 0};
   impeller_.force(ux_.data(), uy_.data(), uz_.data(), none, fx_.data(), fy_.data(), fz_.data());
-  LatticeSources src;
+  LatticeSources src = particles ? *particles : LatticeSources{};
   src.force_x = fx_.data(), src.force_y = fy_.data(), src.force_z = fz_.data();
-  lattice_.step(src);
+  lattice_.step(src, keep_fields);
+  bare_ready_ = false;
   ++step_;
 }
 
@@ -120,6 +130,7 @@ void StirredTankLiquid::load(const io::H5Reader& r) {
   if (n.size() != 1 || n[0] != n_)
     throw io::CorruptFile(fmt::format("restart dataset 'revolutions_per_step' is not this tank's {:.17g}", n_));
   lattice_.set_populations(std::move(f));
+  bare_ready_ = false;
   step_ = step[0];
 }
 

@@ -56,11 +56,27 @@ class StirredTankLiquid {
   // re = n D^2 / nu, tip_speed = pi n D (lattice units), smagorinsky = C (0: none), iterations of
   // the forcing (3 as the resolved spheres).
   StirredTankLiquid(const TankGeometry& g, double re, double tip_speed, double smagorinsky, int iterations = 3);
-  void step();
+  // One step. particles: the coupling's sources (phi_c, its force field, the mass source) when the
+  // tank holds particles (scenes/tank_particles.hpp); the impeller's forcing is added to its force.
+  // keep_fields false: rho, u are not written (Lattice::step); the next step's forcing reads j/rho.
+  void step(const LatticeSources* particles = nullptr, bool keep_fields = true);
+  // The bare velocity j/rho at the start of the coming step (what the impeller's forcing and the
+  // particles' drag read), computed once per step.
+  void prepare_step() {
+    if (!bare_ready_) lattice_.bare_velocity(ux_, uy_, uz_), bare_ready_ = true;
+  }
+  const std::vector<double>& bare_ux() const { return ux_; }
+  const std::vector<double>& bare_uy() const { return uy_; }
+  const std::vector<double>& bare_uz() const { return uz_; }
+  double angle() const { return impeller_.angle(); }  // of the last step's forcing, radians
+  double omega() const { return 2.0 * M_PI * n_; }    // radians per step
   std::int64_t steps() const { return step_; }
   double revolutions() const { return n_ * double(step_); }
   double steps_per_revolution() const { return 1.0 / n_; }
   double tau() const { return lattice_.tau(); }
+  double reynolds() const { return re_; }
+  double tip_speed() const { return tip_; }
+  double viscosity() const { return tank_viscosity(g_, re_, tip_); }  // lattice units
   // Np = 2 pi T / (rho n^2 D^5) of the last step's drive torque T (rho = 1).
   double power_number() const;
   const Lattice& lattice() const { return lattice_; }
@@ -76,11 +92,13 @@ class StirredTankLiquid {
 
  private:
   TankGeometry g_;
+  double re_, tip_;
   double n_;  // revolutions per step
   Lattice lattice_;
   DrivenSurface impeller_;
   std::vector<double> ux_, uy_, uz_, fx_, fy_, fz_;
   std::int64_t step_ = 0;
+  bool bare_ready_ = false;
   template <class F> void for_each_liquid_cell(F&& f) const {  // f(cell index), the solid planes skipped
     const auto& gr = lattice_.grid();
     for (int z = 1; z < gr.nz; ++z)

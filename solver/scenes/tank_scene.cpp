@@ -40,30 +40,73 @@ LatticeUnits derive_tank_units(const RunSpec& s) {
   lu.memory_bytes = double(lu.n_cells) * (19 + 4 + 6) * 8.0;
   try {  // the scene's own refusals (stability limits, sizes) as spec errors
     check_tank_parameters(g, s.tank_reynolds, s.tank_tip_speed, s.tank_smagorinsky);
+    if (s.tank_solids_fraction > 0) {
+      const TankSuspensionUnits u = derive_tank_suspension(g, s.tank_reynolds, s.tank_tip_speed, tank_suspension_parameters(s));
+      lu.n_particles = u.n_particles;
+      lu.rho_s = s.tank_density_ratio, lu.g = u.g, lu.particle_mass = u.particle_mass, lu.contact_stiffness = u.contact_stiffness;
+      lu.lambda = s.lambda_over_d * u.d;
+      lu.solids_fraction = double(u.n_particles) * M_PI * u.d * u.d * u.d / 6.0 / (double(g.W) * g.W * g.H());
+      // the coupling's phi, phi_c, previous phi_c and force (6 per cell), the bare velocity is the
+      // liquid's; per particle: 12 arrays, the stencils (3 x 2 x W doubles and ints), ~10 pairs
+      const double W = 2.0 * std::ceil(lu.lambda) + 2.0;
+      lu.memory_bytes += double(lu.n_cells) * 6 * 8.0 + double(u.n_particles) * (12 * 8.0 + 3 * W * 12.0 + 10 * 64.0);
+    }
   } catch (const std::invalid_argument& e) {
     throw SpecError(fmt::format("tank.*: {}", e.what()));
   }
   return lu;
 }
 
+TankSuspensionParameters tank_suspension_parameters(const RunSpec& s) {
+  TankSuspensionParameters p;
+  p.solids_fraction = s.tank_solids_fraction, p.shields = s.tank_shields, p.d_over_D = s.tank_d_over_D;
+  p.density_ratio = s.tank_density_ratio, p.bed_fraction = s.tank_bed_fraction;
+  p.lambda_over_d = s.lambda_over_d, p.max_solids_fraction_cell = s.max_solids_fraction_cell;
+  p.contact_time_steps = s.contact_time_steps, p.drag_beta = s.drag_beta, p.superficial_re = s.drag_superficial_re;
+  p.contacts = s.contacts, p.lubrication = s.lubrication, p.seed = s.seed;
+  return p;
+}
+
 std::string tank_units_json(const RunSpec& s, const LatticeUnits& lu) {
   const TankGeometry g = geometry_of(s);
+  std::string particles;
+  if (s.tank_solids_fraction > 0) {
+    const TankSuspensionUnits u = derive_tank_suspension(g, s.tank_reynolds, s.tank_tip_speed, tank_suspension_parameters(s));
+    const double ar = std::pow(s.tank_reynolds * s.tank_d_over_D, 2) / s.tank_shields;
+    particles = fmt::format(", \"d_lattice\": {:.6g}, \"solids_fraction\": {:.6g}, \"g_lattice\": {:.6g}, \"archimedes\": {:.4g}, "
+                            "\"particle_reynolds\": {:.4g}, \"contact_stiffness_lattice\": {:.6g}, \"bed_height_cells\": {:.4g}, "
+                            "\"suspended_above_cells\": {:.4g}, \"lambda_lattice\": {:.6g}",
+                            u.d, lu.solids_fraction, u.g, ar, u.particle_reynolds, u.contact_stiffness, u.bed_height,
+                            u.suspended_height, lu.lambda);
+  }
   return fmt::format(
-      "{{\"scene\": \"stirred_tank\", \"cells\": [{}, {}, {}], \"n_cells\": {}, \"particles\": 0, \"tank_side_cells\": {}, "
+      "{{\"scene\": \"stirred_tank\", \"cells\": [{}, {}, {}], \"n_cells\": {}, \"particles\": {}, \"tank_side_cells\": {}, "
       "\"liquid_height_cells\": {}, \"impeller_diameter_cells\": {:.6g}, \"impeller_markers\": {}, \"tau\": {:.6f}, "
       "\"nu_lattice\": {:.6g}, \"tip_speed_lattice\": {}, \"lattice_reynolds_tip\": {:.4g}, \"steps_per_revolution\": {:.6g}, "
       "\"total_steps\": {}, \"smagorinsky\": {}, \"memory_bytes\": {:.0f}, "
-      "\"modules\": [\"lattice\", \"walls\", \"impeller\"{}]}}",
-      lu.nx, lu.ny, lu.nz, lu.n_cells, g.W, g.H(), g.D(), pitched_blade_impeller(g).size(), lu.tau, lu.nu,
+      "\"modules\": [\"lattice\", \"walls\", \"impeller\"{}{}]{}}}",
+      lu.nx, lu.ny, lu.nz, lu.n_cells, lu.n_particles, g.W, g.H(), g.D(), pitched_blade_impeller(g).size(), lu.tau, lu.nu,
       s.tank_tip_speed, s.tank_tip_speed / lu.nu, lu.steps_per_time_unit, lu.total_steps, s.tank_smagorinsky,
-      lu.memory_bytes, s.tank_smagorinsky > 0 ? ", \"smagorinsky\"" : "");
+      lu.memory_bytes, s.tank_smagorinsky > 0 ? ", \"smagorinsky\"" : "",
+      s.tank_solids_fraction > 0 ? fmt::format(", \"coupling\", \"wall_contacts\", \"impeller_contacts\"{}{}",
+                                               s.contacts ? ", \"contacts\"" : "", s.lubrication ? ", \"lubrication\"" : "")
+                                 : std::string(),
+      particles);
 }
 
 TankScene::TankScene(const RunSpec& spec, const LatticeUnits& lu)
-    : spec_(spec), lu_(lu), tank_(geometry_of(spec), spec.tank_reynolds, spec.tank_tip_speed, spec.tank_smagorinsky) {}
+    : spec_(spec), lu_(lu), tank_(geometry_of(spec), spec.tank_reynolds, spec.tank_tip_speed, spec.tank_smagorinsky) {
+  if (spec.tank_solids_fraction > 0) particles_.emplace(tank_, tank_suspension_parameters(spec));
+}
+
+void TankScene::initialise() {
+  if (particles_) particles_->initialise();
+  mass0_ = liquid_mass();
+}
 
 void TankScene::step_as_scheduled() {
-  tank_.step();
+  if (particles_) particles_->step(tank_, true);
+  else tank_.step();
   np_since_row_ += tank_.power_number(), ++steps_since_row_;
   if (lu_.sample_due(tank_.steps()) || tank_.steps() % lu_.restart_interval == 0) {
     const double m = max_speed_ = tank_.max_speed();  // the row of this step reuses it
@@ -78,18 +121,32 @@ std::string TankScene::sample_row() {
   const double v = spec_.tank_tip_speed, W = spec_.tank_side;
   const double np = steps_since_row_ > 0 ? np_since_row_ / double(steps_since_row_) : tank_.power_number();
   np_since_row_ = 0, steps_since_row_ = 0;
-  return fmt::format("{:.6f},{},{:.9e},{:.9e},{:.12e},{:.6e}\n", tank_.revolutions(), tank_.steps(), np,
-                     ke / (0.5 * v * v * W * W * W), mass0_ > 0 ? tank_.liquid_mass() / mass0_ : 1.0,
-                     (max_speed_step_ == tank_.steps() ? max_speed_ : tank_.max_speed()) / v);
+  std::string row = fmt::format("{:.6f},{},{:.9e},{:.9e},{:.12e},{:.6e}", tank_.revolutions(), tank_.steps(), np,
+                                ke / (0.5 * v * v * W * W * W), mass0_ > 0 ? liquid_mass() / mass0_ : 1.0,
+                                (max_speed_step_ == tank_.steps() ? max_speed_ : tank_.max_speed()) / v);
+  if (particles_) {
+    const TankParticleSample p = particles_->sample();
+    row += fmt::format(",{:.6f},{:.6f},{:.6f},{:.6f},{:.6e}", p.suspended_fraction, p.cloud_height, p.mean_height,
+                       p.floor_fraction, p.max_overlap_d);
+  }
+  return row + "\n";
+}
+
+std::string TankScene::timing_report() const {
+  if (!particles_) return "(the tank reports no module times yet)";
+  const NeighbourSearch& n = particles_->neighbour_search();
+  return fmt::format("(no module times yet); neighbour list searched in {} of {} steps", n.searches(), n.updates());
 }
 
 void TankScene::save(io::H5Writer& w) const {
   tank_.save(w);
+  if (particles_) particles_->save(w);
   w.put("row_accumulators", {np_since_row_, double(steps_since_row_), mass0_});
 }
 
 void TankScene::load(const io::H5Reader& r) {
   tank_.load(r);
+  if (particles_) particles_->load(r, tank_);
   const auto a = r.get_f64("row_accumulators");
   if (a.size() != 3) throw io::CorruptFile("restart dataset 'row_accumulators' has " + std::to_string(a.size()) + " values, expected 3");
   np_since_row_ = a[0], steps_since_row_ = std::int64_t(a[1]), mass0_ = a[2];

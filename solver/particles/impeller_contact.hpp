@@ -1,0 +1,67 @@
+// Soft-sphere contact of the particles with the impeller of the tank (issue 23): its blades, flat
+// plates of the pitched-blade geometry (scenes/stirred_tank.hpp), and its shaft, a cylinder on the
+// axis. The markers of the driven surface move the liquid only; without this a particle would pass
+// through a blade. F = k delta along the line from the nearest point of the surface to the centre,
+// delta = d/2 + t/2 - distance: a blade acts t = 0.7 cells thick (the markers' kernel spread,
+// coupling/driven_surface.hpp), the shaft its radius. One functor, per particle (no pairs: no order).
+#pragma once
+#include <cmath>
+
+#include "particles/particles.hpp"
+
+namespace slurry {
+
+struct ImpellerContact {
+  double centre[3];        // on the axis, at the blades' mid height (cells)
+  int blades = 4;
+  double pitch = M_PI / 4;  // of the chord to the vertical (the markers' tz = cos(pitch) s)
+  double hub_radius = 0, tip_radius = 0, chord = 0;  // the plate spans r in [hub, tip], s in [-chord/2, chord/2]
+  double half_thickness = 0.35;
+  double shaft_radius = 0, shaft_top = 0;  // shaft from the hub (z = centre) up to centre + shaft_top
+  double stiffness = 0;
+  // Adds to p.f* at the impeller's angle (radians about +z); returns the largest overlap / d.
+  double operator()(Particles& p, double angle) const {
+    const double a = 0.5 * p.diameter, reach = tip_radius + a + half_thickness;
+    const double ca = std::cos(angle), sa = std::sin(angle), cp = std::cos(pitch), sp = std::sin(pitch);
+    double max_overlap = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double rx = p.x[i] - centre[0], ry = p.y[i] - centre[1], rz = p.z[i] - centre[2];
+      const double rho2 = rx * rx + ry * ry;
+      if (rho2 > reach * reach) continue;
+      double fx = 0, fy = 0, fz = 0;
+      // the shaft: radial push where the centre is within its height
+      const double rho = std::sqrt(rho2);
+      if (rz >= 0.0 && rz <= shaft_top && rho > 0.0) {
+        const double delta = a + shaft_radius - rho;
+        if (delta > 0) fx += stiffness * delta * rx / rho, fy += stiffness * delta * ry / rho, max_overlap = std::fmax(max_overlap, delta);
+      }
+      if (std::abs(rz) <= 0.5 * chord + a + half_thickness) {
+        const double bx = ca * rx + sa * ry, by = -sa * rx + ca * ry;  // the body frame (angle 0)
+        for (int k = 0; k < blades; ++k) {
+          const double phi = 2.0 * M_PI * k / blades, er[2] = {std::cos(phi), std::sin(phi)};
+          const double et[2] = {-er[1], er[0]};
+          const double r = bx * er[0] + by * er[1], th = bx * et[0] + by * et[1];
+          const double s = sp * th + cp * rz, n = cp * th - sp * rz;  // along the chord, along the normal
+          const double dr = r - std::fmin(std::fmax(r, hub_radius), tip_radius);
+          const double ds = s - std::fmin(std::fmax(s, -0.5 * chord), 0.5 * chord);
+          const double dist = std::sqrt(dr * dr + ds * ds + n * n);
+          const double delta = a + half_thickness - dist;
+          if (delta <= 0) continue;
+          max_overlap = std::fmax(max_overlap, delta);
+          // unit vector from the plate to the centre (through the plate's normal at its face)
+          double ur = dr, us = ds, un = n;
+          if (dist > 1e-12) ur /= dist, us /= dist, un /= dist;
+          else ur = us = 0.0, un = 1.0;
+          const double vt = us * sp + un * cp, vz = us * cp - un * sp;  // back to (e_r, e_theta, z)
+          const double vx = ur * er[0] + vt * et[0], vy = ur * er[1] + vt * et[1];
+          fx += stiffness * delta * (ca * vx - sa * vy), fy += stiffness * delta * (sa * vx + ca * vy);
+          fz += stiffness * delta * vz;
+        }
+      }
+      p.fx[i] += fx, p.fy[i] += fy, p.fz[i] += fz;
+    }
+    return max_overlap / p.diameter;
+  }
+};
+
+}  // namespace slurry

@@ -1,0 +1,161 @@
+// Particles in the stirred tank (scenes/tank_particles.hpp): the impeller's contact surface lies on
+// its markers, the suspension's step resumes to the byte and keeps every particle in the liquid, and
+// the solver runs, resumes and refuses it as it does the liquid alone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+
+#include <omp.h>
+#include <string>
+
+#include "io/h5archive.hpp"
+#include "particles/impeller_contact.hpp"
+#include "scene_helpers.hpp"
+#include "scenes/stirred_tank.hpp"
+#include "scenes/tank_particles.hpp"
+#include "scenes/tank_scene.hpp"
+
+using namespace slurry;
+
+namespace {
+TankGeometry small_tank() {
+  TankGeometry g;
+  g.W = 32;
+  return g;
+}
+// the CI-sized suspension: d = 0.998 cells at D = 12.8, Re scaled to the paper's Archimedes number
+TankSuspensionParameters small_suspension() {
+  TankSuspensionParameters s;
+  s.d_over_D = 0.078;
+  return s;
+}
+constexpr double kSmallRe = 422.0;
+}  // namespace
+
+// The blade's contact plane is the plate of its markers: a sphere whose centre sits at an interior
+// marker plus (d/2 + t/2 - e) along the plate's normal, the normal taken from the markers themselves
+// (the cross product of neighbours along the span and the chord), feels k e along that normal, at
+// any impeller angle (rotated as the markers are); past the blade tip by more than d/2 + t/2 it
+// feels nothing; at the shaft it is pushed radially by k e.
+TEST(TankParticles, ImpellerContactSitsOnTheMarkers) {
+  const TankGeometry g = small_tank();
+  const double D = g.D(), rs = g.shaft_radius_over_D * D, h = g.blade_height_over_D * D, k = 2.0, d = 1.0, e = 0.01;
+  const SurfaceMarkers m = pitched_blade_impeller(g);
+  const int nr = int(std::lround(0.5 * D - rs)), ns = int(std::lround(h));
+  ImpellerContact c{{20.0, 21.0, 11.0}, g.blades, g.pitch_deg * M_PI / 180.0, rs, 0.5 * D, h, 0.35, rs, 8.0, k};
+  for (double angle : {0.0, 0.7, 2.5}) {
+    const double ca = std::cos(angle), sa = std::sin(angle);
+    auto world = [&](int i, double out[3]) {
+      out[0] = ca * m.x[i] - sa * m.y[i], out[1] = sa * m.x[i] + ca * m.y[i], out[2] = m.z[i];
+    };
+    for (int blade = 0; blade < g.blades; ++blade) {
+      const int i = blade * nr * ns + (nr / 2) * ns + ns / 2;  // an interior marker: (span, chord) = (nr/2, ns/2)
+      double p0[3], pr[3], ps[3];
+      world(i, p0), world(i + ns, pr), world(i + 1, ps);
+      const double a[3] = {pr[0] - p0[0], pr[1] - p0[1], pr[2] - p0[2]}, b[3] = {ps[0] - p0[0], ps[1] - p0[1], ps[2] - p0[2]};
+      double n[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      for (double& v : n) v /= len;
+      for (int side : {+1, -1}) {
+        Particles p;
+        p.diameter = d;
+        p.resize(1, false);
+        const double off = side * (0.5 * d + 0.35 - e);
+        p.x[0] = c.centre[0] + p0[0] + off * n[0], p.y[0] = c.centre[1] + p0[1] + off * n[1];
+        p.z[0] = c.centre[2] + p0[2] + off * n[2];
+        const double overlap = c(p, angle);
+        EXPECT_NEAR(overlap, e / d, 1e-12);
+        EXPECT_NEAR(p.fx[0], side * k * e * n[0], 1e-12);
+        EXPECT_NEAR(p.fy[0], side * k * e * n[1], 1e-12);
+        EXPECT_NEAR(p.fz[0], side * k * e * n[2], 1e-12);
+      }
+    }
+  }
+  Particles p;
+  p.diameter = d;
+  p.resize(2, false);
+  p.x[0] = c.centre[0] + 0.5 * D + 0.5 * d + 0.36, p.y[0] = c.centre[1], p.z[0] = c.centre[2];  // clear of the tip
+  p.x[1] = c.centre[0], p.y[1] = c.centre[1] + rs + 0.5 * d - e, p.z[1] = c.centre[2] + 5.0;   // on the shaft
+  c(p, 0.0);
+  EXPECT_EQ(p.fx[0], 0.0);
+  EXPECT_EQ(p.fy[0], 0.0);
+  EXPECT_EQ(p.fz[0], 0.0);
+  EXPECT_NEAR(p.fy[1], k * e, 1e-12);
+  EXPECT_NEAR(p.fx[1], 0.0, 1e-12);
+  EXPECT_EQ(p.fz[1], 0.0);
+}
+
+// The suspension's step: 61 steps, a save, a load into a fresh tank and 59 more give the bytes of
+// 120 steps straight (particles in their stored order and the populations), saved after an odd step.
+// Every centre stays inside the liquid, at most the contact limit (1% d) into a wall's range, and
+// the liquid mass sum phi_c rho moves by less than 1e-4 (measured 2e-5 over 120 steps: the mass
+// source's discrete mismatch of issue 21, which the tank does not remedy yet).
+TEST(TankParticles, SuspensionResumesAndStaysInTheTank) {
+  const TankGeometry g = small_tank();
+  const test::ThreadGuard restore;
+  auto make = [&] {
+    auto liquid = std::make_unique<StirredTankLiquid>(g, kSmallRe, 0.1, 0.1);
+    auto parts = std::make_unique<TankParticles>(*liquid, small_suspension());
+    return std::make_pair(std::move(liquid), std::move(parts));
+  };
+  auto [l1, p1] = make();
+  p1->initialise();
+  l1->prepare_step();
+  const double m0 = p1->liquid_mass(l1->lattice());
+  for (int t = 0; t < 61; ++t) p1->step(*l1, true);
+  const std::string path = ::testing::TempDir() + "tank_particles_restart.h5";
+  {
+    io::H5Writer w(path, "slurry-test-tank", 1);
+    l1->save(w), p1->save(w);
+    w.commit();
+  }
+  auto [l2, p2] = make();
+  {
+    const io::H5Reader r(path, "slurry-test-tank", 1);
+    l2->load(r), p2->load(r, *l2);
+  }
+  omp_set_num_threads(std::max(2, restore.saved));  // the second half on more threads: the same bytes
+  for (int t = 0; t < 59; ++t) p1->step(*l1, true), p2->step(*l2, true);
+  EXPECT_EQ(l1->lattice().populations(), l2->lattice().populations());
+  EXPECT_EQ(p1->particles().x, p2->particles().x);
+  EXPECT_EQ(p1->particles().uz, p2->particles().uz);
+  const Particles& p = p1->particles();
+  const double d = p.diameter, lo = 1.0 + 0.49 * d, hx = g.W + 1.0 - 0.49 * d, hz = g.H() + 1.0 - 0.49 * d;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    ASSERT_TRUE(p.x[k] > lo && p.x[k] < hx && p.y[k] > lo && p.y[k] < hx && p.z[k] > lo && p.z[k] < hz)
+        << "particle " << k << " at (" << p.x[k] << ", " << p.y[k] << ", " << p.z[k] << ")";
+  }
+  EXPECT_NEAR(p1->liquid_mass(l1->lattice()) / m0, 1.0, 1e-4);
+}
+
+// Through the solver: slurry info names the particle count and the modules, a run writes the
+// particle columns, a run stopped at half a revolution and resumed gives the straight series byte for
+// byte, and a particle diameter outside 0.75-2 cells is refused up front naming tank.d_over_D.
+TEST(TankParticles, RunsAndResumesThroughTheSolver) {
+  const std::string dir = ::testing::TempDir() + "tank_particles_cli/";
+  const std::string bin = SLURRY_BIN;
+  ASSERT_EQ(std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str()), 0);
+  {
+    std::ofstream o(dir + "tank.yaml");
+    o << "scene: stirred_tank\ntank: {side_cells: 20, reynolds: 330, solids_fraction: 0.1, d_over_D: 0.1}\n"
+         "run: {duration: 0.6, sample_every: 0.1, restart_every: 0.3, threads: 1}\n";
+  }
+  ASSERT_EQ(std::system((bin + " info " + dir + "tank.yaml > " + dir + "info.json").c_str()), 0);
+  const std::string info = test::file_text(dir + "info.json");
+  EXPECT_NE(info.find("\"impeller_contacts\""), std::string::npos) << info;
+  EXPECT_EQ(info.find("\"particles\": 0,"), std::string::npos) << info;
+  ASSERT_EQ(std::system((bin + " run " + dir + "tank.yaml --out " + dir + "straight 2> /dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((bin + " run " + dir + "tank.yaml --set run.duration=0.3 --out " + dir + "split 2> /dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((bin + " resume " + dir + "split --set run.duration=0.6 2> /dev/null").c_str()), 0);
+  const std::string a = test::file_text(dir + "straight/series.csv"), b = test::file_text(dir + "split/series.csv");
+  EXPECT_EQ(a.substr(0, a.find('\n')), std::string(TankScene::kSeriesHeader) + TankScene::kParticleColumns);
+  EXPECT_EQ(a, b);
+  const int rc = std::system((bin + " info " + dir + "tank.yaml --set tank.d_over_D=0.05 2> " + dir + "err.txt").c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  const std::string err = test::file_text(dir + "err.txt");
+  EXPECT_NE(err.find("tank.d_over_D = 0.05"), std::string::npos) << err;
+  EXPECT_NE(err.find("[0.75, 2]"), std::string::npos) << err;
+}
