@@ -92,7 +92,7 @@ const KeyDef& RunSchema::require(const std::string& path, const std::string& whe
 }
 
 std::string RunSchema::check(const std::string& path, const YAML::Node& v, const std::string& w) const {
-  if (v.IsDefined() && v.IsSequence() && find(path) && find(path)->type == "number_triple") {
+  if (v.IsDefined() && v.IsSequence() && find(path) && (find(path)->type == "number_triple" || find(path)->type == "number_list")) {
     YAML::Emitter e;
     e << YAML::Flow << v;
     return check_text(path, e.c_str(), w);
@@ -119,16 +119,22 @@ std::string RunSchema::check_text(const std::string& path, const std::string& te
     throw bad(fmt::format("is not one of [{}]", fmt::join(k.values, ", ")));
   }
   if (k.type == "string") return text;
-  if (k.type == "number_triple") {  // suspension.box_shape: "[a, b, c]", each entry in the key's range
+  if (k.type == "number_triple" || k.type == "number_list") {
+    // suspension.box_shape: "[a, b, c]"; tank.snapshot_revolutions: "[a, b, ...]" increasing; each entry in the key's range
+    const bool triple = k.type == "number_triple";
+    const char* what = triple ? "is not a list of three numbers [lx, ly, lz]" : "is not a list of numbers [a, b, ...]";
     YAML::Node list;
     try { list = YAML::Load(text); } catch (const YAML::Exception&) {}
-    if (!list.IsSequence() || list.size() != 3) throw bad("is not a list of three numbers [lx, ly, lz]");
+    if (!list.IsSequence() || (triple && list.size() != 3)) throw bad(what);
     std::vector<std::string> parts;
+    double last = -INFINITY;
     for (const auto& e : list) {
       double x = 0;
-      if (!e.IsScalar() || !parse_double(e.Scalar(), x)) throw bad("is not a list of three numbers [lx, ly, lz]");
+      if (!e.IsScalar() || !parse_double(e.Scalar(), x)) throw bad(what);
+      if (!triple && !(x > last)) throw bad("has entries that do not increase");
+      last = x;
       if ((k.min && (x < *k.min || (k.min_exclusive && x == *k.min))) || (k.max && x > *k.max))
-        throw bad(fmt::format("has an entry outside ({}, {}]", k.min ? canonical_number(*k.min) : "-inf",
+        throw bad(fmt::format("has an entry outside {}{}, {}]", k.min && !k.min_exclusive ? "[" : "(", k.min ? canonical_number(*k.min) : "-inf",
                               k.max ? canonical_number(*k.max) : "inf"));
       parts.push_back(canonical_number(x));
     }

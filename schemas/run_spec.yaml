@@ -79,6 +79,14 @@ keys:
     unit: "-"
     scene: stirred_tank
     doc: "Particle to liquid density ratio rho_s / rho (paper: 2.5)."
+  tank.snapshot_revolutions:
+    type: number_list
+    default: []
+    min: 0.0
+    max: 1.0e5
+    unit: "revolutions"
+    scene: stirred_tank
+    doc: "Revolutions after which the tank writes a snapshot (snapshots/snap_<step>.h5 and the XDMF index fields.xdmf: liquid velocity / v_tip, solids fraction, particles in units of d with velocities / v_tip), increasing; [1, 4, 16, 40] gives the paper's Fig. 8. [] (default): none. run.snapshot_every does not apply to the tank."
   tank.bed_fraction:
     type: number
     default: 0.5

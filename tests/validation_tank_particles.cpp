@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 
@@ -132,8 +133,9 @@ TEST(TankParticles, SuspensionResumesAndStaysInTheTank) {
 }
 
 // Through the solver: slurry info names the particle count and the modules, a run writes the
-// particle columns, a run stopped at half a revolution and resumed gives the straight series byte for
-// byte, and a particle diameter outside 0.75-2 cells is refused up front naming tank.d_over_D.
+// particle columns and the snapshots of tank.snapshot_revolutions, a run stopped at half a revolution and resumed gives the straight series byte for
+// byte, and a particle diameter outside 0.75-2 cells or a list of revolutions that does not increase
+// is refused up front naming the key.
 TEST(TankParticles, RunsAndResumesThroughTheSolver) {
   const std::string dir = ::testing::TempDir() + "tank_particles_cli/";
   const std::string bin = SLURRY_BIN;
@@ -147,12 +149,22 @@ TEST(TankParticles, RunsAndResumesThroughTheSolver) {
   const std::string info = test::file_text(dir + "info.json");
   EXPECT_NE(info.find("\"impeller_contacts\""), std::string::npos) << info;
   EXPECT_EQ(info.find("\"particles\": 0,"), std::string::npos) << info;
-  ASSERT_EQ(std::system((bin + " run " + dir + "tank.yaml --out " + dir + "straight 2> /dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((bin + " run " + dir + "tank.yaml --set 'tank.snapshot_revolutions=[0.2, 0.6]' --out " + dir +
+                         "straight 2> /dev/null").c_str()), 0);
   ASSERT_EQ(std::system((bin + " run " + dir + "tank.yaml --set run.duration=0.3 --out " + dir + "split 2> /dev/null").c_str()), 0);
   ASSERT_EQ(std::system((bin + " resume " + dir + "split --set run.duration=0.6 2> /dev/null").c_str()), 0);
   const std::string a = test::file_text(dir + "straight/series.csv"), b = test::file_text(dir + "split/series.csv");
   EXPECT_EQ(a.substr(0, a.find('\n')), std::string(TankScene::kSeriesHeader) + TankScene::kParticleColumns);
   EXPECT_EQ(a, b);
+  // the snapshots asked for, after steps round(0.2 x 251) = 50 and 151 (the last), and their index
+  EXPECT_TRUE(std::filesystem::exists(dir + "straight/snapshots/snap_00000050.h5"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "straight/snapshots/snap_00000151.h5"));
+  const std::string xdmf = test::file_text(dir + "straight/snapshots/fields.xdmf");
+  EXPECT_NE(xdmf.find("snap_00000151.h5"), std::string::npos);
+  EXPECT_NE(xdmf.find("particles"), std::string::npos);
+  const int rl = std::system((bin + " info " + dir + "tank.yaml --set 'tank.snapshot_revolutions=[4, 1]' 2> " + dir + "err_list.txt").c_str());
+  EXPECT_EQ(WEXITSTATUS(rl), 2);
+  EXPECT_NE(test::file_text(dir + "err_list.txt").find("tank.snapshot_revolutions"), std::string::npos);
   const int rc = std::system((bin + " info " + dir + "tank.yaml --set tank.d_over_D=0.05 2> " + dir + "err.txt").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
   const std::string err = test::file_text(dir + "err.txt");

@@ -180,8 +180,11 @@ struct Driver {
         return kDiverged;
       }
       if (lu.sample_due(s)) append_sample(*series, *scene);
-      if constexpr (std::is_same_v<S, PeriodicSettling>)
+      if constexpr (std::is_same_v<S, PeriodicSettling>) {
         if (lu.snapshot_due(s)) snapshot();
+      } else if (scene->snapshot_due()) {
+        scene->write_snapshot((dir / "snapshots").string());
+      }
       if (s % lu.restart_interval == 0 || s == lu.total_steps) write_restart();
       const auto now = std::chrono::steady_clock::now();
       if (std::chrono::duration<double>(now - last).count() >= spec.progress_every) {

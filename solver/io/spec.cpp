@@ -100,6 +100,7 @@ std::string range_text(const YAML::Node& s) {
 
 // number_triple (suspension.box_shape): a list of three numbers, each in the key's range, given as a
 // YAML list or as the text "[a, b, c]" (a --set override); the canonical value is a flow list.
+// number_list (tank.snapshot_revolutions): the same with any number of entries, increasing.
 YAML::Node check_triple(const KeySchema& k, const YAML::Node& v, const std::string& loc) {
   YAML::Node list = v;
   if (v.IsScalar()) {
@@ -110,7 +111,9 @@ YAML::Node check_triple(const KeySchema& k, const YAML::Node& v, const std::stri
     e << YAML::Flow << v;
     return SpecError(fmt::format("{}{} = {}: {}", loc, k.path, e.c_str(), why));
   };
-  if (!list.IsSequence() || list.size() != 3) throw bad("expected a list of three numbers [lx, ly, lz]");
+  const bool triple = k.type == "number_triple";  // else number_list: any length, increasing
+  if (!list.IsSequence() || (triple && list.size() != 3))
+    throw bad(triple ? "expected a list of three numbers [lx, ly, lz]" : "expected a list of numbers [a, b, ...]");
   YAML::Node out(YAML::NodeType::Sequence);
   out.SetStyle(YAML::EmitterStyle::Flow);
   const YAML::Node& s = k.node;
@@ -119,9 +122,12 @@ YAML::Node check_triple(const KeySchema& k, const YAML::Node& v, const std::stri
     std::size_t pos = 0;
     const std::string text = e.IsScalar() ? e.Scalar() : "";
     try { x = std::stod(text, &pos); } catch (...) { pos = 0; }
-    if (text.empty() || pos != text.size() || !std::isfinite(x)) throw bad("expected three finite numbers");
-    if ((s["min_exclusive"] && x <= s["min_exclusive"].as<double>()) || (s["max"] && x > s["max"].as<double>()))
+    if (text.empty() || pos != text.size() || !std::isfinite(x)) throw bad(triple ? "expected three finite numbers" : "expected finite numbers");
+    if ((s["min_exclusive"] && x <= s["min_exclusive"].as<double>()) || (s["min"] && x < s["min"].as<double>()) ||
+        (s["max"] && x > s["max"].as<double>()))
       throw bad(fmt::format("each entry must lie in {}", range_text(s)));
+    if (!triple && out.size() > 0 && x <= std::stod(out[out.size() - 1].Scalar()))
+      throw bad("the entries must increase");
     out.push_back(YAML::Node(fmt::format("{}", x)));
   }
   return out;
@@ -130,7 +136,7 @@ YAML::Node check_triple(const KeySchema& k, const YAML::Node& v, const std::stri
 // Validates one scalar against its schema entry; returns the canonical YAML value.
 YAML::Node check_value(const KeySchema& k, const YAML::Node& v, const std::string& loc) {
   const YAML::Node& s = k.node;
-  if (k.type == "number_triple") return check_triple(k, v, loc);
+  if (k.type == "number_triple" || k.type == "number_list") return check_triple(k, v, loc);
   if (!v.IsScalar())
     throw SpecError(fmt::format("{}{}: expected a {} value, got a {}", loc, k.path, k.type,
                                 v.IsMap() ? "map" : v.IsSequence() ? "list" : "null"));
@@ -292,7 +298,7 @@ std::string schema_markdown() {
       allowed = "true, false";
     } else {
       allowed = range_text(s) + (ks.type == "number_or_inf" ? " or inf" : ks.type == "number_or_auto" ? " or auto"
-                                 : ks.type == "number_triple" ? " each" : "");
+                                 : ks.type == "number_triple" || ks.type == "number_list" ? " each" : "");
     }
     YAML::Emitter def;  // a list default (number_triple) in flow style
     def << YAML::Flow << s["default"];
@@ -378,6 +384,7 @@ RunSpec parse_run_spec(const std::string& yaml_text, const std::vector<std::stri
   r.tank_d_over_D = num("tank.d_over_D");
   r.tank_density_ratio = num("tank.density_ratio");
   r.tank_bed_fraction = num("tank.bed_fraction");
+  for (const auto& e : val["tank.snapshot_revolutions"]) r.tank_snapshot_revolutions.push_back(e.as<double>());
   r.duration = num("run.duration");
   r.seed = val["run.seed"].as<unsigned long long>();
   r.sample_every = num("run.sample_every");

@@ -39,6 +39,7 @@ struct RunSpec {
   double tank_reynolds = 1440.0, tank_tip_speed = 0.1, tank_smagorinsky = 0.1;
   double tank_solids_fraction = 0.0, tank_shields = 48.0, tank_d_over_D = 0.0229, tank_density_ratio = 2.5;
   double tank_bed_fraction = 0.5;
+  std::vector<double> tank_snapshot_revolutions;
   // run
   double duration = 50.0, sample_every = 0.1, restart_every = 10.0, snapshot_every = 0.0;
   double progress_every = 2.0;

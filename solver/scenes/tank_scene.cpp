@@ -1,5 +1,6 @@
 #include "scenes/tank_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -7,6 +8,7 @@
 
 #include "coupling/driven_surface.hpp"
 #include "io/h5archive.hpp"
+#include "io/snapshot.hpp"
 
 namespace slurry {
 
@@ -21,7 +23,8 @@ constexpr double kSpeedGuard = 0.25;  // as the box's numerics.speed_guard defau
 
 LatticeUnits derive_tank_units(const RunSpec& s) {
   if (s.snapshot_every > 0)
-    throw SpecError(fmt::format("run.snapshot_every = {}: the stirred tank writes no snapshots yet (0: none)", s.snapshot_every));
+    throw SpecError(fmt::format("run.snapshot_every = {}: the stirred tank writes its snapshots at tank.snapshot_revolutions "
+                                "(a list, e.g. [1, 4, 16, 40]); run.snapshot_every must be 0 for it", s.snapshot_every));
   const TankGeometry g = geometry_of(s);
   LatticeUnits lu;
   lu.nx = g.W + 1, lu.ny = g.W + 1, lu.nz = g.H() + 1;
@@ -97,6 +100,38 @@ std::string tank_units_json(const RunSpec& s, const LatticeUnits& lu) {
 TankScene::TankScene(const RunSpec& spec, const LatticeUnits& lu)
     : spec_(spec), lu_(lu), tank_(geometry_of(spec), spec.tank_reynolds, spec.tank_tip_speed, spec.tank_smagorinsky) {
   if (spec.tank_solids_fraction > 0) particles_.emplace(tank_, tank_suspension_parameters(spec));
+  for (double r : spec.tank_snapshot_revolutions) snapshot_steps_.push_back(std::llround(r * lu.steps_per_time_unit));
+}
+
+bool TankScene::snapshot_due() const {
+  return std::binary_search(snapshot_steps_.begin(), snapshot_steps_.end(), tank_.steps());
+}
+
+void TankScene::write_snapshot(const std::string& dir) const {
+  const Lattice& L = tank_.lattice();
+  const auto& gr = L.grid();
+  const std::size_t n = std::size_t(gr.n());
+  const double v = spec_.tank_tip_speed;
+  std::vector<double> ux(n, 0.0), uy(n, 0.0), uz(n, 0.0), phi(n, 0.0);
+  for (int z = 1; z < gr.nz; ++z)
+    for (int y = 1; y < gr.ny; ++y)
+      for (int x = 1; x < gr.nx; ++x) {
+        const auto i = gr.index(x, y, z);
+        ux[i] = L.ux()[i] / v, uy[i] = L.uy()[i] / v, uz[i] = L.uz()[i] / v;
+        if (particles_) phi[i] = particles_->coupling().solids_fraction()[i];
+      }
+  const Particles* p = particles_ ? &particles_->particles() : nullptr;
+  const std::size_t N = p ? p->size() : 0;
+  const double d = p ? p->diameter : 1.0;
+  std::vector<double> px(N), py(N), pz(N), pux(N), puy(N), puz(N);
+  for (std::size_t k = 0; k < N; ++k) {  // snapshot row i is particle id i
+    const auto i = std::size_t(p->id[k]);
+    px[i] = p->x[k] / d, py[i] = p->y[k] / d, pz[i] = p->z[k] / d;
+    pux[i] = p->ux[k] / v, puy[i] = p->uy[k] / v, puz[i] = p->uz[k] / v;
+  }
+  io::SnapshotFields f{gr.nx, gr.ny, gr.nz, 1.0 / d, ux.data(), uy.data(), uz.data(), phi.data(), N,
+                       px.data(), py.data(), pz.data(), pux.data(), puy.data(), puz.data(), 1.0};
+  io::write_snapshot(dir, tank_.steps(), tank_.revolutions(), f);
 }
 
 void TankScene::initialise() {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "io/spec.hpp"
 #include "scenes/lattice_units.hpp"
@@ -41,6 +42,11 @@ class TankScene {
   void save(io::H5Writer& w) const;
   void load(const io::H5Reader& r);
   std::string timing_report() const;
+  // Snapshots (tank.snapshot_revolutions): whether the step just done is one, and writing it
+  // (io/snapshot.hpp: liquid velocity / v_tip, 0 in the solid planes; solids fraction; particles
+  // in units of d, or cells without particles; their velocities / v_tip).
+  bool snapshot_due() const;
+  void write_snapshot(const std::string& dir) const;
   const StirredTankLiquid& tank() const { return tank_; }
   const TankParticles* particles() const { return particles_ ? &*particles_ : nullptr; }
 
@@ -55,6 +61,7 @@ class TankScene {
   double max_speed_ = 0;            // of the liquid at step max_speed_step_ (the failure check's)
   std::int64_t max_speed_step_ = -1;
   std::string failure_;
+  std::vector<std::int64_t> snapshot_steps_;  // increasing
 };
 
 }  // namespace slurry
