@@ -8,7 +8,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 add_library(slurry_pipeline STATIC
   run_schema.cpp campaign_spec.cpp identity.cpp database.cpp executor.cpp executor_slurm.cpp statistics.cpp
-  series.cpp benchmarks.cpp table.cpp manager.cpp queries.cpp report.cpp util.cpp views.cpp progress_view.cpp
+  series.cpp benchmarks.cpp table.cpp manager.cpp queries.cpp report.cpp report_plot.cpp report_tank.cpp util.cpp views.cpp progress_view.cpp
   benchmark_export.cpp calibrate.cpp)
 target_include_directories(slurry_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/schemas
   ${CMAKE_BINARY_DIR}/generated ${CMAKE_CURRENT_BINARY_DIR}/generated)

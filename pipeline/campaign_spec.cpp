@@ -186,9 +186,6 @@ std::vector<RunPlan> expand(const CampaignSpec& c) {
         r.params[c.axes[i].keys[k]] = c.axes[i].points[idx[i]][k];
       }
     r.spec = resolve(given);
-    if (r.spec.count("scene") && r.spec.at("scene") == "stirred_tank")  // its series and statistics are its own
-      throw SpecError(c.name + ": scene stirred_tank: campaigns of the tank are not supported yet (its time series and "
-                      "statistics differ from the periodic box's; docs/tank.md); run it with 'slurry run'");
     bool excluded = false;
     for (auto& e : c.excludes) {
       bool all = true;

@@ -155,15 +155,24 @@ const std::vector<std::string>& observables() {
   return o;
 }
 
+const std::vector<std::string>& tank_observables() {
+  static const std::vector<std::string> o{"power_number", "suspended_fraction", "cloud_height", "mean_height",
+                                          "floor_fraction", "kinetic_energy"};
+  return o;
+}
+
 std::vector<StatRow> analyse_run(const std::string& run_id, const std::string& dir, double min_n_eff) {
   Series s = read_series((fs::path(dir) / "series.csv").string());
   std::vector<StatRow> out;
   if (s.rows() == 0) return out;
+  // a tank's series (schemas/run_dir.md): its own observables over revolutions, the window found
+  // on the power number (the suspension's observables drift while the bed erodes: their flags say so)
+  const bool tank = s.col("power_number") != nullptr;
   std::size_t start = 0;
-  for (const char* k : {"us", "ux", "upx"})
+  for (const char* k : {"us", "ux", "upx", "power_number"})
     if (auto* c = s.col(k)) start = std::max(start, detect_start(*c));
-  const std::vector<double>* t = s.col("t");
-  for (auto& o : observables()) {
+  const std::vector<double>* t = s.col(tank ? "revolutions" : "t");
+  for (auto& o : tank ? tank_observables() : observables()) {
     auto* c = s.col(o);
     if (!c) continue;
     SeriesStats st = window_stats(*c, start, min_n_eff);
@@ -310,7 +319,7 @@ std::vector<PlannedRun> Manager::plan() {
       p.action = "done";
       if (opts_.until_error) {
         for (auto& s : db_->statistics(p.id))
-          if (s.observable == "us" && (s.err > *opts_.until_error * std::abs(s.mean) || st == "not_steady"))
+          if (is_key_observable(s.observable) && (s.err > *opts_.until_error * std::abs(s.mean) || st == "not_steady"))
             p.action = "extend";
       }
       if (auto c = db_->cost(p.id); c && p.predicted_core_s > 0) actual += c->core_seconds, predicted += p.predicted_core_s;
@@ -380,11 +389,11 @@ std::optional<double> Manager::extended_duration(const std::string& id, const St
   double factor = std::max(std::pow(rel / *opts_.until_error, 2), s.n_eff > 0 ? 24.0 / s.n_eff : 2.0);
   double newT = std::min(std::ceil(s.window_start + win * factor * 1.1), base_T * spec_.max_extend_factor);
   if (newT <= T * 1.01) {
-    why = fmt::format("us rel. error {:.2g} above target {:.2g} but run.duration {} is at its cap ({} x {})", rel,
+    why = fmt::format("{} rel. error {:.2g} above target {:.2g} but run.duration {} is at its cap ({} x {})", s.observable, rel,
                       *opts_.until_error, fmt_num(T), spec_.max_extend_factor, fmt_num(base_T));
     return std::nullopt;
   }
-  why = fmt::format("us rel. error {:.2g}{} > target {:.2g}: extending run.duration {} -> {}", rel,
+  why = fmt::format("{} rel. error {:.2g}{} > target {:.2g}: extending run.duration {} -> {}", s.observable, rel,
                     unsteady ? " (not steady)" : "", *opts_.until_error, fmt_num(T), fmt_num(newT));
   return newT;
 }
@@ -408,14 +417,14 @@ std::optional<Manager::Prepared> Manager::prepare(const PlannedRun& p, int n_ext
       std::string why;
       std::optional<double> T;
       for (auto& st : db_->statistics(p.id))
-        if (st.observable == "us") {
+        if (is_key_observable(st.observable)) {
           auto c = db_->cost(p.id);
           T = extended_duration(p.id, st, c ? c->simulated : NAN, why);
         }
       if (!T) {
         std::string back = "done";
         for (auto& st : db_->statistics(p.id))
-          if (st.observable == "us" && st.flags.find("not_steady") != std::string::npos) back = "not_steady";
+          if (is_key_observable(st.observable) && st.flags.find("not_steady") != std::string::npos) back = "not_steady";
         db_->release(p.id, back, why);
         spdlog::info("run {}: not extended: {}", p.id, why.empty() ? "error already below target" : why);
         return std::nullopt;
@@ -624,7 +633,7 @@ bool Manager::finish(const JobResult& r, Active a) {
     if (stats.empty()) state = "failed", reason = "solver exited 0 but series.csv holds no rows";
     db_->store_statistics(stats);
     for (auto& s : stats)
-      if (s.observable == "us") {
+      if (is_key_observable(s.observable)) {
         if (s.flags.find("not_steady") != std::string::npos) {
           state = "not_steady";
           reason = fmt::format("quasi-steady window from t = {} leaves n_eff = {:.1f} < 20", fmt_num(s.window_start), s.n_eff);
@@ -682,7 +691,7 @@ bool Manager::finish(const JobResult& r, Active a) {
     c.attempts++;
   }
   Series s = read_series((fs::path(a.dir) / "series.csv").string());
-  if (auto* t = s.col("t"); t && !t->empty()) c.simulated = t->back();
+  if (auto* t = s.col(s.col("t") ? "t" : "revolutions"); t && !t->empty()) c.simulated = t->back();
   else if (prog) c.simulated = prog->t;
   db_->store_cost(c);
   auto lvl = state == "done" ? spdlog::level::info : spdlog::level::warn;

@@ -52,6 +52,11 @@ CampaignPaths paths_for(const CampaignSpec& c);
 
 // Observables analysed from series.csv (plus derived uyz, upyz).
 const std::vector<std::string>& observables();
+// The stirred tank's (scene: stirred_tank): power number and the suspension's bed observables.
+const std::vector<std::string>& tank_observables();
+// The observable whose statistics decide whether a run is steady and whether --until-error extends
+// it: us for the periodic box, the power number for the tank.
+inline bool is_key_observable(const std::string& o) { return o == "us" || o == "power_number"; }
 // Statistics of one run directory's series with a common window (detected on us, ux, upx).
 std::vector<StatRow> analyse_run(const std::string& run_id, const std::string& dir, double min_n_eff = 20.0);
 

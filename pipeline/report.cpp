@@ -14,6 +14,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "calibrate.hpp"
+#include "report_plot.hpp"
+#include "report_tank.hpp"
 #include "series.hpp"
 #include "util.hpp"
 #include "views.hpp"
@@ -23,39 +25,6 @@ namespace fs = std::filesystem;
 namespace slurry::pipe {
 
 namespace {
-
-// Runs gnuplot on a script; tries the cairo PNG terminal first, then libgd's png.
-bool gnuplot(const fs::path& dir, const std::string& name, const std::string& body, const std::string& size = "800,560") {
-  for (const char* term : {"pngcairo", "png"}) {
-    std::string script = fmt::format("set terminal {} size {} noenhanced\nset output '{}.png'\n{}", term, size, name, body);
-    fs::path gp = dir / (name + ".gp");
-    std::ofstream(gp) << script;
-    std::string cmd = fmt::format("cd '{}' && gnuplot '{}.gp' 2>>gnuplot.log", dir.string(), name);
-    if (std::system(cmd.c_str()) == 0 && fs::exists(dir / (name + ".png")) && fs::file_size(dir / (name + ".png")) > 0)
-      return true;
-  }
-  spdlog::warn("gnuplot failed for {} (see {}/gnuplot.log)", name, dir.string());
-  return false;
-}
-
-// Reads a dataset of an HDF5 file as text with h5dump (HDF5's own tool): no HDF5 code here.
-std::vector<double> h5_dataset(const fs::path& file, const std::string& name, const fs::path& tmp) {
-  std::string cmd = fmt::format("h5dump -y -w 0 -o '{}' -d '{}' '{}' > /dev/null 2>&1", tmp.string(), name, file.string());
-  std::vector<double> out;
-  if (std::system(cmd.c_str()) != 0) return out;
-  std::ifstream f(tmp);
-  std::string tok;
-  while (std::getline(f, tok, ',')) {
-    std::string t = trim(tok);
-    if (t.empty()) continue;
-    try {
-      out.push_back(std::stod(t));
-    } catch (...) {
-    }
-  }
-  fs::remove(tmp);
-  return out;
-}
 
 // Cross-section through the middle of the box (z = nz/2) of a run's newest snapshot: liquid
 // velocity vectors in the x-y plane and the particles cut by the plane, coloured by speed
@@ -186,6 +155,12 @@ std::string write_report(const std::string& campaign, const std::vector<RunView>
   std::vector<std::string> pngs;
   std::string md = fmt::format("# Campaign `{}`\n\n{}. Generated {} by `campaign report {}`.\n\n", campaign, state_counts(v),
                                now_iso(), campaign);
+  if (!v.empty() && std::all_of(v.begin(), v.end(), is_tank_run)) {  // the tank's own report (report_tank.hpp)
+    md += tank_report(v, dir);
+    const fs::path path = dir / "report.md";
+    write_file_atomic(path.string(), md);
+    return path.string();
+  }
   // The answer first: each run against its benchmarks, then cost against accuracy.
   Table cmp = compare_table(v, b, "");
   Table cost = cost_table(v, b, "");

@@ -14,7 +14,7 @@ keys:
     values: [periodic_settling, stirred_tank]
     default: periodic_settling
     unit: "-"
-    doc: "Scene to build. periodic_settling: fully periodic box nx = 2 ny = 2 nz, gravity along -x (paper Sec. 2.1). stirred_tank: the agitated tank of Sec. 3.3, so far its liquid only (walls, pitched-blade impeller, Smagorinsky; keys tank.*; run.duration, run.sample_every and run.restart_every in revolutions; docs/tank.md); the suspension, numerics and physics keys do not apply to it, and campaigns of it are not supported yet."
+    doc: "Scene to build. periodic_settling: fully periodic box nx = 2 ny = 2 nz, gravity along -x (paper Sec. 2.1). stirred_tank: the agitated tank of Sec. 3.3 (walls, pitched-blade impeller, Smagorinsky, and with tank.solids_fraction > 0 particles eroding a bed; keys tank.*; run.duration, run.sample_every and run.restart_every in revolutions; docs/tank.md); the suspension.* keys do not apply to it, the particles use numerics.lambda_over_d and the physics.* keys of contacts, lubrication and drag; campaigns record its power number and bed observables."
   tank.side_cells:
     type: integer
     default: 64

@@ -171,3 +171,55 @@ TEST(TankParticles, RunsAndResumesThroughTheSolver) {
   EXPECT_NE(err.find("tank.d_over_D = 0.05"), std::string::npos) << err;
   EXPECT_NE(err.find("[0.75, 2]"), std::string::npos) << err;
 }
+
+// The suspension at the extremes of its parameters (W = 32, 0.5 revolution each; measured): the
+// largest tip speed allowed (0.15) with the paper's Shields number, and the smallest Shields number
+// allowed (5% above the bed-weight limit: the heaviest particles) at tip speed 0.1, both run with
+// every particle inside the tank and the largest overlap under 10% d (measured 6.6% and 5.8%: at the
+// large tip speed the blades strike particles, an impact at relative speed v sinks v t_c / pi = 0.48 v
+// cells in at t_c = 10 steps; at the small Shields number the bed's bottom layer carries 4.8% d by
+// construction; 10% is the bound that still keeps pairs apart by 0.9 d). A Shields number below
+// the limit, a particle diameter outside 0.75-2 cells and a bed that reaches the blades are refused
+// up front, each naming its key.
+TEST(TankParticles, ExtremesRunOrAreRefused) {
+  const TankGeometry g = small_tank();
+  TankSuspensionParameters base = small_suspension();
+  const TankSuspensionUnits u = derive_tank_suspension(g, kSmallRe, 0.1, base);
+  const double theta_min = base.shields * u.bed_weight_overlap / base.max_weight_overlap;
+  struct Case { double tip, shields; };
+  for (const Case c : {Case{0.15, base.shields}, Case{0.1, 1.05 * theta_min}}) {
+    StirredTankLiquid liquid(g, kSmallRe, c.tip, 0.1);
+    TankSuspensionParameters s = base;
+    s.shields = c.shields;
+    TankParticles parts(liquid, s);
+    parts.initialise();
+    double overlap = 0;
+    const int steps = int(0.5 * liquid.steps_per_revolution());
+    for (int t = 0; t < steps; ++t) {
+      parts.step(liquid, t + 1 == steps);
+      if (t % 20 == 19) overlap = std::max(overlap, parts.sample().max_overlap_d);
+    }
+    overlap = std::max(overlap, parts.sample().max_overlap_d);
+    EXPECT_LT(liquid.max_speed(), 0.25) << "tip " << c.tip << " shields " << c.shields;
+    EXPECT_LT(overlap, 0.10) << "tip " << c.tip << " shields " << c.shields;
+    const Particles& p = parts.particles();
+    for (std::size_t k = 0; k < p.size(); ++k)
+      ASSERT_TRUE(std::isfinite(p.z[k]) && p.z[k] > 1.0 && p.z[k] < g.H() + 1.0) << "tip " << c.tip << " particle " << k;
+    std::printf("tip %.2f shields %.3g: max overlap %.3g d\n", c.tip, c.shields, overlap);
+  }
+  auto refused = [&](TankSuspensionParameters s, const char* key) {
+    try {
+      derive_tank_suspension(g, kSmallRe, 0.1, s);
+      ADD_FAILURE() << "not refused: " << key;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  TankSuspensionParameters s = base;
+  s.shields = 0.95 * theta_min;
+  refused(s, "tank.shields");
+  s = base, s.d_over_D = 0.05;  // d = 0.64 cells
+  refused(s, "tank.d_over_D");
+  s = base, s.solids_fraction = 0.2;  // the bed's top within d/2 of the blades
+  refused(s, "tank.solids_fraction");
+}

@@ -42,6 +42,14 @@ TankSuspensionUnits derive_tank_suspension(const TankGeometry& g, double re, dou
     throw std::invalid_argument(fmt::format("tank.solids_fraction = {} with tank.bed_fraction = {}: the bed's top plus d/2 "
                                             "({:.4g} cells) reaches the blades ({:.4g} cells above the floor); allowed: a bed below them",
                                             s.solids_fraction, s.bed_fraction, u.suspended_height, blade_bottom(g)));
+  // the bottom of the bed carries the layers above it (the box's weight limit, per layer stacked)
+  u.bed_weight_overlap = (u.bed_height / u.d) * (s.density_ratio - 1.0) * u.g * vp / (u.contact_stiffness * u.d);
+  if (s.contacts && u.n_particles > 0 && u.bed_weight_overlap > s.max_weight_overlap)
+    throw std::invalid_argument(fmt::format(
+        "tank.shields = {}: the bed's bottom layer would overlap by {:.3g} d under the {:.3g} layers above it, over "
+        "numerics.max_weight_overlap = {} d (allowed: tank.shields >= {:.3g} at these sizes, or a shorter "
+        "physics.contact_time_steps)", s.shields, u.bed_weight_overlap, u.bed_height / u.d, s.max_weight_overlap,
+        s.shields * u.bed_weight_overlap / s.max_weight_overlap));
   // a lone sphere's settling Reynolds number, eq. A1 solved by fixed point
   double re_p = 1.0;
   for (int i = 0; i < 100; ++i)

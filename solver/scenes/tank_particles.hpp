@@ -35,6 +35,7 @@ struct TankSuspensionParameters {
   double density_ratio = 2.5;
   double bed_fraction = 0.5;       // solids fraction of the initial bed
   double lambda_over_d = 1.5, max_solids_fraction_cell = 0.9, contact_time_steps = 10, drag_beta = 2.65;
+  double max_weight_overlap = 0.05;  // numerics.max_weight_overlap: of the bed's bottom layer, d
   bool superficial_re = false, contacts = true, lubrication = true;
   std::uint64_t seed = 1;
 };
@@ -49,6 +50,7 @@ struct TankSuspensionUnits {
   double bed_height = 0;        // cells above the floor: N V_p / (bed_fraction (W - d)^2) + d, the initial bed's top
   double suspended_height = 0;  // cells above the floor: a centre above it counts as suspended (bed + d/2: clear of the initial bed)
   double particle_reynolds = 0; // u_inf d / nu of a lone sphere (eq. A1; PHYSICS.md: ~1.1 at the paper's)
+  double bed_weight_overlap = 0;  // d: the overlap under the bed's weight, (bed / d) (rho_s - rho) g V_p / (k d)
 };
 TankSuspensionUnits derive_tank_suspension(const TankGeometry& g, double re, double tip_speed,
                                            const TankSuspensionParameters& s);

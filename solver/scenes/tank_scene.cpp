@@ -66,7 +66,7 @@ TankSuspensionParameters tank_suspension_parameters(const RunSpec& s) {
   p.density_ratio = s.tank_density_ratio, p.bed_fraction = s.tank_bed_fraction;
   p.lambda_over_d = s.lambda_over_d, p.max_solids_fraction_cell = s.max_solids_fraction_cell;
   p.contact_time_steps = s.contact_time_steps, p.drag_beta = s.drag_beta, p.superficial_re = s.drag_superficial_re;
-  p.contacts = s.contacts, p.lubrication = s.lubrication, p.seed = s.seed;
+  p.contacts = s.contacts, p.lubrication = s.lubrication, p.seed = s.seed, p.max_weight_overlap = s.max_weight_overlap;
   return p;
 }
 
@@ -78,9 +78,9 @@ std::string tank_units_json(const RunSpec& s, const LatticeUnits& lu) {
     const double ar = std::pow(s.tank_reynolds * s.tank_d_over_D, 2) / s.tank_shields;
     particles = fmt::format(", \"d_lattice\": {:.6g}, \"solids_fraction\": {:.6g}, \"g_lattice\": {:.6g}, \"archimedes\": {:.4g}, "
                             "\"particle_reynolds\": {:.4g}, \"contact_stiffness_lattice\": {:.6g}, \"bed_height_cells\": {:.4g}, "
-                            "\"suspended_above_cells\": {:.4g}, \"lambda_lattice\": {:.6g}",
+                            "\"suspended_above_cells\": {:.4g}, \"lambda_lattice\": {:.6g}, \"bed_weight_overlap_d\": {:.4g}",
                             u.d, lu.solids_fraction, u.g, ar, u.particle_reynolds, u.contact_stiffness, u.bed_height,
-                            u.suspended_height, lu.lambda);
+                            u.suspended_height, lu.lambda, u.bed_weight_overlap);
   }
   return fmt::format(
       "{{\"scene\": \"stirred_tank\", \"cells\": [{}, {}, {}], \"n_cells\": {}, \"particles\": {}, \"tank_side_cells\": {}, "

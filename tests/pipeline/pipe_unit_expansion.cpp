@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "campaign_spec.hpp"
+#include "identity.hpp"
 #include "util.hpp"
 
 using namespace slurry::pipe;
@@ -102,13 +103,13 @@ TEST(Expansion, ShippedCampaignsParse) {
   }
 }
 
-// Campaigns of the tank are refused with the reason (its series and statistics are its own).
-TEST(Expansion, TankCampaignsAreRefusedForNow) {
-  const auto c = parse_campaign("name: t\nbase: {scene: stirred_tank}\n", "t.yaml");
-  try {
-    expand(c);
-    FAIL() << "expanded a tank campaign";
-  } catch (const SpecError& e) {
-    EXPECT_NE(std::string(e.what()).find("stirred_tank"), std::string::npos) << e.what();
-  }
+// Campaigns of the tank expand like the box's: a sweep of a tank key gives one run per point,
+// each with its own id (the tank's keys are its physics).
+TEST(Expansion, TankCampaignsExpand) {
+  const auto c = parse_campaign("name: t\nbase: {scene: stirred_tank, tank: {solids_fraction: 0.1}}\n"
+                                "sweep: {tank.reynolds: [400, 800]}\n", "t.yaml");
+  const auto runs = expand(c);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].spec.at("scene"), "stirred_tank");
+  EXPECT_NE(run_id(runs[0].spec, "v1"), run_id(runs[1].spec, "v1"));
 }

@@ -4,6 +4,10 @@
 #include <cmath>
 #include <random>
 
+#include <filesystem>
+#include <fstream>
+
+#include "manager.hpp"
 #include "statistics.hpp"
 
 using namespace slurry::pipe;
@@ -106,4 +110,34 @@ TEST(Statistics, ConstantSeriesHasZeroErrorAndNoMismatch) {
   EXPECT_EQ(window_stats(y, 0).err, 0.0);
   auto z = synth(4000, 0.1523, 0, 0, 0.0, 1e-6, 4);
   EXPECT_GT(window_stats(z, 0).err, 0.0);
+}
+
+// A tank's series (revolutions, power number, the bed's observables): the manager analyses the
+// tank's own observables, finds the window on the power number (a start-up transient of 2
+// revolutions, then AR(1) noise about 2.0) and gives its start in revolutions; the box's
+// observables are absent.
+TEST(Statistics, TankSeriesGetsTheTanksObservables) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "tank_series";
+  std::filesystem::create_directories(dir);
+  const std::size_t n = 600;  // 30 revolutions at 0.05
+  auto np = synth(n, 2.0, 3.0, 20.0, 0.5, 0.05, 3);
+  {
+    std::ofstream f(dir / "series.csv");
+    f << "revolutions,step,power_number,kinetic_energy,liquid_mass,max_u_over_tip,suspended_fraction,cloud_height,"
+         "mean_height,floor_fraction,max_overlap_d\n";
+    for (std::size_t i = 0; i < n; ++i)
+      f << 0.05 * double(i + 1) << "," << 70 * (i + 1) << "," << np[i] << ",0.01,1,1.4," << 0.3 * (1 - std::exp(-0.01 * i))
+        << ",0.5,0.2,0.1,0.003\n";
+  }
+  const auto stats = analyse_run("abc", dir.string());
+  std::map<std::string, StatRow> by;
+  for (const auto& s : stats) by[s.observable] = s;
+  ASSERT_TRUE(by.count("power_number"));
+  EXPECT_FALSE(by.count("us"));
+  for (const auto& o : tank_observables()) EXPECT_TRUE(by.count(o)) << o;
+  const auto& p = by["power_number"];
+  EXPECT_NEAR(p.mean, 2.0, 0.02);  // 4 standard errors of ~0.005 (n_eff ~ 200)
+  EXPECT_GT(p.window_start, 0.5);  // past most of the transient (e-folding 1 revolution)...
+  EXPECT_LT(p.window_start, 15.0); // ...within the first half
+  EXPECT_TRUE(is_key_observable("power_number"));
 }
