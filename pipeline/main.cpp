@@ -502,7 +502,7 @@ int main(int argc, char** argv) {
         Table full = filter_rows(results_table(v), where);
         if (!columns.empty()) std::cout << select_columns(full, columns).render(format);
         else if (all_columns || format == "csv" || format == "json") std::cout << full.render(format);
-        else std::cout << results_view(full, v).render(format) << (format == "table" ? "\n" + results_legend() : "");
+        else std::cout << results_view(full, v).render(format) << (format == "table" ? "\n" + results_legend(full.col("power_number") >= 0) : "");
         return kOk;
       }
       auto b = load_benchmarks(bench_dir());

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "manager.hpp"  // tank_observables
 #include "series.hpp"
 #include "util.hpp"
 
@@ -83,31 +84,38 @@ Table status_table(const std::vector<RunView>& v) {
 }
 
 Table results_table(const std::vector<RunView>& v) {
+  // a campaign of the tank only has the tank's observables, the power number leading (its window,
+  // tau_int and n_eff are the columns the box gives us)
+  const bool tank = !v.empty() && std::all_of(v.begin(), v.end(), [](const RunView& r) {
+    return r.spec.count("scene") && r.spec.at("scene") == "stirred_tank";
+  });
+  const std::vector<std::string>& obs = tank ? tank_observables() : kMainObs;
+  const std::string key = obs.front();
   Table t;
   t.columns = {"run", "status"};
   auto keys = swept_keys(v);
   t.columns.insert(t.columns.end(), keys.begin(), keys.end());
-  for (auto& o : kMainObs) t.columns.insert(t.columns.end(), {o, o + "_err"});
-  t.columns.insert(t.columns.end(), {"us_err_batch", "tau_int_us", "window_start", "n_eff", "n_samples"});
-  for (auto& o : kMainObs)
-    if (o != "us") t.columns.push_back(o + "_n_eff");
+  for (auto& o : obs) t.columns.insert(t.columns.end(), {o, o + "_err"});
+  t.columns.insert(t.columns.end(), {key + "_err_batch", "tau_int_" + key, "window_start", "n_eff", "n_samples"});
+  for (auto& o : obs)
+    if (o != key) t.columns.push_back(o + "_n_eff");
   t.columns.insert(t.columns.end(), {"core_seconds", "wall_s", "simulated", "attempts", "flags"});
   for (auto& r : v) {
     std::vector<std::string> row{r.row.id, r.row.state};
     for (auto& k : keys) row.push_back(r.spec.count(k) ? r.spec.at(k) : "");
-    for (auto& o : kMainObs) {
+    for (auto& o : obs) {
       auto* s = r.stat(o);
       row.push_back(s ? n6(s->mean) : "");
       row.push_back(s ? n4(s->err) : "");
     }
-    auto* us = r.stat("us");
+    auto* us = r.stat(key);
     row.push_back(us ? n4(us->err_batch) : "");
     row.push_back(us ? n4(us->tau_int) : "");
     row.push_back(us ? n4(us->window_start) : "");
     row.push_back(us ? n4(us->n_eff) : "");
     row.push_back(us ? std::to_string(us->n_samples) : "");
-    for (auto& o : kMainObs)
-      if (o != "us") row.push_back(r.stat(o) ? n4(r.stat(o)->n_eff) : "");
+    for (auto& o : obs)
+      if (o != key) row.push_back(r.stat(o) ? n4(r.stat(o)->n_eff) : "");
     row.push_back(r.cost ? n4(r.cost->core_seconds) : "");
     row.push_back(r.cost ? n4(r.cost->wall_s) : "");
     row.push_back(r.cost ? n4(r.cost->simulated) : "");
@@ -115,7 +123,7 @@ Table results_table(const std::vector<RunView>& v) {
     std::set<std::string> flags;
     for (auto& [o, s] : r.stats)
       for (auto& f : split(s.flags, ','))
-        if (!f.empty()) flags.insert(o == "us" ? f : o + ":" + f);
+        if (!f.empty()) flags.insert(o == key ? f : o + ":" + f);
     std::string fl;
     for (auto& f : flags) fl += (fl.empty() ? "" : " ") + f;
     row.push_back(fl);

@@ -22,7 +22,9 @@ namespace {
 // The row of the series nearest to `rev` revolutions (NaN past its end).
 double at_revolution(const Series& s, const char* col, double rev) {
   const auto *t = s.col("revolutions"), *c = s.col(col);
-  if (!t || !c || t->empty() || rev > t->back() + 1e-9) return NAN;
+  if (!t || !c || t->empty()) return NAN;
+  const double spacing = t->size() > 1 ? (*t)[1] - (*t)[0] : 0.0;  // a run's last row may fall short of its end
+  if (rev > t->back() + spacing) return NAN;
   std::size_t best = 0;
   for (std::size_t i = 0; i < t->size(); ++i)
     if (std::abs((*t)[i] - rev) < std::abs((*t)[best] - rev)) best = i;
@@ -77,7 +79,7 @@ bool slices(const RunView& r, const fs::path& dir, std::string& caption) {
         if (std::abs(py[p] - yc) < 5.0) f << fmt::format("{} {}\n", px[p], pz[p]);
     }
     const long step = std::stol(snaps[s].stem().string().substr(5));
-    plot += fmt::format("set title '{:.3g} revolutions'\nplot '{}' u 1:2:3 w image, '{}' u 1:2 w p pt 7 ps 0.25 lc rgb 'black'\n",
+    plot += fmt::format("set title '{:.3g} revolution(s)'\nplot '{}' u 1:2:3 w image, '{}' u 1:2 w p pt 7 ps 0.25 lc rgb 'black'\n",
                         double(step) / steps_per_rev, liquid, parts);
     ++shown;
   }

@@ -87,17 +87,23 @@ std::string run_note(const RunView& r, std::size_t max_chars) {
 Table results_view(const Table& full, const std::vector<RunView>& v) {
   std::map<std::string, const RunView*> by_id;
   for (auto& r : v) by_id[r.row.id] = &r;
+  // the tank's table (results_table of a tank campaign) leads with the power number
+  const bool tank = full.col("power_number") >= 0;
+  const std::string first = tank ? "power_number" : "us";
+  const std::vector<std::string> shown = tank ? std::vector<std::string>{"power_number", "suspended_fraction", "cloud_height"}
+                                              : std::vector<std::string>{"us", "upx", "upyz"};
   std::vector<std::string> keys;
-  for (std::size_t i = 2; i < full.columns.size() && full.columns[i] != "us"; ++i) keys.push_back(full.columns[i]);
+  for (std::size_t i = 2; i < full.columns.size() && full.columns[i] != first; ++i) keys.push_back(full.columns[i]);
   Table t;
   t.columns = {"run", "status"};
   for (auto& k : keys) t.columns.push_back(short_key(k));
-  t.columns.insert(t.columns.end(), {"us", "upx", "upyz", "n_eff", "core_s", "note"});
+  for (auto& o : shown) t.columns.push_back(tank && o == "power_number" ? "Np" : o);
+  t.columns.insert(t.columns.end(), {"n_eff", "core_s", "note"});
   for (auto& row : full.rows) {
     std::string id = cell(full, row, "run");
     std::vector<std::string> out{id.substr(0, 8), cell(full, row, "status")};
     for (auto& k : keys) out.push_back(cell(full, row, k));
-    for (auto o : {"us", "upx", "upyz"})
+    for (auto& o : shown)
       out.push_back(value_pm(to_num(cell(full, row, o)), to_num(cell(full, row, std::string(o) + "_err"))));
     double ne = to_num(cell(full, row, "n_eff")), cs = to_num(cell(full, row, "core_seconds"));
     out.push_back(std::isfinite(ne) ? fmt::format("{:.0f}", ne) : "");
@@ -109,7 +115,13 @@ Table results_view(const Table& full, const std::vector<RunView>& v) {
   return t;
 }
 
-std::string results_legend() {
+std::string results_legend(bool tank) {
+  if (tank)
+    return "Np: power number 2 pi T / (rho n^2 D^5); suspended_fraction: particles more than d/2 above the initial bed;\n"
+           "  cloud_height: 95% of the solids below it, / H; all dimensionless, ± one standard error over the window of Np\n"
+           "  (the bed's observables drift while it erodes: their flags say not steady). n_eff: effective samples of Np.\n"
+           "core_s: CPU core-seconds. Every column: --all, --columns a,b,c, --format csv|json; the report draws them\n"
+           "  against revolutions (campaign report).\n";
   return "us: superficial slip velocity; upx, upyz: particle velocity fluctuations along and across gravity;\n"
          "  all / u_inf (dimensionless), ± one standard error. n_eff: effective samples of us in its quasi-steady window.\n"
          "core_s: CPU core-seconds. note: why a run did not finish, or a flag (short window: under 50 autocorrelation\n"

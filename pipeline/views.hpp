@@ -18,7 +18,7 @@ std::string value_pm(double value, double err);
 // us, upx, upyz as value ± error, n_eff of us, core_s, one short note (the reason from `v`).
 Table results_view(const Table& full, const std::vector<RunView>& v);
 // The legend printed under results_view: what each column is, its unit, and where the rest is.
-std::string results_legend();
+std::string results_legend(bool tank = false);  // tank: the legend of a tank campaign's table
 // The one-line note of a run: its reason when it did not finish, else its most telling flag.
 std::string run_note(const RunView& r, std::size_t max_chars = 30);
 
