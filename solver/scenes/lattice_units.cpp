@@ -105,11 +105,8 @@ LatticeUnits derive_unchecked(const RunSpec& s) {
   // start velocities (3), and the pair system's scratch: per pair within the cut-off (6 phi per
   // particle) 12 doubles and 5 ints (96 + 20 B: 7 CG vectors, normal, CSR sign twice; index, ends, CSR entry twice),
   // per particle 3 doubles and 4 ints (28 B: B^T v, slot, CSR start and fill).
-  const double W = std::isinf(lu.lambda) ? 0.0 : std::floor(2.0 * lu.lambda) + 2.0;
   const double pairs = 6.0 * lu.solids_fraction * std::pow(1.0 + lu.neighbour_skin / lu.neighbour_cutoff, 3);
-  double per_particle = 9 * 8.0 + (s.rotation ? 48.0 : 0.0) + (8.0 + 16.0 + 8.0 + 8.0) + 7 * 8.0 + (W > 0 ? 44.0 * W + 12.0 : 0.0);
-  if (s.contacts || s.lubrication) per_particle += 32.0 + 4.0 + 4.0 + 24.0 + pairs * (2 * 40.0 * 1.5 + 3 * 4.0);
-  if (s.lubrication) per_particle += 3 * 8.0 + 6.0 * lu.solids_fraction * (12 * 8.0 + 5 * 4.0) + 3 * 8.0 + 4 * 4.0;
+  double per_particle = unresolved_particle_bytes(lu.lambda, lu.solids_fraction, s.contacts, s.lubrication, s.rotation);
   lu.memory_bytes = per_cell * double(lu.n_cells) + per_particle * double(lu.n_particles);
   if (lu.resolved) {
     // Per cell, doubles: populations (19), rho and u (4), the immersed boundary's force (3), the
@@ -249,6 +246,17 @@ std::string lattice_units_json(const RunSpec& s, const LatticeUnits& lu) {
       std::isinf(lu.lambda) ? std::string("\"inf\"") : fmt::format("{}", lu.lambda), lu.tau, lu.nu, lu.g, lu.u_inf,
       lu.steps_per_time_unit, lu.total_steps, lu.contact_stiffness, lu.weight_overlap, lu.expected_peak_overlap,
       lu.u_inf_limit, lu.lubrication_damping, lu.memory_bytes, modules, resolved);
+}
+
+double unresolved_particle_bytes(double lambda, double phi, bool contacts, bool lubrication, bool rotation) {
+  // the comment above derive_lattice_units' estimate says what each term is; the pair list's
+  // radius is the cut-off 1.1 d plus the skin 0.2 d
+  const double W = std::isinf(lambda) ? 0.0 : std::floor(2.0 * lambda) + 2.0;
+  const double pairs = 6.0 * phi * std::pow(1.0 + 0.2 / 1.1, 3);
+  double b = 9 * 8.0 + (rotation ? 48.0 : 0.0) + (8.0 + 16.0 + 8.0 + 8.0) + 7 * 8.0 + (W > 0 ? 44.0 * W + 12.0 : 0.0);
+  if (contacts || lubrication) b += 32.0 + 4.0 + 4.0 + 24.0 + pairs * (2 * 40.0 * 1.5 + 3 * 4.0);
+  if (lubrication) b += 3 * 8.0 + 6.0 * phi * (12 * 8.0 + 5 * 4.0) + 3 * 8.0 + 4 * 4.0;
+  return b;
 }
 
 }  // namespace slurry

@@ -60,6 +60,11 @@ struct VelocityWindow {
 };
 VelocityWindow stable_u_inf_window(const RunSpec& spec);
 
+// Bytes per particle of the unresolved modules (state, sort, coupling stencils of half width lambda
+// cells, neighbour search and lubrication at the local solids fraction phi): the memory estimate of
+// `slurry info` for the box and the tank (its bed's fraction).
+double unresolved_particle_bytes(double lambda, double phi, bool contacts, bool lubrication, bool rotation);
+
 // Schiller-Naumann correction 1 + 0.15 Re^0.687.
 inline double schiller_naumann(double re);
 

@@ -49,10 +49,12 @@ LatticeUnits derive_tank_units(const RunSpec& s) {
       lu.rho_s = s.tank_density_ratio, lu.g = u.g, lu.particle_mass = u.particle_mass, lu.contact_stiffness = u.contact_stiffness;
       lu.lambda = s.lambda_over_d * u.d;
       lu.solids_fraction = double(u.n_particles) * M_PI * u.d * u.d * u.d / 6.0 / (double(g.W) * g.W * g.H());
-      // the coupling's phi, phi_c, previous phi_c and force (6 per cell), the bare velocity is the
-      // liquid's; per particle: 12 arrays, the stencils (3 x 2 x W doubles and ints), ~10 pairs
-      const double W = 2.0 * std::ceil(lu.lambda) + 2.0;
-      lu.memory_bytes += double(lu.n_cells) * 6 * 8.0 + double(u.n_particles) * (12 * 8.0 + 3 * W * 12.0 + 10 * 64.0);
+      // the coupling's phi, phi_c, previous phi_c and force (6 per cell; the bare velocity is the
+      // liquid's), and the box's per-particle model at the bed's fraction (the densest packing the
+      // particles are in). A run's peak RSS is higher by the packing's scratch (W 64: 282 MB
+      // measured against 151 MB estimated; W 110: 1.23 GB against 0.75 GB).
+      lu.memory_bytes += double(lu.n_cells) * 6 * 8.0 +
+                         double(u.n_particles) * unresolved_particle_bytes(lu.lambda, s.tank_bed_fraction, s.contacts, s.lubrication, false);
     }
   } catch (const std::invalid_argument& e) {
     throw SpecError(fmt::format("tank.*: {}", e.what()));
