@@ -43,6 +43,9 @@ LatticeUnits derive_tank_units(const RunSpec& s) {
   lu.memory_bytes = double(lu.n_cells) * (19 + 4 + 6) * 8.0;
   try {  // the scene's own refusals (stability limits, sizes) as spec errors
     check_tank_parameters(g, s.tank_reynolds, s.tank_tip_speed, s.tank_smagorinsky);
+    if (s.tank_solids_fraction > 0 && s.rotation)
+      throw std::invalid_argument("physics.rotation = true: the tank's particles do not rotate yet (its vorticity is the "
+                                  "periodic box's; docs/tank.md); set it false for the tank");
     if (s.tank_solids_fraction > 0) {
       const TankSuspensionUnits u = derive_tank_suspension(g, s.tank_reynolds, s.tank_tip_speed, tank_suspension_parameters(s));
       lu.n_particles = u.n_particles;
