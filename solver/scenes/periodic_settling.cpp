@@ -292,14 +292,19 @@ PeriodicSettling::Memory PeriodicSettling::memory() const {
   return m;
 }
 
-std::string PeriodicSettling::timing_report() const {
+std::string module_shares(const ModuleTimings& t) {
   double total = 0;
-  for (double t : timings_.seconds) total += t;
+  for (double x : t.seconds) total += x;
   std::string out;
   for (int m = 0; m < kModules; ++m) {
-    if (timings_.seconds[m] == 0.0) continue;
-    out += fmt::format("{}{} {:.1f}%", out.empty() ? "" : ", ", kModuleNames[m], 100.0 * timings_.seconds[m] / total);
+    if (t.seconds[m] == 0.0) continue;
+    out += fmt::format("{}{} {:.1f}%", out.empty() ? "" : ", ", kModuleNames[m], 100.0 * t.seconds[m] / total);
   }
+  return out;
+}
+
+std::string PeriodicSettling::timing_report() const {
+  std::string out = module_shares(timings_);
   if (neighbours_ && neighbours_->updates() > 0)
     out += fmt::format("; neighbour list searched in {} of {} steps", neighbours_->searches(), neighbours_->updates());
   return out;

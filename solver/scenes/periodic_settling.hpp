@@ -17,6 +17,7 @@
 #include "particles/particles.hpp"
 #include "particles/spatial_order.hpp"
 #include "scenes/lattice_units.hpp"
+#include "scenes/module_timings.hpp"
 
 namespace slurry {
 namespace io { class H5Writer; class H5Reader; }
@@ -29,27 +30,6 @@ struct Sample {
   double mass_correction;  // relative liquid mass the mass remedy added since the last row (dimensionless)
   double self_correction;  // undisturbed drag: mean alpha F/(mu d) / slip over particles and the row's steps
   std::int64_t clipped_cells;
-};
-
-// Wall time per module of the step (the scene's cost breakdown, printed at the end of a run).
-enum class Module { spatial_sort, map_volume, lattice_moments, interpolate, neighbour_search, contacts, drag, lubrication,
-                    spread_force, lattice, rotation, integrate, diagnostics, immersed_boundary };
-inline constexpr int kModules = 14;
-inline constexpr const char* kModuleNames[kModules] = {
-    "spatial_sort", "map_volume", "lattice_moments", "interpolate", "neighbour_search", "contacts", "drag", "lubrication",
-    "spread_force", "lattice", "rotation", "integrate", "diagnostics", "immersed_boundary"};
-struct ModuleTimings { double seconds[kModules] = {}; };
-class ModuleClock {
- public:
-  explicit ModuleClock(ModuleTimings& t) : t_(t), last_(std::chrono::steady_clock::now()) {}
-  void lap(Module m) {
-    const auto now = std::chrono::steady_clock::now();
-    t_.seconds[static_cast<int>(m)] += std::chrono::duration<double>(now - last_).count();
-    last_ = now;
-  }
- private:
-  ModuleTimings& t_;
-  std::chrono::steady_clock::time_point last_;
 };
 
 // The coupling is one of two modules, as the spec chooses (physics.coupling): the unresolved one of

@@ -98,36 +98,48 @@ void TankParticles::initialise() {
 }
 
 void TankParticles::step(StirredTankLiquid& liquid, bool keep_fields) {
+  ModuleClock clock(timings_);
   step_ = liquid.steps();
   if (SpatialOrder::due(step_)) order_.sort(p_);
+  clock.lap(Module::spatial_sort);
   coupling_.map_solids_fraction(p_);
+  clock.lap(Module::map_volume);
   liquid.prepare_step();
+  clock.lap(Module::lattice_moments);
   coupling_.interpolate(p_, liquid.bare_ux(), liquid.bare_uy(), liquid.bare_uz());
+  clock.lap(Module::interpolate);
   const double weight = -(s_.density_ratio - 1.0) * u_.g * M_PI * u_.d * u_.d * u_.d / 6.0;
   std::fill(p_.fx.begin(), p_.fx.end(), 0.0), std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
   std::fill(p_.fz.begin(), p_.fz.end(), weight);
   if (contacts_ || lubrication_) neighbours_.update(p_, SpatialOrder::due(step_));
   if (lubrication_) u0x_ = p_.ux, u0y_ = p_.uy, u0z_ = p_.uz;
+  clock.lap(Module::neighbour_search);
   double overlap = 0;
   if (contacts_) overlap = (*contacts_)(p_, neighbours_);
   overlap = std::max(overlap, wall_contact_(p_));
   overlap = std::max(overlap, impeller_(p_, liquid.omega() * double(liquid.steps())));  // the forcing's angle this step
   max_overlap_since_row_ = std::max(max_overlap_since_row_, overlap);
+  clock.lap(Module::contacts);
   const double none[3] = {0, 0, 0};  // no liquid body force in a walled tank
   coupling_.apply_drag(p_, drag_, 1.0, none);
+  clock.lap(Module::drag);
   if (lubrication_) {
     (*lubrication_)(p_, neighbours_, 1.0, u0x_, u0y_, u0z_);
     (*wall_lubrication_)(p_, 1.0, u0x_, u0y_, u0z_);
   }
+  clock.lap(Module::lubrication);
   coupling_.spread_drag();
+  clock.lap(Module::spread_force);
   LatticeSources src;
   src.force_x = coupling_.force_x(), src.force_y = coupling_.force_y(), src.force_z = coupling_.force_z();
   src.liquid_fraction = coupling_.liquid_fraction().data();
   src.liquid_fraction_prev = coupling_.liquid_fraction_prev().data();
-  liquid.step(&src, keep_fields);
+  liquid.step(&src, keep_fields);  // the impeller's forcing and the lattice step
+  clock.lap(Module::lattice);
   for (std::size_t k = 0; k < p_.size(); ++k) p_.x[k] += p_.ux[k], p_.y[k] += p_.uy[k], p_.z[k] += p_.uz[k];
   coupling_.end_step();
   step_ = liquid.steps();
+  clock.lap(Module::integrate);
 }
 
 TankParticleSample TankParticles::sample() {

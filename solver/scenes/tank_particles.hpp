@@ -22,6 +22,7 @@
 #include "particles/particles.hpp"
 #include "particles/spatial_order.hpp"
 #include "particles/wall_contacts.hpp"
+#include "scenes/module_timings.hpp"
 #include "scenes/stirred_tank.hpp"
 
 namespace slurry {
@@ -71,6 +72,7 @@ class TankParticles {
   const Coupling& coupling() const { return coupling_; }
   const TankSuspensionUnits& units() const { return u_; }
   const NeighbourSearch& neighbour_search() const { return neighbours_; }
+  const ModuleTimings& timings() const { return timings_; }  // wall time per module (the lattice's includes the impeller)
   // sum phi_c rho over the liquid cells (the suspension's liquid mass)
   double liquid_mass(const Lattice& l) const;
   void save(io::H5Writer& w) const;
@@ -95,6 +97,7 @@ class TankParticles {
   std::vector<double> u0x_, u0y_, u0z_;
   double max_overlap_since_row_ = 0;
   std::int64_t step_ = 0;
+  ModuleTimings timings_;
 };
 
 }  // namespace slurry

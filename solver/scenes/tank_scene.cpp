@@ -175,7 +175,8 @@ std::string TankScene::sample_row() {
 std::string TankScene::timing_report() const {
   if (!particles_) return "(the tank reports no module times yet)";
   const NeighbourSearch& n = particles_->neighbour_search();
-  return fmt::format("(no module times yet); neighbour list searched in {} of {} steps", n.searches(), n.updates());
+  return fmt::format("{} (lattice: the impeller's forcing and the lattice step); neighbour list searched in {} of {} steps",
+                     module_shares(particles_->timings()), n.searches(), n.updates());
 }
 
 void TankScene::save(io::H5Writer& w) const {
