@@ -72,11 +72,13 @@ std::string export_benchmark(const std::vector<RunView>& v, const ExportOptions&
   check_set_name(o.name);
   std::vector<const RunView*> done;
   for (auto& r : v)
-    if (r.row.state == "done" && !r.stats.empty()) done.push_back(&r);
+    if ((r.row.state == "done" || (o.include_not_steady && r.row.state == "not_steady")) && !r.stats.empty()) done.push_back(&r);
   const std::string filter = o.where.empty() ? "" : fmt::format(" matching --where '{}'", o.where);
   if (done.empty())
-    throw UsageError(fmt::format("campaign '{}' has no finished run (state done, with statistics){} to export ({}); "
-                                 "finish runs first (`campaign status {}`)", o.campaign, filter, state_counts(v), o.campaign));
+    throw UsageError(fmt::format("campaign '{}' has no finished run (state done{}, with statistics){} to export ({}); "
+                                 "finish runs first (`campaign status {}`){}", o.campaign,
+                                 o.include_not_steady ? " or not_steady" : "", filter, state_counts(v), o.campaign,
+                                 o.include_not_steady ? "" : ", or pass --include-not-steady"));
   const auto n_resolved = std::count_if(done.begin(), done.end(), [](auto* r) { return resolved_coupling(*r); });
   if (n_resolved > 0 && n_resolved < static_cast<long>(done.size()))
     throw UsageError(fmt::format("campaign '{}' mixes {} resolved and {} unresolved done runs (physics.coupling); export "
@@ -115,6 +117,7 @@ std::string export_benchmark(const std::vector<RunView>& v, const ExportOptions&
                                 : match;
       y += fmt::format("  - match: {{{}}}\n    observable: {}\n    value: {}\n    error: {}\n", m, obs, s.mean, s.err);
       if (std::isfinite(s.n_eff)) y += fmt::format("    n_eff: {}\n", s.n_eff);
+      if (!s.flags.empty()) y += fmt::format("    flags: {}\n", q(s.flags));
       y += fmt::format("    run: {}\n    spec: {}\n    spec_hash: {}\n    solver_version: {}\n    command: {}\n    definition: {}\n",
                        q(r->row.id), q(relative_if_inside((fs::path(r->row.dir) / "spec.yaml").string(), o.base_dir)),
                        q(fmt::format("{:016x}", fnv1a64(r->row.canonical))), q(r->row.solver_version), q(o.command),

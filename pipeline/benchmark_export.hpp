@@ -14,12 +14,14 @@ struct ExportOptions {
   std::string command;   // what produced the runs, e.g. "campaign submit campaigns/x.yaml"
   std::string where;     // the --where filter applied to the runs, if any
   std::string base_dir;  // run spec paths are written relative to this directory where inside it
+  bool include_not_steady = false;  // also the runs in state not_steady, each entry with its flags
 };
 
 // The keys an exported entry matches on: the physical point, whatever the numerics.
 const std::vector<std::string>& benchmark_match_keys();
 
-// The set as YAML text, from the runs in state `done`: kind resolved_simulation where the runs have
+// The set as YAML text, from the runs in state `done` (and `not_steady` with include_not_steady:
+// their entries carry the statistics' flags, e.g. "not_steady,short_window"): kind resolved_simulation where the runs have
 // physics.coupling = resolved, else unresolved_simulation (whose entries also match the run's swept
 // keys, run.seed excepted). Throws UsageError naming the campaign when no done run has statistics,
 // and when resolved and unresolved runs are mixed.

@@ -97,7 +97,7 @@ BenchmarkSet parse_benchmark(const std::string& text, const std::string& file) {
                                                 "definition", "rel_error", "applies", "validity", "entries",
                                                 "match_rel_tol"};
   static const std::vector<std::string> entry_keys{"match", "observable", "value", "error", "definition", "source",
-                                                   "n_eff", "run", "spec", "spec_hash", "solver_version", "command"};
+                                                   "n_eff", "run", "spec", "spec_hash", "solver_version", "command", "flags"};
   check_keys(r, allowed, "benchmark", file);
   b.name = r["name"].as<std::string>();
   b.kind = r["kind"].as<std::string>("");
@@ -132,6 +132,7 @@ BenchmarkSet parse_benchmark(const std::string& text, const std::string& file) {
       be.spec_hash = x["spec_hash"].as<std::string>("");
       be.solver_version = x["solver_version"].as<std::string>("");
       be.command = x["command"].as<std::string>("");
+      be.flags = x["flags"].as<std::string>("");
       b.entries.push_back(be);
     }
   if (!b.model.empty() && b.model != "a3_uniform_mapping" && b.model != "richardson_zaki" &&

@@ -22,6 +22,7 @@ struct BenchEntry {
   // and the FNV-1a 64 of its canonical text, the solver version and the command that ran it.
   double n_eff = NAN;
   std::string run, spec, spec_hash, solver_version, command;
+  std::string flags;  // the statistics' flags of an exported not-steady run (e.g. "not_steady,short_window")
 };
 
 struct BenchmarkSet {

@@ -307,6 +307,9 @@ int main(int argc, char** argv) {
   bexport->add_option("--out", out_dir, "Directory (default --benchmarks, else $SLURRY_BENCHMARKS or reports/benchmarks)");
   bexport->add_option("--where", where, "Only the runs passing this filter (the stable columns of `results`)");
   bexport->add_flag("--force", force, "Overwrite an existing NAME.yaml");
+  bool include_not_steady = false;
+  bexport->add_flag("--include-not-steady", include_not_steady,
+                    "Also the runs that ended not steady; their entries carry the statistics' flags");
 
   auto* report = app.add_subcommand("report", "Markdown report with tables and PNG plots (gnuplot)");
   report->add_option("campaign", camp, "Campaign name or spec")->required();
@@ -491,6 +494,7 @@ int main(int argc, char** argv) {
         eo.campaign = l.name;
         eo.where = where;
         eo.base_dir = fs::current_path().string();
+        eo.include_not_steady = include_not_steady;
         auto info = db.campaign_info(l.name);  // [0]: the spec file as submitted
         eo.command = "campaign submit " + submit_path(l.spec ? l.spec->path : info ? (*info)[0] : l.name + ".yaml");
         const std::string path = write_benchmark(out_dir.empty() ? bench_dir() : out_dir, set_name,

@@ -64,6 +64,7 @@ std::string fake_run(slurry::pipe::Db& db, const std::string& campaign, const sl
     s.err = me.second;
     s.n_eff = 100.0 + static_cast<double>(rows.size());
     s.n_samples = 1000;
+    if (state == "not_steady") s.flags = "not_steady,short_window";
     rows.push_back(s);
   }
   db.store_statistics(rows);

@@ -205,3 +205,22 @@ TEST(Compare, OneRowPerRunAndObservableOfTheSet) {
     EXPECT_NEAR(std::stod(r[c.col("z")]), z, 0.01 + 1e-3 * std::abs(z)) << obs;
   }
 }
+
+// A run that ended not steady is left out unless asked for (the refusal says how); with
+// --include-not-steady its entries read back with the statistics' flags, and a done run's have none.
+TEST(BenchmarkExport, NotSteadyRunsOnlyWhenAskedAndFlagged) {
+  pipetest::TempDir t("bexport_not_steady");
+  Db db(t.path + "/c.db");
+  const std::string a = fake_run(db, "ns", {{"run.seed", "1"}}, all_observables(1.0), 1.0, "not_steady");
+  auto v = load_views(db, "ns");
+  const std::string m = message_of([&] { export_benchmark(v, opts("ns")); });
+  EXPECT_NE(m.find("--include-not-steady"), std::string::npos) << m;
+  const std::string b = fake_run(db, "ns", {{"run.seed", "2"}}, all_observables(1.1));
+  v = load_views(db, "ns");
+  ExportOptions o = opts("ns");
+  o.include_not_steady = true;
+  BenchmarkSet set = parse_benchmark(export_benchmark(v, o), "test_set.yaml");
+  ASSERT_EQ(set.entries.size(), 2 * observables().size());
+  for (auto& e : set.entries) EXPECT_EQ(e.flags, e.run == a ? "not_steady,short_window" : "") << e.run << " " << e.observable;
+  EXPECT_EQ(parse_benchmark(export_benchmark(v, opts("ns")), "x.yaml").entries.size(), observables().size());
+}
