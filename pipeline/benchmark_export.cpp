@@ -87,11 +87,14 @@ std::string export_benchmark(const std::vector<RunView>& v, const ExportOptions&
   const bool resolved = n_resolved > 0;
   std::string y = fmt::format(
       "# Written by `campaign benchmark export {} --name {}{}` on {}; format: reports/benchmarks/README.md.\n"
-      "name: {}\nkind: {}\n", o.campaign, o.name, o.where.empty() ? "" : " --where '" + o.where + "'", now_iso(), o.name,
+      "name: {}\nkind: {}\n", o.campaign, o.name,
+      (o.where.empty() ? "" : " --where '" + o.where + "'") + std::string(o.include_not_steady ? " --include-not-steady" : ""),
+      now_iso(), o.name,
       resolved ? "resolved_simulation" : "unresolved_simulation");
-  y += "description: " + q(fmt::format("{} simulations of this project: the {} done run(s) of campaign {}{}, one entry per "
-                                       "run and observable.", resolved ? "Particle-resolved" : "Unresolved (point-particle)",
-                                       done.size(), o.campaign, filter)) + "\n";
+  y += "description: " + q(fmt::format("{} simulations of this project: the {} {} run(s) of campaign {}{}, one entry per "
+                                       "run and observable{}.", resolved ? "Particle-resolved" : "Unresolved (point-particle)",
+                                       done.size(), o.include_not_steady ? "finished (done or not_steady)" : "done", o.campaign,
+                                       filter, o.include_not_steady ? " (a not-steady run's entries carry its flags)" : "")) + "\n";
   y += "source: " + q(fmt::format("slurry (this project), campaign {}: {}", o.campaign, o.command)) + "\n";
   y += "definition: " + q("time average over the run's quasi-steady window (campaign statistics: error = standard error "
                           "from the integrated autocorrelation time, n_eff = effective samples)") + "\n";
