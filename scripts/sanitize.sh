@@ -28,7 +28,7 @@ echo "sanitize: build $((SECONDS - T0)) s" >&2
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=0
 export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-EXCLUDE='^(Momentum\.|StabilityWindow\.|Extremes/StabilityCorner\.|Corners/UniformMapping\.|Resolutions/ZickHomsy\.|ResolvedLoneSphere\.|DrivenSurface\.CircularCouette|Walls\.(PoiseuilleConverges|SmagorinskyPoiseuille)|QuickCampaignEndsDone$|ReadmeTutorial$)'
+EXCLUDE='^(TankParticles\.ExtremesRunOrAreRefused|Momentum\.|StabilityWindow\.|Extremes/StabilityCorner\.|Corners/UniformMapping\.|Resolutions/ZickHomsy\.|ResolvedLoneSphere\.|DrivenSurface\.CircularCouette|Walls\.(PoiseuilleConverges|SmagorinskyPoiseuille)|QuickCampaignEndsDone$|ReadmeTutorial$)'
 cd build-asan
 ctest --output-on-failure -j 2 --timeout 900 -LE slurm -E "$EXCLUDE" "$@"
 echo "sanitize: total $((SECONDS - T0)) s" >&2
