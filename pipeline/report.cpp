@@ -30,23 +30,11 @@ namespace {
 // velocity vectors in the x-y plane and the particles cut by the plane, coloured by speed
 // (paper Figs. 1-2; gravity along -x). Returns false if the run has no snapshot.
 bool cross_section(const RunView& r, const fs::path& dir, std::string& caption) {
-  std::vector<fs::path> snaps;
-  std::error_code ec;
-  for (auto& e : fs::directory_iterator(fs::path(r.row.dir) / "snapshots", ec))
-    if (e.path().extension() == ".h5") snaps.push_back(e.path());
-  if (snaps.empty()) return false;
-  std::sort(snaps.begin(), snaps.end());
-  const fs::path snap = snaps.back();
-  YAML::Node spec;
-  try {
-    spec = YAML::LoadFile((fs::path(r.row.dir) / "spec.yaml").string());
-  } catch (...) {
-    return false;
-  }
-  auto cells = spec["derived"]["cells"];
-  if (!cells || cells.size() != 3) return false;
-  const long nx = cells[0].as<long>(), ny = cells[1].as<long>(), nz = cells[2].as<long>();
-  const double d = spec["derived"]["d_lattice"].as<double>(1.0);
+  const auto rs = run_snapshots(r.row.dir);
+  if (!rs) return false;
+  const fs::path snap = rs->files.back();
+  const long nx = rs->nx, ny = rs->ny, nz = rs->nz;
+  const double d = rs->derived["d_lattice"].as<double>(1.0);
   fs::path tmp = dir / "h5dump.tmp";
   auto ux = h5_dataset(snap, "/ux", tmp), uy = h5_dataset(snap, "/uy", tmp);
   auto px = h5_dataset(snap, "/particles/x", tmp), py = h5_dataset(snap, "/particles/y", tmp),

@@ -1,5 +1,6 @@
 #include "report_plot.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 
@@ -43,6 +44,24 @@ std::vector<double> h5_dataset(const fs::path& file, const std::string& name, co
   }
   fs::remove(tmp);
   return out;
+}
+
+std::optional<RunSnapshots> run_snapshots(const fs::path& run_dir) {
+  RunSnapshots r;
+  std::error_code ec;
+  for (auto& e : fs::directory_iterator(run_dir / "snapshots", ec))
+    if (e.path().extension() == ".h5") r.files.push_back(e.path());
+  if (r.files.empty()) return std::nullopt;
+  std::sort(r.files.begin(), r.files.end());  // zero-padded step numbers: lexical order is step order
+  try {
+    r.derived = YAML::LoadFile((run_dir / "spec.yaml").string())["derived"];
+  } catch (...) {
+    return std::nullopt;
+  }
+  auto cells = r.derived["cells"];
+  if (!cells || cells.size() != 3) return std::nullopt;
+  r.nx = cells[0].as<long>(), r.ny = cells[1].as<long>(), r.nz = cells[2].as<long>();
+  return r;
 }
 
 }  // namespace slurry::pipe

@@ -34,22 +34,11 @@ double at_revolution(const Series& s, const char* col, double rev) {
 // Fig. 8 of one run: a panel per snapshot, the particles with |y - W/2| < 5 d in the x-z plane over
 // the liquid speed / v_tip of the mid-plane y = W/2 (positions in units of d).
 bool slices(const RunView& r, const fs::path& dir, std::string& caption) {
-  std::vector<fs::path> snaps;
-  std::error_code ec;
-  for (auto& e : fs::directory_iterator(fs::path(r.row.dir) / "snapshots", ec))
-    if (e.path().extension() == ".h5") snaps.push_back(e.path());
-  if (snaps.empty()) return false;
-  std::sort(snaps.begin(), snaps.end());
-  YAML::Node spec;
-  try {
-    spec = YAML::LoadFile((fs::path(r.row.dir) / "spec.yaml").string());
-  } catch (...) {
-    return false;
-  }
-  auto cells = spec["derived"]["cells"];
-  if (!cells || cells.size() != 3) return false;
-  const long nx = cells[0].as<long>(), ny = cells[1].as<long>(), nz = cells[2].as<long>();
-  const double d = spec["derived"]["d_lattice"].as<double>(1.0), steps_per_rev = spec["derived"]["steps_per_revolution"].as<double>(1.0);
+  const auto rs = run_snapshots(r.row.dir);
+  if (!rs) return false;
+  const std::vector<fs::path>& snaps = rs->files;
+  const long nx = rs->nx, ny = rs->ny, nz = rs->nz;
+  const double d = rs->derived["d_lattice"].as<double>(1.0), steps_per_rev = rs->derived["steps_per_revolution"].as<double>(1.0);
   const long j = ny / 2;
   const double yc = (j + 0.5) / d;  // positions in units of d
   std::string plot = fmt::format("set multiplot layout 1,{}\nset size ratio -1\nset cbrange [0:1]\nset palette rgbformulae 33,13,10\n"
