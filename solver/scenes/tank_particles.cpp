@@ -81,6 +81,12 @@ TankParticles::TankParticles(const StirredTankLiquid& liquid, const TankSuspensi
   p_.diameter = u_.d, p_.mass = u_.particle_mass;
 }
 
+void TankParticles::set_search_box() {
+  // the grid plus twice the search range on every axis: no pair through a wall is within reach of its image
+  const double margin = 2.0 * (1.1 + 0.2) * u_.d + 2.0;
+  p_.box[0] = grid_.nx + margin, p_.box[1] = grid_.ny + margin, p_.box[2] = grid_.nz + margin;
+}
+
 void TankParticles::initialise() {
   // a periodic packing of (W - d) x (W - d) x (h - d), moved d/2 off the walls: no pair that was
   // apart through the packing's periodic images can touch once the images are gone
@@ -88,10 +94,7 @@ void TankParticles::initialise() {
   p_.box[0] = p_.box[1] = W - d, p_.box[2] = u_.bed_height - d;
   build_random_packing(p_, std::size_t(u_.n_particles), s_.seed);
   for (std::size_t i = 0; i < p_.size(); ++i) p_.x[i] += 1.0 + 0.5 * d, p_.y[i] += 1.0 + 0.5 * d, p_.z[i] += 1.0 + 0.5 * d;
-  // the search's box: the grid plus twice the search range on every axis (no image within reach)
-  const auto& gr = grid_;
-  const double margin = 2.0 * (1.1 + 0.2) * d + 2.0;
-  p_.box[0] = gr.nx + margin, p_.box[1] = gr.ny + margin, p_.box[2] = gr.nz + margin;
+  set_search_box();
   coupling_.set_has_previous(false);
   coupling_.map_solids_fraction(p_);
   step_ = 0;
@@ -208,11 +211,18 @@ void TankParticles::load(const io::H5Reader& r, const StirredTankLiquid& liquid)
       throw io::CorruptFile(fmt::format("restart dataset '{}' has {} values, this tank needs {}", name, v.size(), count));
     return v;
   };
-  initialise();  // the search box and the stencils' sizes; the state below replaces the bed
+  p_.resize(N, false);
+  set_search_box();
   p_.x = get("px", N), p_.y = get("py", N), p_.z = get("pz", N);
   p_.ux = get("pux", N), p_.uy = get("puy", N), p_.uz = get("puz", N);
   p_.id = r.get_i64("pid");
   if (p_.id.size() != N) throw io::CorruptFile(fmt::format("restart dataset 'pid' has {} values, this tank needs {}", p_.id.size(), N));
+  std::vector<bool> seen(N, false);
+  for (const std::int64_t i : p_.id) {
+    if (i < 0 || i >= std::int64_t(N) || seen[std::size_t(i)])
+      throw io::CorruptFile(fmt::format("restart dataset 'pid' is not a permutation of 0..{} (value {})", N - 1, i));
+    seen[std::size_t(i)] = true;
+  }
   coupling_.liquid_fraction_prev_mut() = get("liquid_fraction_prev", n);
   coupling_.set_has_previous(true);
   max_overlap_since_row_ = get("particle_accumulators", 1)[0];

@@ -80,6 +80,7 @@ class TankParticles {
   std::size_t bytes() const;
 
  private:
+  void set_search_box();  // Particles::box of the neighbour search and the spatial sort
   TankSuspensionParameters s_;
   TankGeometry g_;
   TankSuspensionUnits u_;
