@@ -79,6 +79,10 @@ std::string export_benchmark(const std::vector<RunView>& v, const ExportOptions&
                                  "finish runs first (`campaign status {}`){}", o.campaign,
                                  o.include_not_steady ? " or not_steady" : "", filter, state_counts(v), o.campaign,
                                  o.include_not_steady ? "" : ", or pass --include-not-steady"));
+  if (std::any_of(done.begin(), done.end(), [](auto* r) { return r->spec.count("scene") && r->spec.at("scene") == "stirred_tank"; }))
+    throw UsageError(fmt::format("campaign '{}' holds stirred-tank runs: benchmark sets are of the periodic box's observables "
+                                 "(us and the fluctuation levels) and match on suspension.*; export the box's runs only "
+                                 "(--where scene=periodic_settling)", o.campaign));
   const auto n_resolved = std::count_if(done.begin(), done.end(), [](auto* r) { return resolved_coupling(*r); });
   if (n_resolved > 0 && n_resolved < static_cast<long>(done.size()))
     throw UsageError(fmt::format("campaign '{}' mixes {} resolved and {} unresolved done runs (physics.coupling); export "

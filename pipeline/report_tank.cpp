@@ -39,8 +39,10 @@ bool slices(const RunView& r, const fs::path& dir, std::string& caption) {
   const std::vector<fs::path>& snaps = rs->files;
   const long nx = rs->nx, ny = rs->ny, nz = rs->nz;
   const double d = rs->derived["d_lattice"].as<double>(1.0), steps_per_rev = rs->derived["steps_per_revolution"].as<double>(1.0);
-  const long j = ny / 2;
-  const double yc = (j + 0.5) / d;  // positions in units of d
+  // the axis is at y = 1 + W/2 = (ny + 1)/2 cells, between cells j and j + 1 when W is even: the
+  // liquid speed is their mean there (the cell itself when W is odd), the particle band centred on it
+  const long j = (ny - 1) / 2, j2 = ny % 2 == 1 ? j + 1 : j;
+  const double yc = 0.5 * (ny + 1) / d;  // positions in units of d
   std::string plot = fmt::format("set multiplot layout 1,{}\nset size ratio -1\nset cbrange [0:1]\nset palette rgbformulae 33,13,10\n"
                                  "set xlabel 'x / d'\nset ylabel 'z / d'\nunset key\n", snaps.size());
   const fs::path tmp = dir / "h5dump.tmp";
@@ -56,8 +58,9 @@ bool slices(const RunView& r, const fs::path& dir, std::string& caption) {
       std::ofstream f(dir / liquid);
       for (long k = 0; k < nz; ++k) {
         for (long i = 0; i < nx; ++i) {
-          const std::size_t c = std::size_t((k * ny + j) * nx + i);
-          f << fmt::format("{} {} {}\n", (i + 0.5) / d, (k + 0.5) / d, std::sqrt(ux[c] * ux[c] + uy[c] * uy[c] + uz[c] * uz[c]));
+          const std::size_t c = std::size_t((k * ny + j) * nx + i), c2 = std::size_t((k * ny + j2) * nx + i);
+          auto speed = [&](std::size_t q) { return std::sqrt(ux[q] * ux[q] + uy[q] * uy[q] + uz[q] * uz[q]); };
+          f << fmt::format("{} {} {}\n", (i + 0.5) / d, (k + 0.5) / d, 0.5 * (speed(c) + speed(c2)));
         }
         f << "\n";
       }
@@ -76,7 +79,7 @@ bool slices(const RunView& r, const fs::path& dir, std::string& caption) {
   const std::string name = "tank_slices_" + r.row.id;
   if (!gnuplot(dir, name, plot, fmt::format("{},{}", 380 * shown + 80, 420))) return false;
   caption = fmt::format("![Fig. 8 slices of run {0}]({1}.png)\n\nRun `{0}`: the vertical mid-plane y = W/2 at each snapshot: the "
-                        "liquid speed / v_tip (colour, 0-1) and, as dots, the particle centres within 5 d of the plane (a slice "
+                        "liquid speed / v_tip on the axis' plane (colour, 0-1) and, as dots, the particle centres within 5 d of the plane (a slice "
                         "10 d thick, as the paper's Fig. 8). Data: `slice_{2}_*.dat`.\n",
                         r.row.id, name, r.row.id.substr(0, 8));
   return true;

@@ -66,8 +66,8 @@ std::string run_note(const RunView& r, std::size_t max_chars) {
   const std::string& st = r.row.state;
   if (st != "done" && st != "not_steady") return clip(r.row.reason, max_chars);
   if (st == "not_steady") {
-    auto* us = r.stat("us");
-    return clip(us ? fmt::format("n_eff {:.0f} < 20: run longer", us->n_eff) : r.row.reason, max_chars);
+    auto* us = r.stat("us") ? r.stat("us") : r.stat("power_number");  // the box's key observable, or the tank's
+    return clip(us ? fmt::format("n_eff {:.1f} < 20: run longer", us->n_eff) : r.row.reason, max_chars);
   }
   // The most telling flag over the observables, with how many observables carry it. Left out:
   // observables below kResolvedVelocity, whose error estimates compare round-off with round-off.

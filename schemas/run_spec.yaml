@@ -82,11 +82,12 @@ keys:
   tank.snapshot_revolutions:
     type: number_list
     default: []
-    min: 0.0
+    min_exclusive: 0.0
     max: 1.0e5
     unit: "revolutions"
+    physics: false
     scene: stirred_tank
-    doc: "Revolutions after which the tank writes a snapshot (snapshots/snap_<step>.h5 and the XDMF index fields.xdmf: liquid velocity / v_tip, solids fraction, particles in units of d with velocities / v_tip), increasing; [1, 4, 16, 40] gives the paper's Fig. 8. [] (default): none. run.snapshot_every does not apply to the tank."
+    doc: "Revolutions after which the tank writes a snapshot (snapshots/snap_<step>.h5 and the XDMF index fields.xdmf: liquid velocity / v_tip, solids fraction, particles in units of d with velocities / v_tip), increasing; [1, 4, 16, 40] gives the paper's Fig. 8; each must lie within run.duration. [] (default): none. Not part of a run's identity. run.snapshot_every does not apply to the tank."
   tank.bed_fraction:
     type: number
     default: 0.5

@@ -170,6 +170,14 @@ TEST(TankParticles, RunsAndResumesThroughTheSolver) {
   const std::string err = test::file_text(dir + "err.txt");
   EXPECT_NE(err.find("tank.d_over_D = 0.05"), std::string::npos) << err;
   EXPECT_NE(err.find("[0.75, 2]"), std::string::npos) << err;
+  // what the tank's particles cannot do is refused up front too, naming the key
+  for (const char* bad : {"numerics.lambda_over_d=inf", "physics.drag.velocity=undisturbed", "physics.rotation=true",
+                          "tank.snapshot_revolutions=[0.3, 0.7]"}) {
+    const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
+    const int r = std::system((bin + " info " + dir + "tank.yaml --set '" + bad + "' 2> " + dir + "err3.txt").c_str());
+    EXPECT_EQ(WEXITSTATUS(r), 2) << bad;
+    EXPECT_NE(test::file_text(dir + "err3.txt").find(key), std::string::npos) << test::file_text(dir + "err3.txt");
+  }
 }
 
 // The suspension at the extremes of its parameters (W = 32, 0.5 revolution each; measured): the

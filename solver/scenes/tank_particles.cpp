@@ -4,9 +4,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <omp.h>
+
 #include <fmt/format.h>
 
 #include "io/h5archive.hpp"
+#include "parallel/work_split.hpp"
 #include "particles/packing.hpp"
 #include "scenes/lattice_units.hpp"  // schiller_naumann
 
@@ -100,8 +103,19 @@ void TankParticles::initialise() {
   step_ = 0;
 }
 
+std::string TankParticles::escaped() const {
+  const double lo = 0.5, hx = grid_.nx + 0.5, hy = grid_.ny + 0.5, hz = grid_.nz + 0.5;  // half a cell past the walls
+  for (std::size_t k = 0; k < p_.size(); ++k)
+    if (!(p_.x[k] > lo && p_.x[k] < hx && p_.y[k] > lo && p_.y[k] < hy && p_.z[k] > lo && p_.z[k] < hz) ||
+        !std::isfinite(p_.ux[k] + p_.uy[k] + p_.uz[k]))
+      return fmt::format("particle {} at ({:.4g}, {:.4g}, {:.4g}) cells, velocity ({:.3g}, {:.3g}, {:.3g}): outside the "
+                         "tank or not finite", p_.id[k], p_.x[k], p_.y[k], p_.z[k], p_.ux[k], p_.uy[k], p_.uz[k]);
+  return "";
+}
+
 void TankParticles::step(StirredTankLiquid& liquid, bool keep_fields) {
   ModuleClock clock(timings_);
+  WorkSplit::instance().adapt(omp_get_max_threads());  // from the last step's interpolation times, as the box
   step_ = liquid.steps();
   if (SpatialOrder::due(step_)) order_.sort(p_);
   clock.lap(Module::spatial_sort);

@@ -68,6 +68,10 @@ class TankParticles {
   // One step of particles and liquid together (the liquid's step with the coupling's sources).
   void step(StirredTankLiquid& liquid, bool keep_fields);
   TankParticleSample sample();  // also resets the row's largest overlap
+  // Empty while every particle is inside the tank (within half a cell past a wall) with a finite
+  // velocity, else which one is not (the scene's failure: a run diverging through its particles
+  // stops before an index leaves the grid).
+  std::string escaped() const;
   const Particles& particles() const { return p_; }
   const Coupling& coupling() const { return coupling_; }
   const TankSuspensionUnits& units() const { return u_; }

@@ -43,6 +43,18 @@ LatticeUnits derive_tank_units(const RunSpec& s) {
   lu.memory_bytes = double(lu.n_cells) * (19 + 4 + 6) * 8.0;
   try {  // the scene's own refusals (stability limits, sizes) as spec errors
     check_tank_parameters(g, s.tank_reynolds, s.tank_tip_speed, s.tank_smagorinsky);
+    for (double r : s.tank_snapshot_revolutions)
+      if (r > s.duration)
+        throw std::invalid_argument(fmt::format("tank.snapshot_revolutions: {} is past run.duration = {} revolutions "
+                                                "(allowed: entries in (0, run.duration])", r, s.duration));
+    if (s.tank_solids_fraction > 0 && std::isinf(s.lambda_over_d))
+      throw std::invalid_argument("numerics.lambda_over_d = inf: uniform mapping has no walls; the tank's particles need a "
+                                  "local kernel (allowed: a finite lambda_over_d)");
+    if (s.tank_solids_fraction > 0 && s.drag_undisturbed)
+      throw std::invalid_argument("physics.drag.velocity = undisturbed: not built for the tank (its response coefficient is "
+                                  "the periodic box's); allowed: interpolated");
+    if (s.tank_solids_fraction > 0 && s.resolved_coupling)
+      throw std::invalid_argument("physics.coupling = resolved: the tank's particles are unresolved (allowed: unresolved)");
     if (s.tank_solids_fraction > 0 && s.rotation)
       throw std::invalid_argument("physics.rotation = true: the tank's particles do not rotate yet (its vorticity is the "
                                   "periodic box's; docs/tank.md); set it false for the tank");
@@ -145,8 +157,12 @@ void TankScene::initialise() {
 }
 
 void TankScene::step_as_scheduled() {
-  if (particles_) particles_->step(tank_, true);
-  else tank_.step();
+  if (particles_) {
+    particles_->step(tank_, true);
+    if (auto e = particles_->escaped(); !e.empty()) failure_ = fmt::format("{} at step {}", e, tank_.steps());
+  } else {
+    tank_.step();
+  }
   np_since_row_ += tank_.power_number(), ++steps_since_row_;
   if (lu_.sample_due(tank_.steps()) || tank_.steps() % lu_.restart_interval == 0) {
     const double m = max_speed_ = tank_.max_speed();  // the row of this step reuses it

@@ -224,3 +224,12 @@ TEST(BenchmarkExport, NotSteadyRunsOnlyWhenAskedAndFlagged) {
   for (auto& e : set.entries) EXPECT_EQ(e.flags, e.run == a ? "not_steady,short_window" : "") << e.run << " " << e.observable;
   EXPECT_EQ(parse_benchmark(export_benchmark(v, opts("ns")), "x.yaml").entries.size(), observables().size());
 }
+
+// A campaign of the stirred tank is refused: a set holds the box's observables and matches on suspension.*.
+TEST(BenchmarkExport, RefusesTankRuns) {
+  pipetest::TempDir t("bexport_tank");
+  Db db(t.path + "/c.db");
+  fake_run(db, "tank", {{"scene", "stirred_tank"}}, {{"power_number", {2.3, 0.01}}});
+  const std::string m = message_of([&] { export_benchmark(load_views(db, "tank"), opts("tank")); });
+  EXPECT_NE(m.find("stirred-tank"), std::string::npos) << m;
+}
