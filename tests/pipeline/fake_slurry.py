@@ -54,6 +54,8 @@ STEPS_PER_SAMPLE = 10
 COLUMNS = ["t", "step", "us", "us_seen", "ux", "uy", "uz", "upx", "upy", "upz", "mean_ux", "mean_upx",
            "momentum_x", "momentum_y", "momentum_z", "momentum_correction_x", "liquid_mass",
            "max_u_lattice", "max_overlap_d", "clipped_cells"]
+TANK_COLUMNS = ["revolutions", "step", "power_number", "kinetic_energy", "liquid_mass", "max_u_over_tip",
+                "suspended_fraction", "cloud_height", "mean_height", "floor_fraction", "max_overlap_d"]
 
 
 def flatten(d, prefix=""):
@@ -179,6 +181,8 @@ def main(argv):
     lam = getf(spec, "numerics.lambda_over_d", 1.5)
     mean_us = 0.15 - 0.01 * (1.0 / lam if lam != float("inf") else 0) + 0.1 * (0.35 - phi)
 
+    tank = spec.get("scene") == "stirred_tank"  # the tank's own series (schemas/run_dir.md), over revolutions
+    columns = TANK_COLUMNS if tank else COLUMNS
     series = os.path.join(out, "series.csv")
     rows = []
     if os.path.exists(series) and start_step > 0:
@@ -186,7 +190,7 @@ def main(argv):
             lines = f.read().splitlines()
         rows = [l for l in lines[1:] if l and int(float(l.split(",")[1])) <= start_step]
     with open(series, "w") as f:
-        f.write(",".join(COLUMNS) + "\n")
+        f.write(",".join(columns) + "\n")
         for l in rows:
             f.write(l + "\n")
     t0 = time.time()
@@ -239,6 +243,9 @@ def main(argv):
             vals = [t, state["step"], us, us * 1.2 + 0.005 * noise[1], 0.1 + 0.005 * noise[2], 0.05 + 0.003 * noise[3],
                     0.05 + 0.003 * noise[4], 0.08 + 0.004 * noise[5], 0.04 + 0.002 * noise[6], 0.04 + 0.002 * noise[7],
                     0.0, -us, 0, 0, 0, 0, 1.0, 0.03, 0.001, 0]
+            if tank:
+                vals = [t, state["step"], 2.3 + 0.5 * trans + 0.05 * noise[0], 0.01 + 0.001 * noise[1], 1.0, 1.4,
+                        min(1.0, 0.05 * t), 0.3 + 0.01 * t, 0.15, 0.02, 0.005]
             f.write(",".join(f"{v:.8g}" for v in vals) + "\n")
             f.flush()
             if state["step"] % restart_every == 0:

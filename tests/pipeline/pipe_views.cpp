@@ -52,7 +52,9 @@ TEST(Views, ResultsFitATerminalForEveryShippedCampaign) {
     EXPECT_EQ(first_line(st).rfind("# campaign " + name + ": ", 0), 0u) << st;
     // --all is the full table: the stable columns, far wider than a terminal.
     ASSERT_EQ(sh(campaign(d, "results " + name + " --all > all.txt")), 0);
-    EXPECT_NE(read_file(d.path + "/all.txt").find("tau_int_us"), std::string::npos);
+    // (a tank campaign's key observable is the power number: its table leads with Np)
+    const bool tank = name.rfind("tank_", 0) == 0;
+    EXPECT_NE(read_file(d.path + "/all.txt").find(tank ? "tau_int_power_number" : "tau_int_us"), std::string::npos) << name;
     ASSERT_EQ(sh(campaign(d, "results " + name + " --format csv > all.csv")), 0);
     EXPECT_EQ(read_file(d.path + "/all.csv").rfind("run,status,", 0), 0u);
     ++n;
