@@ -46,7 +46,8 @@ TEST(TankParticles, ImpellerContactSitsOnTheMarkers) {
   const double D = g.D(), rs = g.shaft_radius_over_D * D, h = g.blade_height_over_D * D, k = 2.0, d = 1.0, e = 0.01;
   const SurfaceMarkers m = pitched_blade_impeller(g);
   const int nr = int(std::lround(0.5 * D - rs)), ns = int(std::lround(h));
-  ImpellerContact c{{20.0, 21.0, 11.0}, g.blades, g.pitch_deg * M_PI / 180.0, rs, 0.5 * D, h, 0.35, rs, 8.0, k};
+  const double zb = -0.5 * h * std::cos(g.pitch_deg * M_PI / 180.0);  // the hub's bottom: the blades' lowest point
+  ImpellerContact c{{20.0, 21.0, 11.0}, g.blades, g.pitch_deg * M_PI / 180.0, rs, 0.5 * D, h, 0.35, rs, 8.0, k, zb};
   for (double angle : {0.0, 0.7, 2.5}) {
     const double ca = std::cos(angle), sa = std::sin(angle);
     auto world = [&](int i, double out[3]) {
@@ -77,9 +78,11 @@ TEST(TankParticles, ImpellerContactSitsOnTheMarkers) {
   }
   Particles p;
   p.diameter = d;
-  p.resize(2, false);
+  p.resize(4, false);
   p.x[0] = c.centre[0] + 0.5 * D + 0.5 * d + 0.36, p.y[0] = c.centre[1], p.z[0] = c.centre[2];  // clear of the tip
   p.x[1] = c.centre[0], p.y[1] = c.centre[1] + rs + 0.5 * d - e, p.z[1] = c.centre[2] + 5.0;   // on the shaft
+  p.x[2] = c.centre[0] + 0.3, p.y[2] = c.centre[1], p.z[2] = c.centre[2] + zb - 0.5 * d + e;  // under the hub
+  p.x[3] = c.centre[0] + 0.3, p.y[3] = c.centre[1], p.z[3] = c.centre[2] + 3.0;  // inside the shaft, above the blades' reach
   c(p, 0.0);
   EXPECT_EQ(p.fx[0], 0.0);
   EXPECT_EQ(p.fy[0], 0.0);
@@ -87,6 +90,12 @@ TEST(TankParticles, ImpellerContactSitsOnTheMarkers) {
   EXPECT_NEAR(p.fy[1], k * e, 1e-12);
   EXPECT_NEAR(p.fx[1], 0.0, 1e-12);
   EXPECT_EQ(p.fz[1], 0.0);
+  // the hub is closed below (a particle reaching it from under the impeller is pushed down, by no
+  // more than its overlap: the open hub let particles in, then threw them out by k (d/2 + r_s))
+  EXPECT_NEAR(p.fz[2], -k * e, 1e-12);
+  EXPECT_EQ(p.fx[2], 0.0);
+  EXPECT_NEAR(p.fx[3], k * (0.5 * d + rs - 0.3), 1e-12);  // out through the nearer face, the side
+  EXPECT_EQ(p.fz[3], 0.0);
 }
 
 // The suspension's step: 61 steps, a save, a load into a fresh tank and 59 more give the bytes of

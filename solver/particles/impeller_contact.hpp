@@ -17,8 +17,9 @@ struct ImpellerContact {
   double pitch = M_PI / 4;  // of the chord to the vertical (the markers' tz = cos(pitch) s)
   double hub_radius = 0, tip_radius = 0, chord = 0;  // the plate spans r in [hub, tip], s in [-chord/2, chord/2]
   double half_thickness = 0.35;
-  double shaft_radius = 0, shaft_top = 0;  // shaft from the hub (z = centre) up to centre + shaft_top
+  double shaft_radius = 0, shaft_top = 0;  // hub and shaft: radius, top above the centre
   double stiffness = 0;
+  double hub_bottom = 0;                    // the hub's bottom face relative to the centre (the blades' lowest point, < 0)
   // Adds to p.f* at the impeller's angle (radians about +z); returns the largest overlap / d.
   double operator()(Particles& p, double angle) const {
     const double a = 0.5 * p.diameter, reach = tip_radius + a + half_thickness;
@@ -29,11 +30,27 @@ struct ImpellerContact {
       const double rho2 = rx * rx + ry * ry;
       if (rho2 > reach * reach) continue;
       double fx = 0, fy = 0, fz = 0;
-      // the shaft: radial push where the centre is within its height
-      const double rho = std::sqrt(rho2);
-      if (rz >= 0.0 && rz <= shaft_top && rho > 0.0) {
-        const double delta = a + shaft_radius - rho;
-        if (delta > 0) fx += stiffness * delta * rx / rho, fy += stiffness * delta * ry / rho, max_overlap = std::fmax(max_overlap, delta);
+      // the hub and shaft: a solid cylinder of the shaft's radius from the blades' lowest point up to
+      // the shaft's top; the push is along the line from its nearest surface point (radial on the
+      // side, down under its bottom face, along the edge between), and from inside the nearer face's
+      const double rho = std::sqrt(rho2), zb = hub_bottom;
+      if (rz <= shaft_top && rz > zb - a && rho < shaft_radius + a) {
+        double dr = rho - shaft_radius, dz = zb - rz, nr = 0, nz = 0, dist;  // dz > 0: below the bottom face
+        if (dr <= 0 && dz <= 0) {  // the centre inside: out through the nearer face
+          if (-dr < -dz) dist = dr, nr = 1; else dist = dz, nz = -1;
+        } else if (dz <= 0) {
+          dist = dr, nr = 1;
+        } else if (dr <= 0) {
+          dist = dz, nz = -1;
+        } else {
+          dist = std::sqrt(dr * dr + dz * dz), nr = dr / dist, nz = -dz / dist;
+        }
+        const double delta = a - dist;
+        if (delta > 0) {
+          const double ex = rho > 1e-12 ? rx / rho : 1.0, ey = rho > 1e-12 ? ry / rho : 0.0;
+          fx += stiffness * delta * nr * ex, fy += stiffness * delta * nr * ey, fz += stiffness * delta * nz;
+          max_overlap = std::fmax(max_overlap, delta);
+        }
       }
       if (std::abs(rz) <= 0.5 * chord + a + half_thickness) {
         const double bx = ca * rx + sa * ry, by = -sa * rx + ca * ry;  // the body frame (angle 0)

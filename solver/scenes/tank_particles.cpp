@@ -80,7 +80,8 @@ TankParticles::TankParticles(const StirredTankLiquid& liquid, const TankSuspensi
   impeller_ = ImpellerContact{{1.0 + 0.5 * W, 1.0 + 0.5 * W, 1.0 + g_.clearance_over_W * W}, g_.blades,
                               g_.pitch_deg * M_PI / 180.0, g_.shaft_radius_over_D * D, 0.5 * D,
                               g_.blade_height_over_D * D, 0.35, g_.shaft_radius_over_D * D,
-                              H - g_.clearance_over_W * W - 2.0, k};
+                              H - g_.clearance_over_W * W - 2.0, k,
+                              -0.5 * g_.blade_height_over_D * D * std::cos(g_.pitch_deg * M_PI / 180.0)};
   p_.diameter = u_.d, p_.mass = u_.particle_mass;
 }
 
