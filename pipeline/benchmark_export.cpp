@@ -79,7 +79,7 @@ std::string export_benchmark(const std::vector<RunView>& v, const ExportOptions&
                                  "finish runs first (`campaign status {}`){}", o.campaign,
                                  o.include_not_steady ? " or not_steady" : "", filter, state_counts(v), o.campaign,
                                  o.include_not_steady ? "" : ", or pass --include-not-steady"));
-  if (std::any_of(done.begin(), done.end(), [](auto* r) { return r->spec.count("scene") && r->spec.at("scene") == "stirred_tank"; }))
+  if (std::any_of(done.begin(), done.end(), [](auto* r) { return is_tank_run(*r); }))
     throw UsageError(fmt::format("campaign '{}' holds stirred-tank runs: benchmark sets are of the periodic box's observables "
                                  "(us and the fluctuation levels) and match on suspension.*; export the box's runs only "
                                  "(--where scene=periodic_settling)", o.campaign));

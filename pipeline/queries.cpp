@@ -83,12 +83,12 @@ Table status_table(const std::vector<RunView>& v) {
   return t;
 }
 
+bool is_tank_run(const RunView& r) { return r.spec.count("scene") && r.spec.at("scene") == "stirred_tank"; }
+
 Table results_table(const std::vector<RunView>& v) {
   // a campaign of the tank only has the tank's observables, the power number leading (its window,
   // tau_int and n_eff are the columns the box gives us)
-  const bool tank = !v.empty() && std::all_of(v.begin(), v.end(), [](const RunView& r) {
-    return r.spec.count("scene") && r.spec.at("scene") == "stirred_tank";
-  });
+  const bool tank = !v.empty() && std::all_of(v.begin(), v.end(), is_tank_run);
   const std::vector<std::string>& obs = tank ? tank_observables() : kMainObs;
   const std::string key = obs.front();
   Table t;

@@ -23,6 +23,9 @@ struct RunView {
   std::string value(const std::string& key) const;
 };
 
+// A run of the stirred tank (scene: stirred_tank): its observables are the tank's (manager.hpp).
+bool is_tank_run(const RunView& r);
+
 std::vector<RunView> load_views(Db& db, const std::string& campaign);
 std::vector<std::string> swept_keys(const std::vector<RunView>& v);
 

@@ -16,8 +16,6 @@ namespace fs = std::filesystem;
 
 namespace slurry::pipe {
 
-bool is_tank_run(const RunView& r) { return r.spec.count("scene") && r.spec.at("scene") == "stirred_tank"; }
-
 namespace {
 // The row of the series nearest to `rev` revolutions (NaN past its end).
 double at_revolution(const Series& s, const char* col, double rev) {

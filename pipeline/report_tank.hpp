@@ -11,7 +11,6 @@
 
 namespace slurry::pipe {
 
-bool is_tank_run(const RunView& r);
 // The report's tank section (Markdown) with its PNGs written into dir; empty if no run is a tank's.
 std::string tank_report(const std::vector<RunView>& v, const std::filesystem::path& dir);
 

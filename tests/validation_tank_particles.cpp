@@ -47,7 +47,9 @@ TEST(TankParticles, ImpellerContactSitsOnTheMarkers) {
   const SurfaceMarkers m = pitched_blade_impeller(g);
   const int nr = int(std::lround(0.5 * D - rs)), ns = int(std::lround(h));
   const double zb = -0.5 * h * std::cos(g.pitch_deg * M_PI / 180.0);  // the hub's bottom: the blades' lowest point
-  ImpellerContact c{{20.0, 21.0, 11.0}, g.blades, g.pitch_deg * M_PI / 180.0, rs, 0.5 * D, h, 0.35, rs, 8.0, k, zb};
+  ImpellerContact c{.centre = {20.0, 21.0, 11.0}, .blades = g.blades, .pitch = g.pitch_deg * M_PI / 180.0,
+                    .hub_radius = rs, .tip_radius = 0.5 * D, .chord = h, .half_thickness = 0.35, .shaft_radius = rs,
+                    .shaft_top = 8.0, .stiffness = k, .hub_bottom = zb};
   for (double angle : {0.0, 0.7, 2.5}) {
     const double ca = std::cos(angle), sa = std::sin(angle);
     auto world = [&](int i, double out[3]) {

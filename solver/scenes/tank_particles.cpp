@@ -77,11 +77,12 @@ TankParticles::TankParticles(const StirredTankLiquid& liquid, const TankSuspensi
     wall_contact_.planes.push_back({a, 1.0, +1}), wall_contact_.planes.push_back({a, (a == 2 ? H : W) + 1.0, -1});
   if (s.lubrication) wall_lubrication_.emplace(WallLubrication{wall_contact_.planes, liquid.viscosity()});
   const double D = g_.D();
-  impeller_ = ImpellerContact{{1.0 + 0.5 * W, 1.0 + 0.5 * W, 1.0 + g_.clearance_over_W * W}, g_.blades,
-                              g_.pitch_deg * M_PI / 180.0, g_.shaft_radius_over_D * D, 0.5 * D,
-                              g_.blade_height_over_D * D, 0.35, g_.shaft_radius_over_D * D,
-                              H - g_.clearance_over_W * W - 2.0, k,
-                              -0.5 * g_.blade_height_over_D * D * std::cos(g_.pitch_deg * M_PI / 180.0)};
+  const double pitch = g_.pitch_deg * M_PI / 180.0, rs = g_.shaft_radius_over_D * D, chord = g_.blade_height_over_D * D;
+  impeller_ = ImpellerContact{.centre = {1.0 + 0.5 * W, 1.0 + 0.5 * W, 1.0 + g_.clearance_over_W * W},
+                              .blades = g_.blades, .pitch = pitch, .hub_radius = rs, .tip_radius = 0.5 * D,
+                              .chord = chord, .half_thickness = 0.35, .shaft_radius = rs,
+                              .shaft_top = H - g_.clearance_over_W * W - 2.0, .stiffness = k,
+                              .hub_bottom = blade_bottom(g_) - g_.clearance_over_W * W};  // the blades' lowest point
   p_.diameter = u_.d, p_.mass = u_.particle_mass;
 }
 
