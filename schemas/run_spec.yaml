@@ -218,7 +218,7 @@ keys:
     values: [interpolated, undisturbed]
     default: interpolated
     unit: "-"
-    doc: "Liquid velocity and solids fraction eq. 8 sees (PHYSICS.md Sec. 13, docs/method.md 'Undisturbed velocity'): interpolated = the kernel's interpolation at the particle (the paper; the default, so existing results stay), which the particle's own spread force has dragged along and which holds its own mapped volume (a lone sphere settles at 1.08-1.28 u_inf at Re_inf 1.85, up to 1.59 at 0.1); undisturbed = the particle's own part removed: its self-induced velocity (the lattice's measured response alpha F/(mu d), Oseen-reduced, screened by the neighbours), solved implicitly with the drag, and its own mapped volume (lone sphere within 2-3% of u_inf times the box factor for kernels >= 2 cells wide). Logged as self_correction. No effect with uniform mapping."
+    doc: "Liquid velocity and solids fraction eq. 8 sees (PHYSICS.md Sec. 13, docs/method.md 'Undisturbed velocity'): interpolated = the kernel's interpolation at the particle (the paper; the default, so existing results stay), which the particle's own spread force has dragged along and which holds its own mapped volume (a lone sphere settles at 1.08-1.28 u_inf at Re_inf 1.85, up to 1.59 at 0.1); undisturbed = the particle's own part removed: its self-induced velocity (the lattice's measured response alpha F/(mu d), Oseen-reduced, screened by the neighbours), solved implicitly with the drag, and its own mapped volume (a lone sphere within 2% of u_inf times the box factor at Re_inf 1.85 and 3% at 0.1 and 10, for d/Delta 0.75-2 and lambda/d 1-3). Logged as self_correction. No effect with uniform mapping."
   physics.contacts:
     type: boolean
     default: true

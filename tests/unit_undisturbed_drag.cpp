@@ -32,7 +32,10 @@ TEST(SelfResponse, TableAndHelpers) {
   // Oseen reduction: 1 at rest, falling, Oseen's 1/Re far out
   EXPECT_EQ(oseen_reduction(0.0), 1.0);
   EXPECT_GT(oseen_reduction(1.0), oseen_reduction(5.0));
-  EXPECT_NEAR(oseen_reduction(60.0) * 60.0, oseen_reduction(30.0) * 30.0, 1e-12);
+  EXPECT_NEAR(oseen_reduction(80.0) * 80.0, oseen_reduction(40.0) * 40.0, 1e-12);
+  // the disturbance's width: the lattice's own w0 for a point force, the kernel's lambda for a wide one
+  EXPECT_EQ(disturbance_width(0.0), kLatticeDisturbanceWidth);
+  EXPECT_NEAR(disturbance_width(30.0) / 30.0, 1.0, 1e-3);
   // a lone particle keeps the dilute fraction; neighbours screen it; never 0.9 or more
   EXPECT_NEAR(self_fraction(0.05, 10.0, 0.1, 0.0), 0.5, 1e-12);
   EXPECT_LT(self_fraction(0.05, 10.0, 0.1, 0.3), 0.25);

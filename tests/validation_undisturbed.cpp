@@ -132,15 +132,14 @@ double issue_interpolated(double d, double l) {
 }
 // The default suite runs this subset; SLURRY_LONG=1 runs the whole grid (about 3 minutes on one thread).
 bool in_default_subset(const LoneCase& c) {
-  return (c.re_inf == 1.85 && c.d <= 1.0) || (c.re_inf == 1.85 && c.d == 2.0 && c.lambda_over_d == 1.5) ||
-         (c.re_inf != 1.85 && c.d == 0.75 && c.lambda_over_d == 1.5);
+  return (c.re_inf == 1.85 && (c.d <= 1.0 || c.lambda_over_d <= 1.5)) ||
+         (c.re_inf != 1.85 && c.d == 0.75 && c.lambda_over_d <= 1.5);
 }
 
-// Undisturbed: within the issue's tolerance of u_inf f (2% at Re_inf 1.85, 3% at 0.1 and 10) where the
-// kernel is at least 2 cells wide (lambda >= 2 Delta) and everywhere at Re 0.1; narrower kernels at finite
-// Re are over-corrected (-4 to -10%: docs/method.md) and get 8% (1.85) and 11% (10). Interpolated: the
+// Undisturbed: within the issue's bound of u_inf f, 2% at Re_inf 1.85 and 3% at 0.1 and 10, at every point
+// (the largest errors measured: -1.8% and +1.6% at d = 2 Delta, Re 1.85; docs/method.md). Interpolated: the
 // issue's measurement (Re 1.85), biased high everywhere, and farther from u_inf f than undisturbed up to
-// Re 1.85 (at Re 10 the narrowest kernels' undisturbed error is the larger).
+// Re 1.85 (at Re 10 the interpolated mode's own error is already small).
 TEST_P(LoneSphere, SettlesAtUinfTimesTheBoxFactor) {
   const auto c = GetParam();
   if (!in_default_subset(c) && !long_run()) GTEST_SKIP() << "SLURRY_LONG=1 runs the full grid";
@@ -150,8 +149,7 @@ TEST_P(LoneSphere, SettlesAtUinfTimesTheBoxFactor) {
   const double f = box_factor(c.re_inf);
   std::printf("lone d/Delta %.2f lambda/d %.1f Re %.2f: undisturbed %.4f interpolated %.4f (/ f: %.4f %.4f)\n", c.d,
               c.lambda_over_d, c.re_inf, und, interp, und / f, interp / f);
-  const bool wide = c.lambda_over_d * c.d >= 2.0;
-  const double tol = c.re_inf < 1 ? 0.03 : c.re_inf < 5 ? (wide ? 0.02 : 0.08) : (wide ? 0.03 : 0.11);
+  const double tol = c.re_inf == 1.85 ? 0.02 : 0.03;
   EXPECT_NEAR(und / f, 1.0, tol);
   EXPECT_GT(interp, 1.0);  // biased high: the particle's own force drags the liquid it sees along
   if (c.re_inf == 1.85) EXPECT_NEAR(interp, issue_interpolated(c.d, c.lambda_over_d), 0.02);
@@ -233,7 +231,7 @@ TEST(LoneSphere, CalibrateOseenReduction) {
       (2 * u96 - u48 > 1.0 ? lo : hi) = g;  // too fast: more correction
     }
     set_oseen_reduction_override(-1);
-    std::printf("oseen calibration Re %.2f (Re_lambda %.2f): g %.4f\n", re, 3 * re, 0.5 * (lo + hi));
+    std::printf("oseen calibration Re %.2f (Re_w %.4f): g %.4f\n", re, re * disturbance_width(2.25) / 0.75, 0.5 * (lo + hi));
   }
 }
 

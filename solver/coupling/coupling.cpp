@@ -263,7 +263,7 @@ void Coupling::apply_drag(Particles& p, const DragLaw& law, double dt, const dou
       for (int it = 0; it < 3; ++it) {
         const double slip_u = slip / gain;
         K = law.coefficient(slip_u, phi_u, hind);
-        c = self_fraction(alpha_k * oseen_reduction(slip_u * lambda_ / law.nu), K / mu_d, phi_self, phi_others);
+        c = self_fraction(alpha_k * oseen_reduction(slip_u * disturbance_width(lambda_) / law.nu), K / mu_d, phi_self, phi_others);
         gain = std::fmax(1.0 - c + b * K + kVolumeGain * phi_self, 1.0 - kMaxSelfFraction);
       }
       self_fraction_[k] = c;

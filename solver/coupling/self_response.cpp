@@ -52,15 +52,16 @@ double g_override = -1.0;
 
 void set_oseen_reduction_override(double g) { g_override = g; }
 
-double oseen_reduction(double re) {
+double oseen_reduction(double re_w) {
   if (g_override >= 0) return g_override;
-  // LoneSphere.CalibrateOseenReduction at lambda = 3 d: Re_inf 0.1, 0.5, 1.85, 5, 10
-  constexpr double kRe[] = {0.0, 0.3, 1.5, 5.55, 15.0, 30.0};
+  // LoneSphere.CalibrateOseenReduction at lambda = 3 d = 2.25 Delta: Re_inf 0.1, 0.5, 1.85, 5, 10. Measured
+  // in Re_lambda = 0.3, 1.5, 5.55, 15, 30; here in Re_w = Re_lambda w / lambda (w / lambda = 1.14396 there).
+  constexpr double kRe[] = {0.0, 0.34319, 1.71594, 6.34897, 17.1594, 34.3188};
   constexpr double kG[] = {1.0, 0.972, 0.741, 0.387, 0.175, 0.092};
-  if (re >= 30.0) return kG[5] * 30.0 / re;
+  if (re_w >= kRe[5]) return kG[5] * kRe[5] / re_w;
   int i = 0;
-  while (re > kRe[i + 1]) ++i;
-  const double s = (re - kRe[i]) / (kRe[i + 1] - kRe[i]);
+  while (re_w > kRe[i + 1]) ++i;
+  const double s = (re_w - kRe[i]) / (kRe[i + 1] - kRe[i]);
   return (1 - s) * kG[i] + s * kG[i + 1];
 }
 

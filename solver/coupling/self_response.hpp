@@ -19,14 +19,23 @@ namespace slurry {
 // values outside it; 0 for uniform mapping (lambda = inf).
 double dilute_self_response(double d_over_dx, double lambda_over_d, double e2);
 
-// Oseen reduction of alpha for a particle moving through the liquid at Re_lambda = |slip| lambda / nu:
-// alpha(Re) = alpha(0) g(Re_lambda), linear between the tabulated points, g(30) 30/Re_lambda beyond
-// (Oseen's far field). g is measured on the moving particle (LoneSphere.CalibrateOseenReduction: a lone
-// sphere, d = 0.75 Delta, lambda = 3 d, at Re_inf 0.1-10, whose slip extrapolated from boxes of 48 and
-// 96 d to the isolated sphere must be u_inf). The frozen particle in a stream
-// (SelfResponse.OseenReductionFrozen) gives about twice the moving particle's g at Re_inf 1.85-10:
-// docs/method.md, "Undisturbed velocity".
-double oseen_reduction(double re);
+// Oseen reduction of alpha for a particle moving through the liquid at Re_w = |slip| w / nu, w the width of
+// the disturbance its force makes on the lattice: w = sqrt(lambda^2 + w0^2) (cells), w0 = kLatticeDisturbanceWidth.
+// alpha(Re) = alpha(0) g(Re_w), linear between the tabulated points, g(Re_max) Re_max/Re_w beyond (Oseen's far
+// field). g is measured on the moving particle (LoneSphere.CalibrateOseenReduction: a lone sphere, d = 0.75
+// Delta, lambda = 3 d, at Re_inf 0.1-10, whose slip extrapolated from boxes of 48 and 96 d to the isolated
+// sphere must be u_inf). The frozen particle in a stream (SelfResponse.OseenReductionFrozen) gives about
+// twice the moving particle's g at Re_inf 1.85-10: docs/method.md, "Undisturbed velocity".
+double oseen_reduction(double re_w);
+// w0: a force spread through a kernel narrower than the lattice can hold still disturbs the liquid over about
+// w0 cells, so the narrow kernels' disturbance is swept off the particle at a higher Re than lambda says.
+// Fitted on the lone sphere (LoneSphere.SettlesAtUinfTimesTheBoxFactor, 27 points: d/Delta 0.75-2, lambda/d
+// 1-3, Re_inf 0.1-10): with Re_lambda (w0 = 0) lambda <= 1.5 Delta was over-corrected by up to 7% (Re 1.85)
+// and 10% (Re 10); w0 1.25 / 1.5 leave largest errors of 1.8% / 2.0% (d = 2 Delta, lambda = 1.5 d, Re 1.85).
+inline constexpr double kLatticeDisturbanceWidth = 1.25;
+inline double disturbance_width(double lambda_cells) {
+  return std::sqrt(lambda_cells * lambda_cells + kLatticeDisturbanceWidth * kLatticeDisturbanceWidth);
+}
 // Test hook: g(Re) = g for every Re while g >= 0 (the calibration); a negative g restores the table.
 void set_oseen_reduction_override(double g);
 
