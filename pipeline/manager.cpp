@@ -216,7 +216,8 @@ Manager::Manager(const CampaignSpec& spec, SubmitOptions opts, std::unique_ptr<E
 // of base_case.yaml: docs/campaigns.md). kCostStartPerParticle: packing and set-up
 // (CPU time of a 0.02 d/u_inf base-case run / particles). The stepping term is for 1 thread; a run
 // given T threads costs cost_rates::thread_cost_factor(T) times as much (parallel efficiency, chosen
-// from measurements at T = 2). Calibrated below against finished runs.
+// from measurements at T = 2). Calibrated below against finished runs. A stirred tank has its own cell,
+// particle and set-up rates (cost_rates::kTank*: walls, Smagorinsky, impeller and wall contacts).
 namespace {
 constexpr double kCostPerCell = cost_rates::kPerCell;
 constexpr double kCostPerParticle = cost_rates::kPerParticle;
@@ -256,9 +257,13 @@ double Manager::predict(const PlannedRun& p, unsigned threads) {
       stencil = w * w * w;
     }
     const double markers = n["markers_per_sphere"] ? n["markers_per_sphere"].as<double>() : 0.0;  // resolved runs
-    const double one_thread = steps * (cells * kCostPerCell + parts * (kCostPerParticle + kCostPerStencilCell * stencil +
-                                                                      cost_rates::kPerMarker * markers));
-    return one_thread * cost_rates::thread_cost_factor(threads) + parts * kCostStartPerParticle;
+    const bool tank = n["scene"] && n["scene"].as<std::string>() == "stirred_tank";  // its own rates (cost_rates.hpp)
+    const double per_cell = tank ? cost_rates::kTankPerCell : kCostPerCell;
+    const double per_particle = kCostPerParticle + (tank ? cost_rates::kTankExtraPerParticle : 0.0);
+    const double one_thread = steps * (cells * per_cell + parts * (per_particle + kCostPerStencilCell * stencil +
+                                                                  cost_rates::kPerMarker * markers));
+    return one_thread * cost_rates::thread_cost_factor(threads) +
+           parts * (tank ? cost_rates::kTankStartPerParticle : kCostStartPerParticle);
   } catch (...) {
     return -1;
   }

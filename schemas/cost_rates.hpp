@@ -16,6 +16,15 @@ inline constexpr double kPerStencilCell = 2.69e-9;   // s per particle, stencil 
 // d, 289 spheres x 162 markers), 2.2e-7 at d = 12 (24 x 12 x 12 d, 2310 x 392). 6.4e-7 before the
 // sphere-by-sphere iterations.
 inline constexpr double kPerMarker = 2.0e-7;
+// scene: stirred_tank (slurry info's "scene"), from the paper's tank (W = 110, 1.13 M cells, 283,689
+// particles, lambda 1.5 Delta) on 1 thread, quiet machine, 2026-12-24 (docs/tank.md): the liquid alone
+// 21.5 steps/s -> 41 ns per cell and step (walls, Smagorinsky collision, impeller forcing) in place of
+// kPerCell; with particles 0.323 s per step -> 0.975 us per particle and step, 0.41 us above the box's
+// kPerParticle + kPerStencilCell W^3 (wall and impeller contacts, the bed's denser contacts and
+// lubrication); its set-up (the bed's packing, 23-32 s) ~100 us per particle.
+inline constexpr double kTankPerCell = 41.0e-9;
+inline constexpr double kTankExtraPerParticle = 0.41e-6;
+inline constexpr double kTankStartPerParticle = 100e-6;
 // A run on T threads costs T / S(T) times the core-seconds of one on 1 thread, with the speedup
 // S(T) = 1 + kSpeedupPerExtraThread (T - 1): S(2) = 1.3, a middle value of the 1.03-1.62x the 2-core
 // development VM gave (why, and what it predicts: docs/campaigns.md, Cost model). Only T = 2 has

@@ -196,6 +196,29 @@ TEST(Pipeline, DryRunPredictsCoreSecondsForTheRunsThreads) {
   EXPECT_NEAR(std::stod(rows[1][4]), predicted[1], 0.01 * predicted[1]);
 }
 
+// A stirred tank is predicted with its own rates (schemas/cost_rates.hpp: walls, Smagorinsky, impeller and
+// wall contacts; the box's rates predicted the paper's tank 44% low on 1 thread): the same cells, particles
+// and steps (the fake solver's info) cost the tank's cell, particle and set-up rates, not the box's. The
+// dry run prints 3 significant digits: 0.5%.
+TEST(Pipeline, DryRunPredictsATankWithTheTanksRates) {
+  std::map<std::string, double> predicted;
+  for (std::string scene : {"periodic_settling", "stirred_tank"}) {
+    Campaign c("cost_" + scene, spec_text("cost_" + scene, "  run.seed: [1]\n", 5, 1,
+                                           fmt::format("  scene: {}\n  run.threads: 1\n", scene)));
+    ASSERT_EQ(c.run("submit spec.yaml --dry-run > dry.txt"), 0) << read_file(c.dir.path + "/campaign.log");
+    const auto rows = dry_rows(read_file(c.dir.path + "/dry.txt"));
+    ASSERT_EQ(rows.size(), 2u);
+    predicted[scene] = std::stod(rows[1][4]);
+  }
+  namespace r = slurry::cost_rates;
+  const double steps = 5 / 0.02 * 10, cells = 24 * 12 * 12, parts = 400;  // fake_slurry.py's info at the defaults
+  const double box = steps * (cells * r::kPerCell + parts * r::kPerParticle) + parts * 50e-6;
+  const double tank = steps * (cells * r::kTankPerCell + parts * (r::kPerParticle + r::kTankExtraPerParticle)) +
+                      parts * r::kTankStartPerParticle;
+  EXPECT_NEAR(predicted["periodic_settling"] / box, 1.0, 0.005);
+  EXPECT_NEAR(predicted["stirred_tank"] / tank, 1.0, 0.005);
+}
+
 // Calibration on finished runs compares them with the threads they ran on, not with those this
 // call's --jobs would give: runs finished at 1 thread (-j 1024), then a new run planned at
 // -j 1 (all the CPUs) is predicted at T / S(T) times its prediction at -j 1024. If the finished
