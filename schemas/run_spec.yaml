@@ -252,7 +252,7 @@ keys:
     values: [uniform_density, none]
     default: uniform_density
     unit: "-"
-    doc: "Remedy for the liquid-mass drift of local mapping (the discrete mass source of eqs. 3-4 does not match the lattice's link-wise flux: sum phi_c rho drifts by +0.5-2.5% over 150 d/u_inf at the base case): uniform_density adds to every cell, at rest, the relative density that brings the liquid mass back to its initial value, every step (logged as mass_correction); none leaves the drift. No effect with uniform mapping (no mass source)."
+    doc: "Remedy for the liquid-mass drift of local mapping (the discrete mass source of eqs. 3-4 does not match the lattice's link-wise flux: sum phi_c rho drifts by +0.5-2.5% over 150 d/u_inf at the base case): uniform_density adds to every cell, at rest, the relative density that brings the liquid mass back to its initial value, every step (logged as mass_correction); none leaves the drift. No effect with uniform mapping (no mass source). The stirred tank with particles applies it too (its drift is ~1e-4 per revolution; the liquid alone has no mass source)."
   physics.max_solids_fraction_cell:
     type: number
     default: 0.9

@@ -103,8 +103,9 @@ TEST(TankParticles, ImpellerContactSitsOnTheMarkers) {
 // The suspension's step: 61 steps, a save, a load into a fresh tank and 59 more give the bytes of
 // 120 steps straight (particles in their stored order and the populations), saved after an odd step.
 // Every centre stays inside the liquid, at most the contact limit (1% d) into a wall's range, and
-// the liquid mass sum phi_c rho moves by less than 1e-4 (measured 2e-5 over 120 steps: the mass
-// source's discrete mismatch of issue 21, which the tank does not remedy yet).
+// the liquid mass sum phi_c rho is held by the mass remedy to a few steps' drift: without it the mass
+// source's discrete mismatch (issue 21) drifts by 6.6e-5 over the 120 steps, with it the residual is
+// 1.2e-6 (the deadbeat correction lags one step), below 5% of that.
 TEST(TankParticles, SuspensionResumesAndStaysInTheTank) {
   const TankGeometry g = small_tank();
   const test::ThreadGuard restore;
@@ -140,7 +141,18 @@ TEST(TankParticles, SuspensionResumesAndStaysInTheTank) {
     ASSERT_TRUE(p.x[k] > lo && p.x[k] < hx && p.y[k] > lo && p.y[k] < hx && p.z[k] > lo && p.z[k] < hz)
         << "particle " << k << " at (" << p.x[k] << ", " << p.y[k] << ", " << p.z[k] << ")";
   }
-  EXPECT_NEAR(p1->liquid_mass(l1->lattice()) / m0, 1.0, 1e-4);
+  const double drift = p1->liquid_mass(l1->lattice()) / m0 - 1.0;
+  // without the remedy the same 120 steps drift by the mass source's mismatch
+  TankSuspensionParameters off = small_suspension();
+  off.mass_remedy = false;
+  auto l3 = std::make_unique<StirredTankLiquid>(g, kSmallRe, 0.1, 0.1);
+  auto p3 = std::make_unique<TankParticles>(*l3, off);
+  p3->initialise();
+  for (int t = 0; t < 120; ++t) p3->step(*l3, true);
+  const double drift_off = p3->liquid_mass(l3->lattice()) / m0 - 1.0;
+  std::printf("tank liquid mass over 120 steps: %.3e with the remedy, %.3e without\n", drift, drift_off);
+  EXPECT_GT(std::abs(drift_off), 1e-5);
+  EXPECT_LT(std::abs(drift), 0.05 * std::abs(drift_off));
 }
 
 // Through the solver: slurry info names the particle count and the modules, a run writes the

@@ -122,6 +122,7 @@ void TankParticles::step(StirredTankLiquid& liquid, bool keep_fields) {
   if (SpatialOrder::due(step_)) order_.sort(p_);
   clock.lap(Module::spatial_sort);
   coupling_.map_solids_fraction(p_);
+  if (s_.mass_remedy && mass0_ == 0) mass0_ = liquid_mass(liquid.lattice());  // the bed as packed, the liquid at rest
   clock.lap(Module::map_volume);
   liquid.prepare_step();
   clock.lap(Module::lattice_moments);
@@ -153,7 +154,15 @@ void TankParticles::step(StirredTankLiquid& liquid, bool keep_fields) {
   src.force_x = coupling_.force_x(), src.force_y = coupling_.force_y(), src.force_z = coupling_.force_z();
   src.liquid_fraction = coupling_.liquid_fraction().data();
   src.liquid_fraction_prev = coupling_.liquid_fraction_prev().data();
+  if (s_.mass_remedy) src.mass_correction = mass_correction_;
   liquid.step(&src, keep_fields);  // the impeller's forcing and the lattice step
+  if (s_.mass_remedy && liquid.lattice().fields_current()) {
+    // The mass source's discrete mismatch (issue 21) drifts sum phi_c rho by ~1e-4 per revolution here;
+    // as in the box, the next step adds to every cell at rest the relative density that brings it
+    // back (the walls take no mass, so this is the whole drift).
+    mass_correction_since_row_ += mass_correction_;
+    mass_correction_ = mass0_ / liquid_mass(liquid.lattice()) - 1.0;
+  }
   clock.lap(Module::lattice);
   for (std::size_t k = 0; k < p_.size(); ++k) p_.x[k] += p_.ux[k], p_.y[k] += p_.uy[k], p_.z[k] += p_.uz[k];
   coupling_.end_step();
@@ -183,7 +192,8 @@ TankParticleSample TankParticles::sample() {
     s.cloud_height = h[q] / H;
   }
   s.max_overlap_d = max_overlap_since_row_;
-  max_overlap_since_row_ = 0;
+  s.mass_correction = mass_correction_since_row_;
+  max_overlap_since_row_ = 0, mass_correction_since_row_ = 0;
   return s;
 }
 
@@ -214,6 +224,7 @@ void TankParticles::save(io::H5Writer& w) const {
   w.put_i64("pid", p_.id);
   w.put("liquid_fraction_prev", coupling_.liquid_fraction_prev());
   w.put("particle_accumulators", {max_overlap_since_row_});
+  w.put("mass_remedy", {mass0_, mass_correction_, mass_correction_since_row_});
   if (!neighbours_.searched_x().empty())
     w.put("neighbour_x", neighbours_.searched_x()), w.put("neighbour_y", neighbours_.searched_y()),
         w.put("neighbour_z", neighbours_.searched_z());
@@ -242,6 +253,10 @@ void TankParticles::load(const io::H5Reader& r, const StirredTankLiquid& liquid)
   coupling_.liquid_fraction_prev_mut() = get("liquid_fraction_prev", n);
   coupling_.set_has_previous(true);
   max_overlap_since_row_ = get("particle_accumulators", 1)[0];
+  if (r.has("mass_remedy")) {  // files written before the tank's mass remedy have none: it starts from this state
+    const auto m = get("mass_remedy", 3);
+    mass0_ = m[0], mass_correction_ = m[1], mass_correction_since_row_ = m[2];
+  }
   if (r.has("neighbour_x")) neighbours_.restore(p_, get("neighbour_x", N), get("neighbour_y", N), get("neighbour_z", N));
   step_ = liquid.steps();
 }

@@ -38,6 +38,7 @@ struct TankSuspensionParameters {
   double lambda_over_d = 1.5, max_solids_fraction_cell = 0.9, contact_time_steps = 10, drag_beta = 2.65;
   double max_weight_overlap = 0.05;  // numerics.max_weight_overlap: of the bed's bottom layer, d
   bool superficial_re = false, contacts = true, lubrication = true;
+  bool mass_remedy = true;  // physics.mass_remedy: uniform_density holds sum phi_c rho at its first step's value
   std::uint64_t seed = 1;
 };
 
@@ -59,6 +60,7 @@ TankSuspensionUnits derive_tank_suspension(const TankGeometry& g, double re, dou
 // One row's particle observables (heights / H).
 struct TankParticleSample {
   double suspended_fraction, cloud_height, mean_height, floor_fraction, max_overlap_d;
+  double mass_correction;  // relative liquid mass the mass remedy added since the last row (dimensionless)
 };
 
 class TankParticles {
@@ -101,6 +103,9 @@ class TankParticles {
   ImpellerContact impeller_;
   std::vector<double> u0x_, u0y_, u0z_;
   double max_overlap_since_row_ = 0;
+  // mass remedy (the box's uniform_density): sum phi_c rho of the first step, the relative density the
+  // next step adds to every cell, and what the steps since the last row added
+  double mass0_ = 0, mass_correction_ = 0, mass_correction_since_row_ = 0;
   std::int64_t step_ = 0;
   ModuleTimings timings_;
 };

@@ -84,6 +84,7 @@ TankSuspensionParameters tank_suspension_parameters(const RunSpec& s) {
   p.lambda_over_d = s.lambda_over_d, p.max_solids_fraction_cell = s.max_solids_fraction_cell;
   p.contact_time_steps = s.contact_time_steps, p.drag_beta = s.drag_beta, p.superficial_re = s.drag_superficial_re;
   p.contacts = s.contacts, p.lubrication = s.lubrication, p.seed = s.seed, p.max_weight_overlap = s.max_weight_overlap;
+  p.mass_remedy = s.mass_remedy;
   return p;
 }
 
@@ -108,8 +109,9 @@ std::string tank_units_json(const RunSpec& s, const LatticeUnits& lu) {
       lu.nx, lu.ny, lu.nz, lu.n_cells, lu.n_particles, g.W, g.H(), g.D(), pitched_blade_impeller(g).size(), lu.tau, lu.nu,
       s.tank_tip_speed, s.tank_tip_speed / lu.nu, lu.steps_per_time_unit, lu.total_steps, s.tank_smagorinsky,
       lu.memory_bytes, s.tank_smagorinsky > 0 ? ", \"smagorinsky\"" : "",
-      s.tank_solids_fraction > 0 ? fmt::format(", \"coupling\", \"wall_contacts\", \"impeller_contacts\"{}{}",
-                                               s.contacts ? ", \"contacts\"" : "", s.lubrication ? ", \"lubrication\"" : "")
+      s.tank_solids_fraction > 0 ? fmt::format(", \"coupling\", \"wall_contacts\", \"impeller_contacts\"{}{}{}",
+                                               s.contacts ? ", \"contacts\"" : "", s.lubrication ? ", \"lubrication\"" : "",
+                                               s.mass_remedy ? ", \"mass_remedy\"" : "")
                                  : std::string(),
       particles);
 }
@@ -182,8 +184,8 @@ std::string TankScene::sample_row() {
                                 (max_speed_step_ == tank_.steps() ? max_speed_ : tank_.max_speed()) / v);
   if (particles_) {
     const TankParticleSample p = particles_->sample();
-    row += fmt::format(",{:.6f},{:.6f},{:.6f},{:.6f},{:.6e}", p.suspended_fraction, p.cloud_height, p.mean_height,
-                       p.floor_fraction, p.max_overlap_d);
+    row += fmt::format(",{:.6f},{:.6f},{:.6f},{:.6f},{:.6e},{:.6e}", p.suspended_fraction, p.cloud_height, p.mean_height,
+                       p.floor_fraction, p.max_overlap_d, p.mass_correction);
   }
   return row + "\n";
 }

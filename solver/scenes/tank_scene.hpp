@@ -27,9 +27,11 @@ class TankScene {
   // The series row (schemas/run_dir.md): revolutions, step, Np (mean over the row's steps), kinetic
   // energy / (rho v_tip^2 W^3 / 2), liquid mass / its initial value (sum phi_c rho with particles),
   // max |u| / v_tip; with particles also the suspended fraction, cloud height / H (95% of the solids
-  // below), mean particle height / H, the fraction touching the floor and the row's largest overlap / d.
+  // below), mean particle height / H, the fraction touching the floor, the row's largest overlap / d and
+  // the relative liquid mass the mass remedy added over the row.
   static constexpr const char* kSeriesHeader = "revolutions,step,power_number,kinetic_energy,liquid_mass,max_u_over_tip";
-  static constexpr const char* kParticleColumns = ",suspended_fraction,cloud_height,mean_height,floor_fraction,max_overlap_d";
+  static constexpr const char* kParticleColumns =
+      ",suspended_fraction,cloud_height,mean_height,floor_fraction,max_overlap_d,mass_correction";
   std::string series_header() const { return std::string(kSeriesHeader) + (particles_ ? kParticleColumns : ""); }
   static constexpr const char* kTimeUnit = "revolutions";
 
