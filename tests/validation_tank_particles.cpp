@@ -155,7 +155,7 @@ TEST(TankParticles, SuspensionResumesAndStaysInTheTank) {
   EXPECT_LT(std::abs(drift), 0.05 * std::abs(drift_off));
 }
 
-// Through the solver: slurry info names the particle count and the modules, a run writes the
+// Through the solver: slurry info names the particle count, the modules and the impact overlap, a run writes the
 // particle columns and the snapshots of tank.snapshot_revolutions, a run stopped at half a revolution and resumed gives the straight series byte for
 // byte, and a particle diameter outside 0.75-2 cells or a list of revolutions that does not increase
 // is refused up front naming the key.
@@ -171,6 +171,9 @@ TEST(TankParticles, RunsAndResumesThroughTheSolver) {
   ASSERT_EQ(std::system((bin + " info " + dir + "tank.yaml > " + dir + "info.json").c_str()), 0);
   const std::string info = test::file_text(dir + "info.json");
   EXPECT_NE(info.find("\"impeller_contacts\""), std::string::npos) << info;
+  EXPECT_NE(info.find("\"mass_remedy\""), std::string::npos) << info;  // physics.mass_remedy's default
+  // a head-on impact at the tip speed 0.1, t_c 10 steps, d = 0.1 x 0.4 x 20 = 0.8 cells: 0.1 x 10 / (pi 0.8)
+  EXPECT_NE(info.find("\"impact_overlap_d\": 0.3979"), std::string::npos) << info;
   EXPECT_EQ(info.find("\"particles\": 0,"), std::string::npos) << info;
   ASSERT_EQ(std::system((bin + " run " + dir + "tank.yaml --set 'tank.snapshot_revolutions=[0.2, 0.6]' --out " + dir +
                          "straight 2> /dev/null").c_str()), 0);

@@ -96,9 +96,12 @@ std::string tank_units_json(const RunSpec& s, const LatticeUnits& lu) {
     const double ar = std::pow(s.tank_reynolds * s.tank_d_over_D, 2) / s.tank_shields;
     particles = fmt::format(", \"d_lattice\": {:.6g}, \"solids_fraction\": {:.6g}, \"g_lattice\": {:.6g}, \"archimedes\": {:.4g}, "
                             "\"particle_reynolds\": {:.4g}, \"contact_stiffness_lattice\": {:.6g}, \"bed_height_cells\": {:.4g}, "
-                            "\"suspended_above_cells\": {:.4g}, \"lambda_lattice\": {:.6g}, \"bed_weight_overlap_d\": {:.4g}",
+                            "\"suspended_above_cells\": {:.4g}, \"lambda_lattice\": {:.6g}, \"bed_weight_overlap_d\": {:.4g}, "
+                            "\"impact_overlap_d\": {:.4g}",
                             u.d, lu.solids_fraction, u.g, ar, u.particle_reynolds, u.contact_stiffness, u.bed_height,
-                            u.suspended_height, lu.lambda, u.bed_weight_overlap);
+                            u.suspended_height, lu.lambda, u.bed_weight_overlap,
+                            // a head-on impact at the tip speed on the impeller (infinite mass): v / omega, omega = pi / t_c
+                            s.tank_tip_speed * s.contact_time_steps / (M_PI * u.d));
   }
   return fmt::format(
       "{{\"scene\": \"stirred_tank\", \"cells\": [{}, {}, {}], \"n_cells\": {}, \"particles\": {}, \"tank_side_cells\": {}, "
