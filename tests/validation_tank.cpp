@@ -59,6 +59,15 @@ TEST(TankLiquid, DrawsLiquidDownFromAboveAndConservesMass) {
               "Np (last step) %.3f; mass change %.1e (dimensionless)\n", g.W, above, below, t.power_number(), t.liquid_mass() / m0 - 1);
   EXPECT_LT(above, -0.03);
   EXPECT_NEAR(t.liquid_mass() / m0, 1.0, 1e-12);
+  // the series' momentum diagnostic: the 4-blade impeller on the axis of the square tank pushes the liquid
+  // no way sideways (measured 1e-7 rho v_tip W^3 over 0.5-3 revolutions; an impeller off the axis or
+  // a blade missing gives ~1e-3); along the axis 3.8e-3 (docs/tank.md)
+  double mom[3];
+  t.momentum(nullptr, mom);
+  const double unit = tip * g.W * g.W * g.W;
+  std::printf("[tank] momentum / (rho v_tip W^3): %.2e %.2e %.2e\n", mom[0] / unit, mom[1] / unit, mom[2] / unit);
+  EXPECT_LT(std::abs(mom[0] / unit), 1e-5);
+  EXPECT_LT(std::abs(mom[1] / unit), 1e-5);
   EXPECT_LT(t.max_speed(), 0.577 / 3.0);
 }
 
@@ -136,6 +145,18 @@ TEST(TankLiquid, RunsAndResumesThroughTheSolver) {
   EXPECT_EQ(a.substr(0, a.find('\n')), TankScene::kSeriesHeader);
   EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 10);
   EXPECT_EQ(a, b);
+  // a run whose series has other columns (written by another solver version) is not resumed into a
+  // mixed file: exit 4 (I/O), the file untouched
+  {
+    const std::string path = dir + "split/series.csv", old_header = "revolutions,step,power_number";
+    const std::string rows = b.substr(b.find('\n'));
+    std::ofstream(path, std::ios::trunc) << old_header << rows;
+  }
+  const std::string before = test::file_text(dir + "split/series.csv");
+  const int rm = std::system((bin + " resume " + dir + "split --set run.duration=1.5 2> " + dir + "err_cols.txt").c_str());
+  EXPECT_EQ(WEXITSTATUS(rm), 4);
+  EXPECT_NE(test::file_text(dir + "err_cols.txt").find("its columns are"), std::string::npos) << test::file_text(dir + "err_cols.txt");
+  EXPECT_EQ(test::file_text(dir + "split/series.csv"), before);
   const int rc = std::system((bin + " info " + dir + "tank.yaml --set tank.smagorinsky=0 2> " + dir + "err.txt").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
   EXPECT_NE(test::file_text(dir + "err.txt").find("Smagorinsky"), std::string::npos);

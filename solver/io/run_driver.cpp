@@ -277,6 +277,7 @@ int start(Driver<S>& d) {
 template <class S>
 int resume(Driver<S>& d, const std::string& dir_s, const std::vector<std::string>& overrides) {
   d.scene = std::make_unique<S>(d.spec, d.lu);
+  io::SeriesWriter::check_columns((d.dir / "series.csv").string(), series_header(*d.scene));
   auto files = restart_files(d.dir);
   bool loaded = false;
   for (auto it = files.rbegin(); it != files.rend() && !loaded; ++it) {

@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -33,6 +35,15 @@ SeriesWriter::SeriesWriter(const std::string& path, std::int64_t truncate_to, st
   } else {
     bytes_ = truncate_to;
   }
+}
+
+void SeriesWriter::check_columns(const std::string& path, const std::string& header) {
+  std::ifstream in(path);
+  std::string first;
+  if (!in || !std::getline(in, first)) return;  // no series yet: the resume writes it
+  if (first != header)
+    throw IoError(fmt::format("{}: its columns are '{}', this solver writes '{}': resume the run with the solver that "
+                              "started it, or start the run again", path, first, header));
 }
 
 SeriesWriter::~SeriesWriter() {

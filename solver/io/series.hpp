@@ -19,6 +19,10 @@ class SeriesWriter {
   SeriesWriter(const std::string& path, std::int64_t truncate_to, std::int64_t rows = 0,
                const char* header = kSeriesHeader);
   ~SeriesWriter();
+  // Throws IoError naming both headers if an existing series at path has other columns than header (a
+  // run written by another solver version: appending would mix two tables). Called before a resume
+  // reads its restart files.
+  static void check_columns(const std::string& path, const std::string& header);
   void append(const Sample& s);   // throws IoError if the row cannot be written in full
   void append_row(const std::string& row);  // a row the scene formatted, ending in '\n'; the same
   std::int64_t bytes() const { return bytes_; }

@@ -159,4 +159,14 @@ double StirredTankLiquid::kinetic_energy() const {
   return e;
 }
 
+void StirredTankLiquid::momentum(const double* phi_c, double out[3]) const {
+  const auto &rho = lattice_.rho(), &ux = lattice_.ux(), &uy = lattice_.uy(), &uz = lattice_.uz();
+  double px = 0, py = 0, pz = 0;
+  for_each_liquid_cell([&](std::int64_t i) {
+    const double m = (phi_c ? phi_c[i] : 1.0) * rho[i];
+    px += m * ux[i], py += m * uy[i], pz += m * uz[i];
+  });
+  out[0] = px, out[1] = py, out[2] = pz;
+}
+
 }  // namespace slurry

@@ -89,6 +89,10 @@ class StirredTankLiquid {
   void load(const io::H5Reader& r);
   double max_speed() const;    // largest |u| over the liquid cells, lattice units
   double kinetic_energy() const;  // sum of rho u^2 / 2 over the liquid cells, lattice units
+  // sum of phi_c rho u over the liquid cells (phi_c null: 1), lattice units. In a closed, fixed container
+  // an incompressible liquid's momentum is zero (the integral of u is the flux of x u.n through the walls),
+  // so this measures what compressibility and any leak leave.
+  void momentum(const double* phi_c, double out[3]) const;
 
  private:
   TankGeometry g_;

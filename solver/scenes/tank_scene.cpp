@@ -182,9 +182,17 @@ std::string TankScene::sample_row() {
   const double v = spec_.tank_tip_speed, W = spec_.tank_side;
   const double np = steps_since_row_ > 0 ? np_since_row_ / double(steps_since_row_) : tank_.power_number();
   np_since_row_ = 0, steps_since_row_ = 0;
-  std::string row = fmt::format("{:.6f},{},{:.9e},{:.9e},{:.12e},{:.6e}", tank_.revolutions(), tank_.steps(), np,
-                                ke / (0.5 * v * v * W * W * W), mass0_ > 0 ? liquid_mass() / mass0_ : 1.0,
-                                (max_speed_step_ == tank_.steps() ? max_speed_ : tank_.max_speed()) / v);
+  double mom[3];
+  tank_.momentum(particles_ ? particles_->coupling().liquid_fraction().data() : nullptr, mom);
+  if (particles_) {
+    const Particles& p = particles_->particles();
+    for (std::size_t k = 0; k < p.size(); ++k) mom[0] += p.mass * p.ux[k], mom[1] += p.mass * p.uy[k], mom[2] += p.mass * p.uz[k];
+  }
+  const double mom_unit = v * W * W * W;
+  std::string row = fmt::format("{:.6f},{},{:.9e},{:.9e},{:.12e},{:.6e},{:.6e},{:.6e},{:.6e}", tank_.revolutions(), tank_.steps(),
+                                np, ke / (0.5 * v * v * W * W * W), mass0_ > 0 ? liquid_mass() / mass0_ : 1.0,
+                                (max_speed_step_ == tank_.steps() ? max_speed_ : tank_.max_speed()) / v,
+                                mom[0] / mom_unit, mom[1] / mom_unit, mom[2] / mom_unit);
   if (particles_) {
     const TankParticleSample p = particles_->sample();
     row += fmt::format(",{:.6f},{:.6f},{:.6f},{:.6f},{:.6e},{:.6e}", p.suspended_fraction, p.cloud_height, p.mean_height,

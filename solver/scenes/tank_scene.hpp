@@ -26,10 +26,11 @@ class TankScene {
  public:
   // The series row (schemas/run_dir.md): revolutions, step, Np (mean over the row's steps), kinetic
   // energy / (rho v_tip^2 W^3 / 2), liquid mass / its initial value (sum phi_c rho with particles),
-  // max |u| / v_tip; with particles also the suspended fraction, cloud height / H (95% of the solids
+  // max |u| / v_tip, the mixture's momentum (liquid sum phi_c rho u plus the particles' m v) / (rho v_tip W^3)
+  // along x, y, z (~0 in the closed tank: what compressibility leaves); with particles also the suspended fraction, cloud height / H (95% of the solids
   // below), mean particle height / H, the fraction touching the floor, the row's largest overlap / d and
   // the relative liquid mass the mass remedy added over the row.
-  static constexpr const char* kSeriesHeader = "revolutions,step,power_number,kinetic_energy,liquid_mass,max_u_over_tip";
+  static constexpr const char* kSeriesHeader = "revolutions,step,power_number,kinetic_energy,liquid_mass,max_u_over_tip,momentum_x,momentum_y,momentum_z";
   static constexpr const char* kParticleColumns =
       ",suspended_fraction,cloud_height,mean_height,floor_fraction,max_overlap_d,mass_correction";
   std::string series_header() const { return std::string(kSeriesHeader) + (particles_ ? kParticleColumns : ""); }
