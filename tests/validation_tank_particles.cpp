@@ -40,7 +40,8 @@ constexpr double kSmallRe = 422.0;
 // marker plus (d/2 + t/2 - e) along the plate's normal, the normal taken from the markers themselves
 // (the cross product of neighbours along the span and the chord), feels k e along that normal, at
 // any impeller angle (rotated as the markers are); past the blade tip by more than d/2 + t/2 it
-// feels nothing; at the shaft it is pushed radially by k e.
+// feels nothing; at the shaft it is pushed radially by k e. The torque the contact reports is the
+// force's about the axis, positive where the blade pushes the particle along the rotation.
 TEST(TankParticles, ImpellerContactSitsOnTheMarkers) {
   const TankGeometry g = small_tank();
   const double D = g.D(), rs = g.shaft_radius_over_D * D, h = g.blade_height_over_D * D, k = 2.0, d = 1.0, e = 0.01;
@@ -70,8 +71,13 @@ TEST(TankParticles, ImpellerContactSitsOnTheMarkers) {
         const double off = side * (0.5 * d + 0.35 - e);
         p.x[0] = c.centre[0] + p0[0] + off * n[0], p.y[0] = c.centre[1] + p0[1] + off * n[1];
         p.z[0] = c.centre[2] + p0[2] + off * n[2];
-        const double overlap = c(p, angle);
+        double torque = 0;
+        const double overlap = c(p, angle, &torque);
         EXPECT_NEAR(overlap, e / d, 1e-12);
+        // the torque about the axis on the particle: (r x F)_z, positive on the face that leads the rotation
+        const double rx = p.x[0] - c.centre[0], ry = p.y[0] - c.centre[1];
+        EXPECT_NEAR(torque, rx * p.fy[0] - ry * p.fx[0], 1e-12);
+        EXPECT_GT(torque * side * (rx * n[1] - ry * n[0]), 0.0);
         EXPECT_NEAR(p.fx[0], side * k * e * n[0], 1e-12);
         EXPECT_NEAR(p.fy[0], side * k * e * n[1], 1e-12);
         EXPECT_NEAR(p.fz[0], side * k * e * n[2], 1e-12);

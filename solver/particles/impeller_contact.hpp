@@ -20,11 +20,13 @@ struct ImpellerContact {
   double shaft_radius = 0, shaft_top = 0;  // hub and shaft: radius, top above the centre
   double stiffness = 0;
   double hub_bottom = 0;                    // the hub's bottom face relative to the centre (the blades' lowest point, < 0)
-  // Adds to p.f* at the impeller's angle (radians about +z); returns the largest overlap / d.
-  double operator()(Particles& p, double angle) const {
+  // Adds to p.f* at the impeller's angle (radians about +z); returns the largest overlap / d. torque (if
+  // given) gets the torque about the axis the impeller exerts on the particles, sum (r x F)_z, the
+  // drive torque's convention (what the impeller puts into the particles besides the liquid).
+  double operator()(Particles& p, double angle, double* torque = nullptr) const {
     const double a = 0.5 * p.diameter, reach = tip_radius + a + half_thickness;
     const double ca = std::cos(angle), sa = std::sin(angle), cp = std::cos(pitch), sp = std::sin(pitch);
-    double max_overlap = 0.0;
+    double max_overlap = 0.0, t = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double rx = p.x[i] - centre[0], ry = p.y[i] - centre[1], rz = p.z[i] - centre[2];
       const double rho2 = rx * rx + ry * ry;
@@ -76,7 +78,9 @@ struct ImpellerContact {
         }
       }
       p.fx[i] += fx, p.fy[i] += fy, p.fz[i] += fz;
+      t += rx * fy - ry * fx;
     }
+    if (torque) *torque = t;
     return max_overlap / p.diameter;
   }
 };

@@ -134,9 +134,11 @@ void StirredTankLiquid::load(const io::H5Reader& r) {
   step_ = step[0];
 }
 
-double StirredTankLiquid::power_number() const {
+double StirredTankLiquid::power_number() const { return power_number_of(impeller_.drive_torque); }
+
+double StirredTankLiquid::power_number_of(double torque) const {
   const double D = g_.D();
-  return 2.0 * M_PI * impeller_.drive_torque / (n_ * n_ * std::pow(D, 5));
+  return 2.0 * M_PI * torque / (n_ * n_ * std::pow(D, 5));
 }
 
 double StirredTankLiquid::liquid_mass() const {

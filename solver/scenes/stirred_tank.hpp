@@ -79,6 +79,7 @@ class StirredTankLiquid {
   double viscosity() const { return tank_viscosity(g_, re_, tip_); }  // lattice units
   // Np = 2 pi T / (rho n^2 D^5) of the last step's drive torque T (rho = 1).
   double power_number() const;
+  double power_number_of(double torque) const;  // 2 pi T / (rho n^2 D^5) of a torque T about the axis
   const Lattice& lattice() const { return lattice_; }
   const TankGeometry& geometry() const { return g_; }
   double liquid_mass() const;  // sum of rho over the liquid cells (the collision's)

@@ -137,7 +137,7 @@ void TankParticles::step(StirredTankLiquid& liquid, bool keep_fields) {
   double overlap = 0;
   if (contacts_) overlap = (*contacts_)(p_, neighbours_);
   overlap = std::max(overlap, wall_contact_(p_));
-  overlap = std::max(overlap, impeller_(p_, liquid.omega() * double(liquid.steps())));  // the forcing's angle this step
+  overlap = std::max(overlap, impeller_(p_, liquid.omega() * double(liquid.steps()), &impeller_torque_));  // the forcing's angle
   max_overlap_since_row_ = std::max(max_overlap_since_row_, overlap);
   clock.lap(Module::contacts);
   const double none[3] = {0, 0, 0};  // no liquid body force in a walled tank

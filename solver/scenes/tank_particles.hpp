@@ -78,7 +78,9 @@ class TankParticles {
   const Coupling& coupling() const { return coupling_; }
   const TankSuspensionUnits& units() const { return u_; }
   const NeighbourSearch& neighbour_search() const { return neighbours_; }
-  const ModuleTimings& timings() const { return timings_; }  // wall time per module (the lattice's includes the impeller)
+  const ModuleTimings& timings() const { return timings_; }
+  // torque about the axis the impeller's contacts exerted on the particles in the last step (lattice units)
+  double impeller_contact_torque() const { return impeller_torque_; }  // wall time per module (the lattice's includes the impeller)
   // sum phi_c rho over the liquid cells (the suspension's liquid mass)
   double liquid_mass(const Lattice& l) const;
   void save(io::H5Writer& w) const;
@@ -102,7 +104,7 @@ class TankParticles {
   std::optional<WallLubrication> wall_lubrication_;
   ImpellerContact impeller_;
   std::vector<double> u0x_, u0y_, u0z_;
-  double max_overlap_since_row_ = 0;
+  double max_overlap_since_row_ = 0, impeller_torque_ = 0;
   // mass remedy (the box's uniform_density): sum phi_c rho of the first step, the relative density the
   // next step adds to every cell, and what the steps since the last row added
   double mass0_ = 0, mass_correction_ = 0, mass_correction_since_row_ = 0;

@@ -168,7 +168,9 @@ void TankScene::step_as_scheduled() {
   } else {
     tank_.step();
   }
-  np_since_row_ += tank_.power_number(), ++steps_since_row_;
+  // Np: the drive torque on the liquid plus the impeller's contacts on the particles (their share logged apart)
+  const double np_contacts = particles_ ? tank_.power_number_of(particles_->impeller_contact_torque()) : 0.0;
+  np_since_row_ += tank_.power_number() + np_contacts, np_contacts_since_row_ += np_contacts, ++steps_since_row_;
   if (lu_.sample_due(tank_.steps()) || tank_.steps() % lu_.restart_interval == 0) {
     const double m = max_speed_ = tank_.max_speed();  // the row of this step reuses it
     max_speed_step_ = tank_.steps();
@@ -181,7 +183,8 @@ std::string TankScene::sample_row() {
   const double ke = tank_.kinetic_energy();
   const double v = spec_.tank_tip_speed, W = spec_.tank_side;
   const double np = steps_since_row_ > 0 ? np_since_row_ / double(steps_since_row_) : tank_.power_number();
-  np_since_row_ = 0, steps_since_row_ = 0;
+  const double np_contacts = steps_since_row_ > 0 ? np_contacts_since_row_ / double(steps_since_row_) : 0.0;
+  np_since_row_ = 0, np_contacts_since_row_ = 0, steps_since_row_ = 0;
   double mom[3];
   tank_.momentum(particles_ ? particles_->coupling().liquid_fraction().data() : nullptr, mom);
   if (particles_) {
@@ -195,8 +198,8 @@ std::string TankScene::sample_row() {
                                 mom[0] / mom_unit, mom[1] / mom_unit, mom[2] / mom_unit);
   if (particles_) {
     const TankParticleSample p = particles_->sample();
-    row += fmt::format(",{:.6f},{:.6f},{:.6f},{:.6f},{:.6e},{:.6e}", p.suspended_fraction, p.cloud_height, p.mean_height,
-                       p.floor_fraction, p.max_overlap_d, p.mass_correction);
+    row += fmt::format(",{:.6f},{:.6f},{:.6f},{:.6f},{:.6e},{:.6e},{:.9e}", p.suspended_fraction, p.cloud_height,
+                       p.mean_height, p.floor_fraction, p.max_overlap_d, p.mass_correction, np_contacts);
   }
   return row + "\n";
 }
@@ -211,15 +214,16 @@ std::string TankScene::timing_report() const {
 void TankScene::save(io::H5Writer& w) const {
   tank_.save(w);
   if (particles_) particles_->save(w);
-  w.put("row_accumulators", {np_since_row_, double(steps_since_row_), mass0_});
+  w.put("row_accumulators", {np_since_row_, double(steps_since_row_), mass0_, np_contacts_since_row_});
 }
 
 void TankScene::load(const io::H5Reader& r) {
   tank_.load(r);
   if (particles_) particles_->load(r, tank_);
   const auto a = r.get_f64("row_accumulators");
-  if (a.size() != 3) throw io::CorruptFile("restart dataset 'row_accumulators' has " + std::to_string(a.size()) + " values, expected 3");
-  np_since_row_ = a[0], steps_since_row_ = std::int64_t(a[1]), mass0_ = a[2];
+  if (a.size() != 3 && a.size() != 4)  // 3: files of before the contacts' Np share (none pending)
+    throw io::CorruptFile("restart dataset 'row_accumulators' has " + std::to_string(a.size()) + " values, expected 4");
+  np_since_row_ = a[0], steps_since_row_ = std::int64_t(a[1]), mass0_ = a[2], np_contacts_since_row_ = a.size() > 3 ? a[3] : 0.0;
 }
 
 }  // namespace slurry

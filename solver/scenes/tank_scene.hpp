@@ -29,10 +29,11 @@ class TankScene {
   // max |u| / v_tip, the mixture's momentum (liquid sum phi_c rho u plus the particles' m v) / (rho v_tip W^3)
   // along x, y, z (~0 in the closed tank: what compressibility leaves); with particles also the suspended fraction, cloud height / H (95% of the solids
   // below), mean particle height / H, the fraction touching the floor, the row's largest overlap / d and
-  // the relative liquid mass the mass remedy added over the row.
+  // the relative liquid mass the mass remedy added over the row, and the impeller contacts' share of Np
+  // (power_number is the drive torque on the liquid plus the contacts' on the particles).
   static constexpr const char* kSeriesHeader = "revolutions,step,power_number,kinetic_energy,liquid_mass,max_u_over_tip,momentum_x,momentum_y,momentum_z";
   static constexpr const char* kParticleColumns =
-      ",suspended_fraction,cloud_height,mean_height,floor_fraction,max_overlap_d,mass_correction";
+      ",suspended_fraction,cloud_height,mean_height,floor_fraction,max_overlap_d,mass_correction,contact_power_number";
   std::string series_header() const { return std::string(kSeriesHeader) + (particles_ ? kParticleColumns : ""); }
   static constexpr const char* kTimeUnit = "revolutions";
 
@@ -59,7 +60,7 @@ class TankScene {
   StirredTankLiquid tank_;
   std::optional<TankParticles> particles_;  // tank.solids_fraction > 0
   double liquid_mass() const { return particles_ ? particles_->liquid_mass(tank_.lattice()) : tank_.liquid_mass(); }
-  double mass0_ = 0, np_since_row_ = 0;
+  double mass0_ = 0, np_since_row_ = 0, np_contacts_since_row_ = 0;
   std::int64_t steps_since_row_ = 0;
   double max_speed_ = 0;            // of the liquid at step max_speed_step_ (the failure check's)
   std::int64_t max_speed_step_ = -1;
