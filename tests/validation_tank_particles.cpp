@@ -106,6 +106,43 @@ TEST(TankParticles, ImpellerContactSitsOnTheMarkers) {
   EXPECT_EQ(p.fz[3], 0.0);
 }
 
+// An impact: a particle at rest on a blade's face that the rotating blade moves into leaves with the
+// blade's normal speed plus kRestitution of the approach (its relative normal velocity reversed and
+// halved); one moving away from the face is left alone; the impulse's torque about the axis is added.
+TEST(TankParticles, ImpellerImpactReboundsWithTheRestitution) {
+  const TankGeometry g = small_tank();
+  const double D = g.D(), rs = g.shaft_radius_over_D * D, h = g.blade_height_over_D * D, d = 1.0;
+  ImpellerContact c{.centre = {20.0, 21.0, 11.0}, .blades = g.blades, .pitch = g.pitch_deg * M_PI / 180.0,
+                    .hub_radius = rs, .tip_radius = 0.5 * D, .chord = h, .half_thickness = 0.35, .shaft_radius = rs,
+                    .shaft_top = 8.0, .stiffness = 2.0, .hub_bottom = -0.5 * h};
+  const double omega = 0.01, r = 0.35 * D;  // a point of blade 0 (along +x at angle 0) at mid chord
+  for (int side : {+1, -1}) {
+    // blade 0's plate normal at angle 0: (0, cos pitch, -sin pitch) in (x, y, z) (the chord runs along
+    // (0, sin pitch, cos pitch)); a particle on either face, 0.01 into the contact
+    const double cp = std::cos(c.pitch), sp = std::sin(c.pitch), off = side * (0.5 * d + 0.35 - 0.01);
+    Particles p;
+    p.diameter = d, p.mass = 3.0;
+    p.resize(1, false);
+    p.x[0] = c.centre[0] + r, p.y[0] = c.centre[1] + off * cp, p.z[0] = c.centre[2] - off * sp;
+    const double n[3] = {0.0, side * cp, -side * sp}, vb[3] = {-omega * (p.y[0] - c.centre[1]), omega * r, 0.0};
+    const double vn0 = -(vb[0] * n[0] + vb[1] * n[1]);  // at rest: (v - v_b) . n
+    double torque = 0;
+    c.reflect_approach(p, 0.0, omega, &torque);
+    const double vn1 = (p.ux[0] - vb[0]) * n[0] + (p.uy[0] - vb[1]) * n[1] + (p.uz[0] - vb[2]) * n[2];
+    if (vn0 < 0) {  // the leading face: the blade moves into it
+      EXPECT_NEAR(vn1, -ImpellerContact::kRestitution * vn0, 1e-15);
+      const double rx = p.x[0] - c.centre[0], ry = p.y[0] - c.centre[1];
+      EXPECT_NEAR(torque, p.mass * (rx * p.uy[0] - ry * p.ux[0]), 1e-15);
+      EXPECT_GT(torque, 0.0);
+    } else {  // the trailing face moves away from it: untouched
+      EXPECT_EQ(p.ux[0], 0.0);
+      EXPECT_EQ(p.uy[0], 0.0);
+      EXPECT_EQ(p.uz[0], 0.0);
+      EXPECT_EQ(torque, 0.0);
+    }
+  }
+}
+
 // The suspension's step: 61 steps, a save, a load into a fresh tank and 59 more give the bytes of
 // 120 steps straight (particles in their stored order and the populations), saved after an odd step.
 // Every centre stays inside the liquid, at most the contact limit (1% d) into a wall's range, and
@@ -178,8 +215,9 @@ TEST(TankParticles, RunsAndResumesThroughTheSolver) {
   const std::string info = test::file_text(dir + "info.json");
   EXPECT_NE(info.find("\"impeller_contacts\""), std::string::npos) << info;
   EXPECT_NE(info.find("\"mass_remedy\""), std::string::npos) << info;  // physics.mass_remedy's default
-  // a head-on impact at the tip speed 0.1, t_c 10 steps, d = 0.1 x 0.4 x 20 = 0.8 cells: 0.1 x 10 / (pi 0.8)
-  EXPECT_NE(info.find("\"impact_overlap_d\": 0.3979"), std::string::npos) << info;
+  // two particles closing head-on at the tip speed 0.1, t_c 10 steps, d = 0.1 x 0.4 x 20 = 0.8 cells:
+  // 0.1 x 10 / (sqrt 2 pi 0.8)
+  EXPECT_NE(info.find("\"impact_overlap_d\": 0.2813"), std::string::npos) << info;
   EXPECT_EQ(info.find("\"particles\": 0,"), std::string::npos) << info;
   ASSERT_EQ(std::system((bin + " run " + dir + "tank.yaml --set 'tank.snapshot_revolutions=[0.2, 0.6]' --out " + dir +
                          "straight 2> /dev/null").c_str()), 0);

@@ -3,7 +3,8 @@
 // axis. The markers of the driven surface move the liquid only; without this a particle would pass
 // through a blade. F = k delta along the line from the nearest point of the surface to the centre,
 // delta = d/2 + t/2 - distance: a blade acts t = 0.7 cells thick (the markers' kernel spread,
-// coupling/driven_surface.hpp), the shaft its radius. One functor, per particle (no pairs: no order).
+// coupling/driven_surface.hpp), the shaft its radius. One functor, per particle (no pairs: no order);
+// reflect_approach resolves what the soft contact cannot stop within a step (impacts at the blade's speed).
 #pragma once
 #include <cmath>
 
@@ -24,14 +25,46 @@ struct ImpellerContact {
   // given) gets the torque about the axis the impeller exerts on the particles, sum (r x F)_z, the
   // drive torque's convention (what the impeller puts into the particles besides the liquid).
   double operator()(Particles& p, double angle, double* torque = nullptr) const {
+    double max_overlap = 0.0, t = 0.0;
+    for_each_contact(p, angle, [&](std::size_t i, double delta, const double n[3]) {
+      const double fx = stiffness * delta * n[0], fy = stiffness * delta * n[1];
+      p.fx[i] += fx, p.fy[i] += fy, p.fz[i] += stiffness * delta * n[2];
+      t += (p.x[i] - centre[0]) * fy - (p.y[i] - centre[1]) * fx;
+      max_overlap = std::fmax(max_overlap, delta);
+    });
+    if (torque) *torque = t;
+    return max_overlap / p.diameter;
+  }
+
+  // The impact: a soft contact struck at the blade's speed (v_tip ~ 0.1 lattice units) sinks v t_c / pi
+  // into it (0.32 d at t_c = 10 steps, d = Delta). After the step's velocity update, a particle in
+  // contact that still approaches the surface (moving at omega x r) has its normal relative velocity
+  // reversed and scaled by kRestitution, so it sinks at most one step's approach. Adds the impulses'
+  // torque about the axis, sum m (r x dv)_z, to torque (if given).
+  static constexpr double kRestitution = 0.5;  // wet impact at St ~ 30 (Joseph et al. 2001: e / e_dry ~ 0.5)
+  void reflect_approach(Particles& p, double angle, double omega, double* torque = nullptr) const {
+    double t = 0.0;
+    for_each_contact(p, angle, [&](std::size_t i, double, const double n[3]) {
+      const double rx = p.x[i] - centre[0], ry = p.y[i] - centre[1];
+      const double vn = (p.ux[i] + omega * ry) * n[0] + (p.uy[i] - omega * rx) * n[1] + p.uz[i] * n[2];  // v - omega x r
+      if (vn >= 0) return;
+      const double dv = -(1.0 + kRestitution) * vn;
+      p.ux[i] += dv * n[0], p.uy[i] += dv * n[1], p.uz[i] += dv * n[2];
+      t += p.mass * dv * (rx * n[1] - ry * n[0]);
+    });
+    if (torque) *torque += t;
+  }
+
+ private:
+  // f(particle, overlap, unit normal from the surface to the centre) for each blade and the hub/shaft
+  // the particle touches at the impeller's angle.
+  template <class F> void for_each_contact(const Particles& p, double angle, F&& f) const {
     const double a = 0.5 * p.diameter, reach = tip_radius + a + half_thickness;
     const double ca = std::cos(angle), sa = std::sin(angle), cp = std::cos(pitch), sp = std::sin(pitch);
-    double max_overlap = 0.0, t = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double rx = p.x[i] - centre[0], ry = p.y[i] - centre[1], rz = p.z[i] - centre[2];
       const double rho2 = rx * rx + ry * ry;
       if (rho2 > reach * reach) continue;
-      double fx = 0, fy = 0, fz = 0;
       // the hub and shaft: a solid cylinder of the shaft's radius from the blades' lowest point up to
       // the shaft's top; the push is along the line from its nearest surface point (radial on the
       // side, down under its bottom face, along the edge between), and from inside the nearer face's
@@ -50,8 +83,8 @@ struct ImpellerContact {
         const double delta = a - dist;
         if (delta > 0) {
           const double ex = rho > 1e-12 ? rx / rho : 1.0, ey = rho > 1e-12 ? ry / rho : 0.0;
-          fx += stiffness * delta * nr * ex, fy += stiffness * delta * nr * ey, fz += stiffness * delta * nz;
-          max_overlap = std::fmax(max_overlap, delta);
+          const double n[3] = {nr * ex, nr * ey, nz};
+          f(i, delta, n);
         }
       }
       if (std::abs(rz) <= 0.5 * chord + a + half_thickness) {
@@ -66,22 +99,17 @@ struct ImpellerContact {
           const double dist = std::sqrt(dr * dr + ds * ds + n * n);
           const double delta = a + half_thickness - dist;
           if (delta <= 0) continue;
-          max_overlap = std::fmax(max_overlap, delta);
           // unit vector from the plate to the centre (through the plate's normal at its face)
           double ur = dr, us = ds, un = n;
           if (dist > 1e-12) ur /= dist, us /= dist, un /= dist;
           else ur = us = 0.0, un = 1.0;
           const double vt = us * sp + un * cp, vz = us * cp - un * sp;  // back to (e_r, e_theta, z)
           const double vx = ur * er[0] + vt * et[0], vy = ur * er[1] + vt * et[1];
-          fx += stiffness * delta * (ca * vx - sa * vy), fy += stiffness * delta * (sa * vx + ca * vy);
-          fz += stiffness * delta * vz;
+          const double nw[3] = {ca * vx - sa * vy, sa * vx + ca * vy, vz};
+          f(i, delta, nw);
         }
       }
-      p.fx[i] += fx, p.fy[i] += fy, p.fz[i] += fz;
-      t += rx * fy - ry * fx;
     }
-    if (torque) *torque = t;
-    return max_overlap / p.diameter;
   }
 };
 

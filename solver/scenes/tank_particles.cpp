@@ -137,7 +137,8 @@ void TankParticles::step(StirredTankLiquid& liquid, bool keep_fields) {
   double overlap = 0;
   if (contacts_) overlap = (*contacts_)(p_, neighbours_);
   overlap = std::max(overlap, wall_contact_(p_));
-  overlap = std::max(overlap, impeller_(p_, liquid.omega() * double(liquid.steps()), &impeller_torque_));  // the forcing's angle
+  const double angle = liquid.omega() * double(liquid.steps());  // the impeller's forcing angle this step
+  overlap = std::max(overlap, impeller_(p_, angle, &impeller_torque_));
   max_overlap_since_row_ = std::max(max_overlap_since_row_, overlap);
   clock.lap(Module::contacts);
   const double none[3] = {0, 0, 0};  // no liquid body force in a walled tank
@@ -148,6 +149,8 @@ void TankParticles::step(StirredTankLiquid& liquid, bool keep_fields) {
     (*wall_lubrication_)(p_, 1.0, u0x_, u0y_, u0z_);
   }
   clock.lap(Module::lubrication);
+  impeller_.reflect_approach(p_, angle, liquid.omega(), &impeller_torque_);  // the step's velocities are final here
+  clock.lap(Module::contacts);
   coupling_.spread_drag();
   clock.lap(Module::spread_force);
   LatticeSources src;

@@ -100,8 +100,8 @@ std::string tank_units_json(const RunSpec& s, const LatticeUnits& lu) {
                             "\"impact_overlap_d\": {:.4g}",
                             u.d, lu.solids_fraction, u.g, ar, u.particle_reynolds, u.contact_stiffness, u.bed_height,
                             u.suspended_height, lu.lambda, u.bed_weight_overlap,
-                            // a head-on impact at the tip speed on the impeller (infinite mass): v / omega, omega = pi / t_c
-                            s.tank_tip_speed * s.contact_time_steps / (M_PI * u.d));
+                            // two particles closing head-on at the tip speed: v / omega, omega = sqrt(2) pi / t_c (reduced mass m/2)
+                            s.tank_tip_speed * s.contact_time_steps / (std::sqrt(2.0) * M_PI * u.d));
   }
   return fmt::format(
       "{{\"scene\": \"stirred_tank\", \"cells\": [{}, {}, {}], \"n_cells\": {}, \"particles\": {}, \"tank_side_cells\": {}, "
