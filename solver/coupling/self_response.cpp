@@ -54,14 +54,16 @@ void set_oseen_reduction_override(double g) { g_override = g; }
 
 double oseen_reduction(double re_w) {
   if (g_override >= 0) return g_override;
-  // LoneSphere.CalibrateOseenReduction at lambda = 3 d = 2.25 Delta: Re_inf 0.1, 0.5, 1.85, 5, 10. Measured
-  // in Re_lambda = 0.3, 1.5, 5.55, 15, 30; here in Re_w = Re_lambda w / lambda (w / lambda = 1.14396 there).
-  constexpr double kRe[] = {0.0, 0.34319, 1.71594, 6.34897, 17.1594, 34.3188};
+  // LoneSphere.CalibrateOseenReduction at lambda = 3 d = 2.25 Delta: Re_inf 0.1, 0.5, 1.85, 5, 10, measured
+  // in Re_lambda; Re_w = Re_lambda w / lambda with the calibration kernel's w / lambda
+  constexpr double kReLambda[] = {0.0, 0.3, 1.5, 5.55, 15.0, 30.0};
   constexpr double kG[] = {1.0, 0.972, 0.741, 0.387, 0.175, 0.092};
-  if (re_w >= kRe[5]) return kG[5] * kRe[5] / re_w;
+  static const double width_ratio = disturbance_width(2.25) / 2.25;
+  const double re = re_w / width_ratio;  // the table's Re_lambda
+  if (re >= kReLambda[5]) return kG[5] * kReLambda[5] / re;
   int i = 0;
-  while (re_w > kRe[i + 1]) ++i;
-  const double s = (re_w - kRe[i]) / (kRe[i + 1] - kRe[i]);
+  while (re > kReLambda[i + 1]) ++i;
+  const double s = (re - kReLambda[i]) / (kReLambda[i + 1] - kReLambda[i]);
   return (1 - s) * kG[i] + s * kG[i + 1];
 }
 

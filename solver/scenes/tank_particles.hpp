@@ -78,9 +78,9 @@ class TankParticles {
   const Coupling& coupling() const { return coupling_; }
   const TankSuspensionUnits& units() const { return u_; }
   const NeighbourSearch& neighbour_search() const { return neighbours_; }
-  const ModuleTimings& timings() const { return timings_; }
+  const ModuleTimings& timings() const { return timings_; }  // wall time per module (the lattice's includes the impeller)
   // torque about the axis the impeller's contacts exerted on the particles in the last step (lattice units)
-  double impeller_contact_torque() const { return impeller_torque_; }  // wall time per module (the lattice's includes the impeller)
+  double impeller_contact_torque() const { return impeller_torque_; }
   // sum phi_c rho over the liquid cells (the suspension's liquid mass)
   double liquid_mass(const Lattice& l) const;
   void save(io::H5Writer& w) const;
