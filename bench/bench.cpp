@@ -187,6 +187,32 @@ ParticleResult particle_bench(double d, double lambda, int reps, int steps) {
   return {d, lambda, stats(tc), stats(tn), double(W) * W * W};
 }
 
+// The per-size lattice entries of one thread count: fractions of the probe sampled just before, per
+// repetition; after the first thread count its speedup (ratio of medians); with --lbm-ref the plain
+// AA kernels' MLUPS at this size, and ours over them (medians).
+std::string lattice_json(const std::vector<LatticeResult>& lat, const std::vector<LatticeResult>& first_lat,
+                         const std::vector<int>& threads, std::size_t ti) {
+  std::string lat_json;
+  for (std::size_t li = 0; li < lat.size(); ++li) {
+    const auto& l = lat[li];
+    std::string speedup;
+    if (ti > 0 && li < first_lat.size())
+      speedup = fmt::format(", \"speedup_vs_{}_threads\": {{\"single_phase\": {:.3f}, \"coupled\": {:.3f}}}",
+                            threads[0], l.mlups.median / first_lat[li].mlups.median,
+                            l.coupled_mlups.median / first_lat[li].coupled_mlups.median);
+    std::string ref;
+    if (l.lbm_ref > 0)
+      ref = fmt::format(",\n     \"lbm_ref_aa_mlups\": {:.4g}, \"lbm_ref_aa_ext_mlups\": {:.4g}, "
+                        "\"fraction_of_lbm_ref_aa\": {:.3f}, \"coupled_fraction_of_lbm_ref_aa_ext\": {:.3f}",
+                        l.lbm_ref, l.lbm_ref_ext, l.mlups.median / l.lbm_ref, l.coupled_mlups.median / l.lbm_ref_ext);
+    lat_json += fmt::format("{}    {{\"cells_per_side\": {}, \"mlups\": {}, \"coupled_mlups\": {},\n"
+                            "     \"fraction_of_roofline\": {}, \"coupled_fraction_of_roofline\": {}{}{}}}",
+                            lat_json.empty() ? "" : ",\n", l.size, json(l.mlups), json(l.coupled_mlups),
+                            json(l.fraction), json(l.coupled_fraction), speedup, ref);
+  }
+  return lat_json;
+}
+
 }  // namespace
 
 std::string run(const Options& o) {
@@ -222,6 +248,21 @@ std::string run(const Options& o) {
       }
     }
     if (ti == 0) first_lat = lat;
+    const auto& mid = lat[std::min<std::size_t>(1, lat.size() - 1)];
+    const std::string probe_json = fmt::format(
+        "  {{\"threads\": {}, \"roofline_mlups\": {}, \"roofline_bytes_per_update\": 304,\n"
+        "   \"stream19_update19_mlups\": {}, \"roofline_over_stream19\": {:.3f},{}\n"
+        "   \"lattice_mlups\": {:.4g}, \"lattice_coupled_mlups\": {:.4g}, \"bytes_per_update\": {:.0f}, "
+        "\"bytes_per_update_coupled\": {:.0f},\n   \"lattice\": [\n{}\n   ],\n",
+        th, json(roof), json(roofs.stream19), roof.median / roofs.stream19.median,
+        s19 > 0 ? fmt::format(" \"stream19_program_mlups\": {:.4g}, \"roofline_over_stream19_program\": {:.3f},", s19, roof.median / s19) : "",
+        mid.mlups.median, mid.coupled_mlups.median, kLatticeBytes, kLatticeBytesCoupled,
+        lattice_json(lat, first_lat, o.threads, ti));
+    const char* sep = ti + 1 < o.threads.size() ? "," : "";
+    if (o.lattice_only) {  // the probe, the yardsticks, the sizes and the kernels' A/B: nothing else
+      out += probe_json + "   " + kernel_choice_json(o.quick ? 16 : 128, o.repetitions, o.quick ? 1 : 4) + "}" + sep + "\n";
+      continue;
+    }
     std::vector<ParticleResult> part;
     for (double d : {0.75, 1.0, 2.0})
       for (double l : {1.0, 1.5, 3.0}) {
@@ -243,29 +284,7 @@ std::string run(const Options& o) {
     const LatticeGrid box{lu.nx, lu.ny, lu.nz};
     RooflineProbe box_probe(box.n());
     const LatticeResult box_lat = lattice_bench(box, o.repetitions, o.quick ? 20 : 400, box_probe);
-    const double bytes = kLatticeBytes;                 // in place (AA): 19 read + 19 written
-    const double bytes_coupled = kLatticeBytesCoupled;  // + phi_c, previous phi_c, 3 force components
-    const auto& mid = lat[std::min<std::size_t>(1, lat.size() - 1)];
-    std::string lat_json, part_json;
-    for (std::size_t li = 0; li < lat.size(); ++li) {
-      const auto& l = lat[li];
-      // fraction of the roofline sampled just before, per repetition; speedup: ratio of medians
-      std::string speedup;
-      if (ti > 0 && li < first_lat.size())
-        speedup = fmt::format(", \"speedup_vs_{}_threads\": {{\"single_phase\": {:.3f}, \"coupled\": {:.3f}}}",
-                              o.threads[0], l.mlups.median / first_lat[li].mlups.median,
-                              l.coupled_mlups.median / first_lat[li].coupled_mlups.median);
-      // with --lbm-ref: the plain AA kernels' MLUPS at this size, and ours over them (medians)
-      std::string ref;
-      if (l.lbm_ref > 0)
-        ref = fmt::format(",\n     \"lbm_ref_aa_mlups\": {:.4g}, \"lbm_ref_aa_ext_mlups\": {:.4g}, "
-                          "\"fraction_of_lbm_ref_aa\": {:.3f}, \"coupled_fraction_of_lbm_ref_aa_ext\": {:.3f}",
-                          l.lbm_ref, l.lbm_ref_ext, l.mlups.median / l.lbm_ref, l.coupled_mlups.median / l.lbm_ref_ext);
-      lat_json += fmt::format("{}    {{\"cells_per_side\": {}, \"mlups\": {}, \"coupled_mlups\": {},\n"
-                              "     \"fraction_of_roofline\": {}, \"coupled_fraction_of_roofline\": {}{}{}}}",
-                              lat_json.empty() ? "" : ",\n", l.size, json(l.mlups), json(l.coupled_mlups),
-                              json(l.fraction), json(l.coupled_fraction), speedup, ref);
-    }
+    std::string part_json;
     for (const auto& r : part)
       part_json += fmt::format("{}    {{\"d_over_dx\": {}, \"lambda_over_d\": {}, \"stencil_cells\": {:.0f}, "
                                "\"coupling_updates_per_s\": {}, \"contacts_updates_per_s\": {}}}",
@@ -287,20 +306,13 @@ std::string run(const Options& o) {
     for (double t : scene.timings().seconds) total += t;
     for (int m = 0; m < kModules; ++m)
       modules += fmt::format("{}\"{}\": {:.4g}", m ? ", " : "", kModuleNames[m], scene.timings().seconds[m] / base_steps);
-    out += fmt::format(
-        "  {{\"threads\": {}, \"roofline_mlups\": {}, \"roofline_bytes_per_update\": 304,\n"
-        "   \"stream19_update19_mlups\": {}, \"roofline_over_stream19\": {:.3f},{}\n"
-        "   \"lattice_mlups\": {:.4g}, \"lattice_coupled_mlups\": {:.4g}, \"bytes_per_update\": {:.0f}, "
-        "\"bytes_per_update_coupled\": {:.0f},\n   \"lattice\": [\n{}\n   ],\n"
+    out += probe_json + fmt::format(
         "   \"particle_updates_per_second\": {:.4g},\n   \"particles\": [\n{}\n   ],\n"
         "   \"base_case\": {{\"seconds_per_step\": {:.4g}, \"seconds_per_d_over_u_inf\": {:.4g}, "
         "\"seconds_per_step_by_module\": {{{}}},\n     \"lattice_alone\": {{\"cells\": [{}, {}, {}], \"mlups\": {}, \"coupled_mlups\": {}, "
         "\"probe_mlups_same_cells\": {:.4g}, \"fraction_of_probe\": {}, \"coupled_fraction_of_probe\": {}}}}},\n   {}}}{}\n",
-        th, json(roof), json(roofs.stream19), roof.median / roofs.stream19.median,
-        s19 > 0 ? fmt::format(" \"stream19_program_mlups\": {:.4g}, \"roofline_over_stream19_program\": {:.3f},", s19, roof.median / s19) : "",
-        mid.mlups.median, mid.coupled_mlups.median, bytes, bytes_coupled, lat_json, combined,
-        part_json, per_step, per_step * lu.steps_per_time_unit, modules, box.nx, box.ny, box.nz, json(box_lat.mlups),
-        json(box_lat.coupled_mlups), box_probe.sample(), json(box_lat.fraction), json(box_lat.coupled_fraction), particle_extra, ti + 1 < o.threads.size() ? "," : "");
+        combined, part_json, per_step, per_step * lu.steps_per_time_unit, modules, box.nx, box.ny, box.nz, json(box_lat.mlups),
+        json(box_lat.coupled_mlups), box_probe.sample(), json(box_lat.fraction), json(box_lat.coupled_fraction), particle_extra, sep);
   }
   return out + "]\n";
 }
