@@ -203,6 +203,11 @@ inline Vec splat(double a) { return Vec{a, a, a, a, a, a, a, a}; }
 inline Vec with_prev(Vec prev, Vec cur) { return __builtin_shufflevector(prev, cur, 7, 8, 9, 10, 11, 12, 13, 14); }
 inline Vec with_next(Vec cur, Vec next) { return __builtin_shufflevector(cur, next, 1, 2, 3, 4, 5, 6, 7, 8); }
 
+// Parity 0's software prefetch distance, in doubles (16 cache lines on each stream): at 128^3, 1
+// thread, the parity-0 step ran at 1.08x with it (64-192 alike) and the parity-1 step gained nothing
+// (its loads are the probe's pattern, which the hardware prefetchers follow; performance_log.md).
+constexpr int kPrefetchAhead = 128;
+
 // kShift false: a parity-1 row (all local, no shifts), by the same code.
 template <bool kForce, bool kPhi, bool kShift = true>
 void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q], const std::int64_t wr[Q],
@@ -219,6 +224,14 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
     const int x = 8 * k;
     const std::int64_t i = row + x;
     Vec f[Q];
+    if constexpr (kShift) {  // parity 0: each stream's line kPrefetchAhead doubles on (prefetches do not fault)
+#pragma GCC unroll 19
+      for (int q = 0; q < Q; ++q) __builtin_prefetch(B[q] + x + kPrefetchAhead, 0, 3);
+      if constexpr (kPhi) __builtin_prefetch(c.phic + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.phic_prev + i + kPrefetchAhead, 0, 3);
+      if constexpr (kForce)
+        __builtin_prefetch(c.fx + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.fy + i + kPrefetchAhead, 0, 3),
+            __builtin_prefetch(c.fz + i + kPrefetchAhead, 0, 3);
+    }
 #pragma GCC unroll 19
     for (int q = 0; q < Q; ++q) {
       if (!kShift || cx[q] == 0) {
