@@ -249,7 +249,8 @@ std::string run(const Options& o) {
     }
     if (ti == 0) first_lat = lat;
     const auto& mid = lat[std::min<std::size_t>(1, lat.size() - 1)];
-    const std::string probe_json = fmt::format(
+    // this thread count's probe, yardsticks and lattice entries: the head of its object in both modes
+    const std::string head_json = fmt::format(
         "  {{\"threads\": {}, \"roofline_mlups\": {}, \"roofline_bytes_per_update\": 304,\n"
         "   \"stream19_update19_mlups\": {}, \"roofline_over_stream19\": {:.3f},{}\n"
         "   \"lattice_mlups\": {:.4g}, \"lattice_coupled_mlups\": {:.4g}, \"bytes_per_update\": {:.0f}, "
@@ -260,7 +261,7 @@ std::string run(const Options& o) {
         lattice_json(lat, first_lat, o.threads, ti));
     const char* sep = ti + 1 < o.threads.size() ? "," : "";
     if (o.lattice_only) {  // the probe, the yardsticks, the sizes and the kernels' A/B: nothing else
-      out += probe_json + "   " + kernel_choice_json(o.quick ? 16 : 128, o.repetitions, o.quick ? 1 : 4) + "}" + sep + "\n";
+      out += head_json + "   " + kernel_choice_json(o.quick ? 16 : 128, o.repetitions, o.quick ? 1 : 4) + "}" + sep + "\n";
       continue;
     }
     std::vector<ParticleResult> part;
@@ -306,7 +307,7 @@ std::string run(const Options& o) {
     for (double t : scene.timings().seconds) total += t;
     for (int m = 0; m < kModules; ++m)
       modules += fmt::format("{}\"{}\": {:.4g}", m ? ", " : "", kModuleNames[m], scene.timings().seconds[m] / base_steps);
-    out += probe_json + fmt::format(
+    out += head_json + fmt::format(
         "   \"particle_updates_per_second\": {:.4g},\n   \"particles\": [\n{}\n   ],\n"
         "   \"base_case\": {{\"seconds_per_step\": {:.4g}, \"seconds_per_d_over_u_inf\": {:.4g}, "
         "\"seconds_per_step_by_module\": {{{}}},\n     \"lattice_alone\": {{\"cells\": [{}, {}, {}], \"mlups\": {}, \"coupled_mlups\": {}, "

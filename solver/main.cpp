@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   bench->add_option("--stream19", bopt.stream19, "Path of a built stream19 (../shared/tools/lbmperf): its update-19 runs beside the roofline probe")
       ->check(CLI::ExistingFile);
-  bench->add_flag("--lattice-only", bopt.lattice_only, "Only the lattice: the roofline probe, stream19's update-19, the sizes, --lbm-ref, the row kernels' A/B (seconds, not a minute)");
+  bench->add_flag("--lattice-only", bopt.lattice_only, "Only the lattice: the roofline probe, stream19's update-19, the sizes, --lbm-ref, the row kernels' A/B (about 25 s; 45 s with --stream19 and --lbm-ref)");
   bench->add_flag("--quick", bopt.quick, "Tiny sizes and few steps (a smoke test, not a measurement)");
   auto* keys = app.add_subcommand("keys", "List every run-spec key: type, default, allowed range, unit, meaning");
 

@@ -204,7 +204,7 @@ inline Vec with_prev(Vec prev, Vec cur) { return __builtin_shufflevector(prev, c
 inline Vec with_next(Vec cur, Vec next) { return __builtin_shufflevector(cur, next, 1, 2, 3, 4, 5, 6, 7, 8); }
 
 // Parity 0's software prefetch distance, in doubles (16 cache lines on each stream): at 128^3, 1
-// thread, the parity-0 step ran at 1.08x with it (64-192 alike) and the parity-1 step gained nothing
+// thread, the parity-0 step ran at 1.08x with it (distances of 64-192 doubles alike) and the parity-1 step gained nothing
 // (its loads are the probe's pattern, which the hardware prefetchers follow; performance_log.md).
 constexpr int kPrefetchAhead = 128;
 
