@@ -691,10 +691,15 @@ bool Manager::finish(const JobResult& r, Active a) {
   for (auto& x : db_->attempts(a.run_id)) {
     c.core_seconds += x.core_seconds.value_or(0);
     c.wall_s += x.wall_s.value_or(0);
-    c.cell_updates += x.cell_updates.value_or(0);
+    c.cell_updates = std::max(c.cell_updates, x.cell_updates.value_or(0));  // each the run's count at its end
     c.peak_rss_bytes = std::max(c.peak_rss_bytes, x.peak_rss_bytes.value_or(0));
     c.attempts++;
   }
+  // The solver's own figures are cumulative over the steps the result is made of (schemas/run_dir.md):
+  // they include an orphaned attempt, whose process the manager never reaped, and count once the
+  // steps an interrupted attempt ran past its last restart file. The attempts' sum is the fallback.
+  if (prog && prog->wall_s > 0 && prog->cell_updates > 0)
+    c.core_seconds = prog->core_seconds, c.wall_s = prog->wall_s, c.cell_updates = prog->cell_updates;
   Series s = read_series((fs::path(a.dir) / "series.csv").string());
   if (auto* t = s.col(s.col("t") ? "t" : "revolutions"); t && !t->empty()) c.simulated = t->back();
   else if (prog) c.simulated = prog->t;

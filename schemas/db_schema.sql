@@ -53,7 +53,7 @@ CREATE TABLE IF NOT EXISTS attempts (
   stderr_tail TEXT,
   core_seconds REAL,                    -- user+system CPU of the solver process (wait4 rusage)
   wall_s      REAL,
-  cell_updates REAL,                    -- from progress.json of this attempt
+  cell_updates REAL,                    -- the run's cumulative count at this attempt's end (progress.json)
   peak_rss_bytes REAL
 );
 CREATE INDEX IF NOT EXISTS attempts_run ON attempts(run_id);
@@ -73,9 +73,9 @@ CREATE TABLE IF NOT EXISTS statistics (
 );
 CREATE TABLE IF NOT EXISTS cost (
   run_id        TEXT PRIMARY KEY REFERENCES runs(id),
-  core_seconds  REAL,                   -- sum over attempts
-  wall_s        REAL,
-  cell_updates  REAL,
+  core_seconds  REAL,                   -- the solver's cumulative progress.json figures (the steps of the
+  wall_s        REAL,                   --   result, every attempt's, orphaned ones included); without
+  cell_updates  REAL,                   --   them, the attempts' sums (what each attempt's process used)
   peak_rss_bytes REAL,
   simulated     REAL,                   -- d/u_inf simulated (t at the end)
   attempts      INTEGER

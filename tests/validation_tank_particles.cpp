@@ -3,6 +3,7 @@
 // the solver runs, resumes and refuses it as it does the liquid alone.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +12,7 @@
 
 #include <omp.h>
 #include <string>
+#include <vector>
 
 #include "io/h5archive.hpp"
 #include "particles/impeller_contact.hpp"
@@ -104,6 +106,63 @@ TEST(TankParticles, ImpellerContactSitsOnTheMarkers) {
   EXPECT_EQ(p.fx[2], 0.0);
   EXPECT_NEAR(p.fx[3], k * (0.5 * d + rs - 0.3), 1e-12);  // out through the nearer face, the side
   EXPECT_EQ(p.fz[3], 0.0);
+}
+
+// The impeller's overlap, d/2 (+ t/2) less the signed distance to the nearest blade, hub or shaft,
+// grows continuously from 0 wherever a particle comes in: along lines 0.01 cells apart through the
+// whole tank (vertical lines near the axis, lines along x and y across the impeller) no step changes
+// it by more than the step (a distance is 1-Lipschitz; 1e-9 for rounding). An open end of the
+// cylinder breaks this by up to d/2 + r_s at once: the shaft's top, 2 cells under the lid, let the
+// paper's tank's particles in from above (overlaps of 2.0 and 2.3 d over 40 revolutions). The shaft
+// reaches the lid: a particle under the lid, 0.3 cells off the axis, is pushed out radially.
+TEST(TankParticles, ImpellerOverlapGrowsContinuouslyThroughTheTank) {
+  const TankGeometry g = small_tank();
+  StirredTankLiquid liquid(g, kSmallRe, 0.1, 0.1);
+  const TankParticles tp(liquid, small_suspension());
+  const ImpellerContact& c = tp.impeller_contact();
+  const double d = tp.units().d, h = 0.01, lid = g.H() + 1.0, reach = c.tip_radius + 0.5 * d + 1.0;
+  auto overlaps = [&](Particles& p, double angle) {  // the largest overlap of each particle, cells
+    std::vector<double> o(p.size(), 0.0);
+    c.for_each_contact(p, angle, [&](std::size_t i, double delta, const double*, int) { o[i] = std::fmax(o[i], delta); });
+    return o;
+  };
+  auto line = [&](const double a[3], const double e[3], double length) {
+    Particles p;
+    p.diameter = d;
+    p.resize(std::size_t(length / h) + 1, false);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      p.x[i] = a[0] + i * h * e[0], p.y[i] = a[1] + i * h * e[1], p.z[i] = a[2] + i * h * e[2];
+    return p;
+  };
+  int lines = 0, touching = 0;
+  auto check = [&](Particles p, double angle) {
+    const std::vector<double> o = overlaps(p, angle);
+    ++lines, touching += *std::max_element(o.begin(), o.end()) > 0;
+    for (std::size_t i = 1; i < o.size(); ++i)
+      ASSERT_LE(std::abs(o[i] - o[i - 1]), h * (1 + 1e-9))
+          << "at (" << p.x[i] << ", " << p.y[i] << ", " << p.z[i] << "), angle " << angle << ": " << o[i - 1] << " -> " << o[i];
+  };
+  for (double angle : {0.0, 0.4, 1.3}) {
+    for (double r : {0.0, 0.15, 0.3, 0.5, 0.8, 1.1, 2.0, 4.0})
+      for (double th : {0.0, 1.0, 2.2}) {
+        const double a[3] = {c.centre[0] + r * std::cos(th), c.centre[1] + r * std::sin(th), 1.0}, up[3] = {0, 0, 1};
+        check(line(a, up, lid - 1.0), angle);
+      }
+    for (double dz = -4.0; dz <= 4.0; dz += 0.37)
+      for (double off = -reach; off <= reach; off += 0.9) {
+        const double ax[3] = {c.centre[0] - reach, c.centre[1] + off, c.centre[2] + dz}, ex[3] = {1, 0, 0};
+        const double ay[3] = {c.centre[0] + off, c.centre[1] - reach, c.centre[2] + dz}, ey[3] = {0, 1, 0};
+        check(line(ax, ex, 2 * reach), angle), check(line(ay, ey, 2 * reach), angle);
+      }
+  }
+  EXPECT_GT(touching, lines / 4);  // the lines cross the impeller: the check is not vacuous
+  Particles p;
+  p.diameter = d;
+  p.resize(1, false);
+  p.x[0] = c.centre[0] + 0.3, p.y[0] = c.centre[1], p.z[0] = lid - 0.5 * d;  // touching the lid, beside the axis
+  c(p, 0.0);
+  EXPECT_NEAR(p.fx[0], c.stiffness * (0.5 * d + c.shaft_radius - 0.3), 1e-12);
+  EXPECT_EQ(p.fz[0], 0.0);
 }
 
 // An impact: a particle at rest on a blade's face that the rotating blade moves into leaves with the

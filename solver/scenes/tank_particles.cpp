@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "io/h5archive.hpp"
 #include "parallel/work_split.hpp"
@@ -81,7 +82,7 @@ TankParticles::TankParticles(const StirredTankLiquid& liquid, const TankSuspensi
   impeller_ = ImpellerContact{.centre = {1.0 + 0.5 * W, 1.0 + 0.5 * W, 1.0 + g_.clearance_over_W * W},
                               .blades = g_.blades, .pitch = pitch, .hub_radius = rs, .tip_radius = 0.5 * D,
                               .chord = chord, .half_thickness = 0.35, .shaft_radius = rs,
-                              .shaft_top = H - g_.clearance_over_W * W - 2.0, .stiffness = k,
+                              .shaft_top = H - g_.clearance_over_W * W, .stiffness = k,  // to the lid: the shaft pierces the surface
                               .hub_bottom = blade_bottom(g_) - g_.clearance_over_W * W};  // the blades' lowest point
   p_.diameter = u_.d, p_.mass = u_.particle_mass;
 }
@@ -140,6 +141,10 @@ void TankParticles::step(StirredTankLiquid& liquid, bool keep_fields) {
   const double angle = liquid.omega() * double(liquid.steps());  // the impeller's forcing angle this step
   overlap = std::max(overlap, impeller_(p_, angle, &impeller_torque_));
   max_overlap_since_row_ = std::max(max_overlap_since_row_, overlap);
+  if (overlap > kReportedOverlap && !reported_since_row_) {  // once a row: a diagnostic, off the usual path
+    spdlog::warn("step {}: an overlap of {:.3g} d ({} d is reported): {}", step_, overlap, kReportedOverlap, deepest_contact(angle));
+    reported_since_row_ = true;
+  }
   clock.lap(Module::contacts);
   const double none[3] = {0, 0, 0};  // no liquid body force in a walled tank
   coupling_.apply_drag(p_, drag_, 1.0, none);
@@ -173,6 +178,31 @@ void TankParticles::step(StirredTankLiquid& liquid, bool keep_fields) {
   clock.lap(Module::integrate);
 }
 
+std::string TankParticles::deepest_contact(double angle) const {
+  const Particles& p = p_;
+  double deepest = 0;
+  std::string what = "none";
+  auto at = [&](std::size_t i) {
+    return fmt::format("particle {} at ({:.4g}, {:.4g}, {:.4g}) cells, velocity ({:.3g}, {:.3g}, {:.3g})", p.id[i], p.x[i],
+                       p.y[i], p.z[i], p.ux[i], p.uy[i], p.uz[i]);
+  };
+  if (contacts_)
+    for (const Pair& c : neighbours_.pairs())
+      if (p.diameter - c.dist > deepest) deepest = p.diameter - c.dist, what = at(c.i) + " with " + at(c.j);
+  static const char* kWall[6] = {"the wall x = 1", "the wall x = W + 1", "the wall y = 1", "the wall y = W + 1",
+                                 "the floor", "the lid"};
+  for (std::size_t w = 0; w < wall_contact_.planes.size(); ++w)
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (0.5 * p.diameter - wall_contact_.planes[w].distance(p, i) > deepest)
+        deepest = 0.5 * p.diameter - wall_contact_.planes[w].distance(p, i), what = at(i) + " with " + kWall[w % 6];
+  impeller_.for_each_contact(p, angle, [&](std::size_t i, double delta, const double*, int part) {
+    if (delta <= deepest) return;
+    deepest = delta;
+    what = at(i) + " with " + (part == impeller_.blades ? std::string("the hub and shaft") : fmt::format("blade {}", part));
+  });
+  return what;
+}
+
 TankParticleSample TankParticles::sample() {
   TankParticleSample s{};
   const double H = g_.H(), d = u_.d;
@@ -196,7 +226,7 @@ TankParticleSample TankParticles::sample() {
   }
   s.max_overlap_d = max_overlap_since_row_;
   s.mass_correction = mass_correction_since_row_;
-  max_overlap_since_row_ = 0, mass_correction_since_row_ = 0;
+  max_overlap_since_row_ = 0, mass_correction_since_row_ = 0, reported_since_row_ = false;
   return s;
 }
 

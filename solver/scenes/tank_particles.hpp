@@ -13,6 +13,7 @@
 #pragma once
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "coupling/coupling.hpp"
@@ -81,6 +82,13 @@ class TankParticles {
   const ModuleTimings& timings() const { return timings_; }  // wall time per module (the lattice's includes the impeller)
   // torque about the axis the impeller's contacts exerted on the particles in the last step (lattice units)
   double impeller_contact_torque() const { return impeller_torque_; }
+  const ImpellerContact& impeller_contact() const { return impeller_; }
+  // An overlap above this (of d) is logged once a row with the pair, wall or impeller part that made it:
+  // an impact's designed sink is v_tip t_c / pi (0.32 d at the paper's), which reflect_approach keeps
+  // to one step's approach (40 revolutions of the paper's tank: median 0.14 d, 95th percentile 0.19 d).
+  static constexpr double kReportedOverlap = 0.3;
+  // The deepest contact at this moment (the step's positions, the impeller at `angle`), named.
+  std::string deepest_contact(double angle) const;
   // sum phi_c rho over the liquid cells (the suspension's liquid mass)
   double liquid_mass(const Lattice& l) const;
   void save(io::H5Writer& w) const;
@@ -105,6 +113,7 @@ class TankParticles {
   ImpellerContact impeller_;
   std::vector<double> u0x_, u0y_, u0z_;
   double max_overlap_since_row_ = 0, impeller_torque_ = 0;
+  bool reported_since_row_ = false;  // an overlap above kReportedOverlap was logged in this row
   // mass remedy (the box's uniform_density): sum phi_c rho of the first step, the relative density the
   // next step adds to every cell, and what the steps since the last row added
   double mass0_ = 0, mass_correction_ = 0, mass_correction_since_row_ = 0;

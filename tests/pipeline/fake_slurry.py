@@ -149,6 +149,7 @@ def main(argv):
             print(f"slurry: {out} holds an earlier run; use `slurry resume {out}`", file=sys.stderr)
             return 4
         start_step = 0
+        wall_before = core_before = 0.0
     elif cmd == "resume":
         out = rest[0]
         try:
@@ -163,6 +164,9 @@ def main(argv):
             print("slurry: no restart file", file=sys.stderr)
             return 4
         start_step = int(files[-1].split("_")[1].split(".")[0])
+        with open(os.path.join(rdir, files[-1])) as f:  # the cost so far, as the solver's restart file holds it
+            kv = dict(l.split("=", 1) for l in f.read().split() if "=" in l)
+        wall_before, core_before = float(kv.get("wall", 0)), float(kv.get("core", 0))
     else:
         return 1
     with open(os.path.join(out, "invocations.log"), "a") as f:
@@ -197,21 +201,23 @@ def main(argv):
     t0 = time.time()
     state = {"step": start_step}
 
-    def progress(st, msg=""):
+    def progress(st, msg=""):  # wall_s, core_seconds, cell_updates cumulative over attempts, as the solver's
         wall = time.time() - t0
         done = state["step"] - start_step
         rate = done / wall if wall > 0 else 0
         atomic_write(os.path.join(out, "progress.json"), json.dumps({
             "state": st, "step": state["step"], "total_steps": total, "t": state["step"] / STEPS_PER_SAMPLE * dt,
             "t_end": total / STEPS_PER_SAMPLE * dt, "mlups": rate * 1e-3, "steps_per_s": rate,
-            "eta_s": (total - state["step"]) / rate if rate > 0 else 0, "wall_s": wall,
-            "core_seconds": wall, "cell_updates": done * 1000.0, "peak_rss_bytes": 1e7, "threads": 1,
+            "eta_s": (total - state["step"]) / rate if rate > 0 else 0, "wall_s": wall_before + wall,
+            "core_seconds": core_before + wall, "cell_updates": state["step"] * 1000.0, "peak_rss_bytes": 1e7, "threads": 1,
             "message": msg}))
 
     def restart():
         rdir = os.path.join(out, "restart")
         os.makedirs(rdir, exist_ok=True)
-        atomic_write(os.path.join(rdir, f"restart_{state['step']}.h5"), f"step={state['step']}\n")
+        w = time.time() - t0
+        atomic_write(os.path.join(rdir, f"restart_{state['step']}.h5"),
+                     f"step={state['step']}\nwall={wall_before + w}\ncore={core_before + w}\n")
         files = sorted(os.listdir(rdir), key=lambda f: int(f.split("_")[1].split(".")[0]) if f.endswith(".h5") else -1)
         for old in [f for f in files if f.endswith(".h5")][:-3]:
             os.remove(os.path.join(rdir, old))

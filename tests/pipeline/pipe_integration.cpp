@@ -312,9 +312,15 @@ TEST(Pipeline, SigkillOfTheManagerLosesNothingAndRunsResume) {
     for (auto& id : in_flight) EXPECT_EQ(db.run(id)->state, "running");  // stale lease left behind
   }
   EXPECT_EQ(c.run("status kill > status.txt"), kRunsFailed);  // any command finds the orphans
+  std::map<std::string, double> orphan_wall;  // what the orphaned solvers had run, stopped by the recovery
   {
     Db db(c.db());
-    for (auto& id : in_flight) EXPECT_EQ(db.run(id)->state, "interrupted");
+    for (auto& id : in_flight) {
+      EXPECT_EQ(db.run(id)->state, "interrupted");
+      auto p = read_progress(db.run(id)->dir + "/progress.json");
+      ASSERT_TRUE(p) << id;
+      orphan_wall[id] = p->wall_s;
+    }
   }
   ASSERT_EQ(c.run("submit spec.yaml -j 2 --progress-every 0"), 0);
   expect_complete_without_restart_from_scratch(c, 4);
@@ -325,6 +331,17 @@ TEST(Pipeline, SigkillOfTheManagerLosesNothingAndRunsResume) {
     EXPECT_EQ(at[0].outcome, "interrupted");
     EXPECT_EQ(at[1].command, "resume");
     EXPECT_EQ(count_lines_starting(db.run(id)->dir + "/invocations.log", "resume "), 1);
+    // The orphaned attempt's process was never reaped, so its cost is only in the solver's cumulative
+    // figures: the run's cost is those (the orphan's time included, the steps counted once), not the
+    // second attempt's alone.
+    auto p = read_progress(db.run(id)->dir + "/progress.json");
+    auto cost = db.cost(id);
+    ASSERT_TRUE(p && cost) << id;
+    EXPECT_GT(orphan_wall[id], 0.0) << id;
+    EXPECT_GT(p->wall_s, orphan_wall[id]) << id;
+    EXPECT_DOUBLE_EQ(cost->wall_s, p->wall_s) << id;
+    EXPECT_DOUBLE_EQ(cost->core_seconds, p->core_seconds) << id;
+    EXPECT_DOUBLE_EQ(cost->cell_updates, p->cell_updates) << id;
   }
 }
 
