@@ -42,7 +42,8 @@ constexpr double kSmallRe = 422.0;
 // marker plus (d/2 + t/2 - e) along the plate's normal, the normal taken from the markers themselves
 // (the cross product of neighbours along the span and the chord), feels k e along that normal, at
 // any impeller angle (rotated as the markers are); past the blade tip by more than d/2 + t/2 it
-// feels nothing; at the shaft it is pushed radially by k e. The torque the contact reports is the
+// feels nothing; at the shaft it is pushed radially by k e (each contact names its part, as the
+// overlap warning does: the blade's index, or `blades` for the hub and shaft). The torque the contact reports is the
 // force's about the axis, positive where the blade pushes the particle along the rotation.
 TEST(TankParticles, ImpellerContactSitsOnTheMarkers) {
   const TankGeometry g = small_tank();
@@ -76,6 +77,9 @@ TEST(TankParticles, ImpellerContactSitsOnTheMarkers) {
         double torque = 0;
         const double overlap = c(p, angle, &torque);
         EXPECT_NEAR(overlap, e / d, 1e-12);
+        std::vector<int> parts;  // the part the overlap warning names: this blade alone
+        c.for_each_contact(p, angle, [&](std::size_t, double, const double*, int part) { parts.push_back(part); });
+        EXPECT_EQ(parts, std::vector<int>{blade});
         // the torque about the axis on the particle: (r x F)_z, positive on the face that leads the rotation
         const double rx = p.x[0] - c.centre[0], ry = p.y[0] - c.centre[1];
         EXPECT_NEAR(torque, rx * p.fy[0] - ry * p.fx[0], 1e-12);
@@ -94,6 +98,9 @@ TEST(TankParticles, ImpellerContactSitsOnTheMarkers) {
   p.x[2] = c.centre[0] + 0.3, p.y[2] = c.centre[1], p.z[2] = c.centre[2] + zb - 0.5 * d + e;  // under the hub
   p.x[3] = c.centre[0] + 0.3, p.y[3] = c.centre[1], p.z[3] = c.centre[2] + 3.0;  // inside the shaft, above the blades' reach
   c(p, 0.0);
+  std::vector<int> shaft_parts;  // the shaft, the hub's face and the inside are the part `blades`
+  c.for_each_contact(p, 0.0, [&](std::size_t i, double, const double*, int part) { if (i > 0) shaft_parts.push_back(part); });
+  EXPECT_EQ(shaft_parts, std::vector<int>(3, g.blades));
   EXPECT_EQ(p.fx[0], 0.0);
   EXPECT_EQ(p.fy[0], 0.0);
   EXPECT_EQ(p.fz[0], 0.0);
