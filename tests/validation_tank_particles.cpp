@@ -264,6 +264,45 @@ TEST(TankParticles, SuspensionResumesAndStaysInTheTank) {
   EXPECT_LT(std::abs(drift), 0.05 * std::abs(drift_off));
 }
 
+// The overlap warning's diagnosis: a tank resumed from a file in which one particle sits 0.4 d from
+// another (an overlap of 0.6 d, twice the reported 0.3 d) names that pair after a step, by the
+// particles' ids, with their positions, and the row's largest overlap is above the reported one.
+TEST(TankParticles, DeepestContactNamesThePair) {
+  const TankGeometry g = small_tank();
+  StirredTankLiquid l1(g, kSmallRe, 0.1, 0.1);
+  TankParticles p1(l1, small_suspension());
+  p1.initialise();
+  const Particles& p = p1.particles();
+  const double d = p.diameter;
+  std::vector<double> x = p.x, y = p.y, z = p.z;
+  const std::size_t a = 0, b = 1;  // b put 0.4 d from a along +x
+  x[b] = x[a] + 0.4 * d, y[b] = y[a], z[b] = z[a];
+  const std::string path = ::testing::TempDir() + "tank_deepest.h5";
+  {
+    io::H5Writer w(path, "slurry-test-tank", 1);
+    l1.save(w);
+    w.put("px", x), w.put("py", y), w.put("pz", z);
+    w.put("pux", p.ux), w.put("puy", p.uy), w.put("puz", p.uz);
+    w.put_i64("pid", p.id);
+    w.put("liquid_fraction_prev", p1.coupling().liquid_fraction_prev());
+    w.put("particle_accumulators", {0.0});
+    w.commit();
+  }
+  StirredTankLiquid l2(g, kSmallRe, 0.1, 0.1);
+  TankParticles p2(l2, small_suspension());
+  {
+    const io::H5Reader r(path, "slurry-test-tank", 1);
+    l2.load(r), p2.load(r, l2);
+  }
+  p2.step(l2, true);
+  const std::string what = p2.deepest_contact(l2.omega() * double(l2.steps()));
+  const std::string ia = "particle " + std::to_string(p.id[a]) + " at", ib = "particle " + std::to_string(p.id[b]) + " at";
+  EXPECT_NE(what.find(ia), std::string::npos) << what;
+  EXPECT_NE(what.find(ib), std::string::npos) << what;
+  EXPECT_NE(what.find(" with particle "), std::string::npos) << what;
+  EXPECT_GT(p2.sample().max_overlap_d, TankParticles::kReportedOverlap);
+}
+
 // Through the solver: slurry info names the particle count, the modules and the impact overlap, a run writes the
 // particle columns and the snapshots of tank.snapshot_revolutions, a run stopped at half a revolution and resumed gives the straight series byte for
 // byte, and a particle diameter outside 0.75-2 cells or a list of revolutions that does not increase
