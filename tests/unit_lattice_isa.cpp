@@ -2,7 +2,7 @@
 // same bytes: populations, fields and sums after odd and even step counts, single phase and with every
 // source, on grids whose rows fill whole vectors (nx = 8 K: AVX-512's aligned rows, one block a row
 // at nx 8) and on ones that leave a remainder (nx 13), and with
-// the kernels mixed per parity as the default runs them; and with the Smagorinsky model. Skipped where the CPU has no AVX-512.
+// the kernels mixed per parity as the default runs them; with the Smagorinsky model; and walled. Skipped where the CPU has no AVX-512.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lattice/lattice.hpp"
+#include "lattice/walls.hpp"
 
 using namespace slurry;
 using K = Lattice::Kernels;
@@ -38,9 +39,15 @@ struct StepResult {
   LatticeSums sums;
 };
 
-StepResult run(LatticeGrid g, K p0, K p1, int steps, bool sources, bool phi, double smagorinsky = 0.0) {
+StepResult run(LatticeGrid g, K p0, K p1, int steps, bool sources, bool phi, double smagorinsky = 0.0, bool walls = false) {
   Lattice lat(g, 0.53, 0.1875);
   lat.select_kernels(p0, p1);
+  if (walls) {  // the tank's: no-slip on x and y and the floor, free-slip lid (the mass source's mirror image at each)
+    BoxWalls w;
+    for (int a = 0; a < 3; ++a) w.low[a] = w.high[a] = WallKind::no_slip;
+    w.high[2] = WallKind::free_slip;
+    lat.set_walls(w);
+  }
   lat.set_smagorinsky(smagorinsky);
   const Fields fields(g.n());
   std::vector<double> r(g.n()), a(g.n()), b(g.n(), 0.0), c(g.n());
@@ -89,6 +96,14 @@ TEST_P(LatticeIsa, EverySourceSameBytes) {
     expect_same_bytes(run(GetParam(), K::avx2, K::avx2, steps, true, false),
                       run(GetParam(), K::avx512, K::avx2, steps, true, false));
   }
+}
+
+// Walls on every axis (the phi_c gradient's mirror images at the rows' ends and the y, z walls).
+TEST_P(LatticeIsa, WalledSameBytes) {
+  if (GetParam().nx < 3 || GetParam().ny < 3 || GetParam().nz < 3) GTEST_SKIP() << "a walled axis needs 3 planes";
+  for (int steps : {1, 2, 7})
+    expect_same_bytes(run(GetParam(), K::avx2, K::avx2, steps, true, true, 0.0, true),
+                      run(GetParam(), K::avx512, K::avx512, steps, true, true, 0.0, true));
 }
 
 TEST_P(LatticeIsa, StateDiffersFromInitial) {  // the runs above compare something that moves

@@ -219,7 +219,7 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
   double* C[Q];  // and as it writes it: C[q][x + c_x]
   for (int q = 0; q < Q; ++q) B[q] = A + rd[q] + (kShift ? cx[q] : 0), C[q] = A + wr[q] - (kShift ? cx[q] : 0);
   const int K = nx / 8;
-  Vec held[Q], first[Q];
+  Vec held[Q], first[Q], phi_before;  // phi_before: the previous block's phi_c (its lane 7 is x - 1's)
   for (int k = 0; k < K; ++k) {
     const int x = 8 * k;
     const std::int64_t i = row + x;
@@ -253,7 +253,12 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
     Vec S = splat(0.0);
     if constexpr (kPhi) {
       const Vec p = vload(c.phic + i);
-      const Vec gx = 0.5 * (vload(phix + x + 2) - vload(phix + x));
+      // phi_c at x - 1 and x + 1: the row's own blocks shifted in registers, as the streams are; the
+      // first and last blocks read the ghost copy (the periodic wrap, or a wall's mirror image)
+      const Vec left = k == 0 ? vload(phix + x) : with_prev(phi_before, p);
+      const Vec right = k + 1 == K ? vload(phix + x + 2) : with_next(p, vload(c.phic + i + 8));
+      phi_before = p;
+      const Vec gx = 0.5 * (right - left);
       const Vec gy = 0.5 * (vload(c.phic + ryp + x) - vload(c.phic + rym + x));
       const Vec gz = 0.5 * (vload(c.phic + rzp + x) - vload(c.phic + rzm + x));
       const Vec dt = p - vload(c.phic_prev + i);
