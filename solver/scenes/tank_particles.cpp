@@ -82,7 +82,7 @@ TankParticles::TankParticles(const StirredTankLiquid& liquid, const TankSuspensi
   impeller_ = ImpellerContact{.centre = {1.0 + 0.5 * W, 1.0 + 0.5 * W, 1.0 + g_.clearance_over_W * W},
                               .blades = g_.blades, .pitch = pitch, .hub_radius = rs, .tip_radius = 0.5 * D,
                               .chord = chord, .half_thickness = 0.35, .shaft_radius = rs,
-                              .shaft_top = H - g_.clearance_over_W * W, .stiffness = k,  // to the lid: the shaft pierces the surface
+                              .shaft_top = H - g_.clearance_over_W * W, .stiffness = k,  // the lid, H + 1, over the centre
                               .hub_bottom = blade_bottom(g_) - g_.clearance_over_W * W};  // the blades' lowest point
   p_.diameter = u_.d, p_.mass = u_.particle_mass;
 }
@@ -106,13 +106,17 @@ void TankParticles::initialise() {
   step_ = 0;
 }
 
+std::string TankParticles::describe(std::size_t k) const {
+  return fmt::format("particle {} at ({:.4g}, {:.4g}, {:.4g}) cells, velocity ({:.3g}, {:.3g}, {:.3g})", p_.id[k], p_.x[k],
+                     p_.y[k], p_.z[k], p_.ux[k], p_.uy[k], p_.uz[k]);
+}
+
 std::string TankParticles::escaped() const {
   const double lo = 0.5, hx = grid_.nx + 0.5, hy = grid_.ny + 0.5, hz = grid_.nz + 0.5;  // half a cell past the walls
   for (std::size_t k = 0; k < p_.size(); ++k)
     if (!(p_.x[k] > lo && p_.x[k] < hx && p_.y[k] > lo && p_.y[k] < hy && p_.z[k] > lo && p_.z[k] < hz) ||
         !std::isfinite(p_.ux[k] + p_.uy[k] + p_.uz[k]))
-      return fmt::format("particle {} at ({:.4g}, {:.4g}, {:.4g}) cells, velocity ({:.3g}, {:.3g}, {:.3g}): outside the "
-                         "tank or not finite", p_.id[k], p_.x[k], p_.y[k], p_.z[k], p_.ux[k], p_.uy[k], p_.uz[k]);
+      return describe(k) + ": outside the tank or not finite";
   return "";
 }
 
@@ -182,23 +186,17 @@ std::string TankParticles::deepest_contact(double angle) const {
   const Particles& p = p_;
   double deepest = 0;
   std::string what = "none";
-  auto at = [&](std::size_t i) {
-    return fmt::format("particle {} at ({:.4g}, {:.4g}, {:.4g}) cells, velocity ({:.3g}, {:.3g}, {:.3g})", p.id[i], p.x[i],
-                       p.y[i], p.z[i], p.ux[i], p.uy[i], p.uz[i]);
-  };
   if (contacts_)
     for (const Pair& c : neighbours_.pairs())
-      if (p.diameter - c.dist > deepest) deepest = p.diameter - c.dist, what = at(c.i) + " with " + at(c.j);
-  static const char* kWall[6] = {"the wall x = 1", "the wall x = W + 1", "the wall y = 1", "the wall y = W + 1",
-                                 "the floor", "the lid"};
-  for (std::size_t w = 0; w < wall_contact_.planes.size(); ++w)
+      if (const double delta = p.diameter - c.dist; delta > deepest) deepest = delta, what = describe(c.i) + " with " + describe(c.j);
+  for (const WallPlane& w : wall_contact_.planes)
     for (std::size_t i = 0; i < p.size(); ++i)
-      if (0.5 * p.diameter - wall_contact_.planes[w].distance(p, i) > deepest)
-        deepest = 0.5 * p.diameter - wall_contact_.planes[w].distance(p, i), what = at(i) + " with " + kWall[w % 6];
+      if (const double delta = 0.5 * p.diameter - w.distance(p, i); delta > deepest)
+        deepest = delta, what = describe(i) + fmt::format(" with the wall {} = {}", "xyz"[w.axis], w.position);
   impeller_.for_each_contact(p, angle, [&](std::size_t i, double delta, const double*, int part) {
     if (delta <= deepest) return;
     deepest = delta;
-    what = at(i) + " with " + (part == impeller_.blades ? std::string("the hub and shaft") : fmt::format("blade {}", part));
+    what = describe(i) + " with " + (part == impeller_.blades ? std::string("the hub and shaft") : fmt::format("blade {}", part));
   });
   return what;
 }

@@ -97,6 +97,7 @@ class TankParticles {
 
  private:
   void set_search_box();  // Particles::box of the neighbour search and the spatial sort
+  std::string describe(std::size_t k) const;  // "particle <id> at (x, y, z) cells, velocity (...)"
   TankSuspensionParameters s_;
   TankGeometry g_;
   TankSuspensionUnits u_;
