@@ -1,6 +1,8 @@
 // The lattice step's row kernels built for AVX-512 (lattice_rows.inc, the same source as the
 // baseline's): only the code of lattice_rows.inc takes the target; the headers are included before
 // it, so no inline function of theirs is emitted with AVX-512 instructions for the rest of the program.
+#include <immintrin.h>  // _mm512_fmadd_pd (always inline: nothing of it is emitted outside the target)
+
 #include <algorithm>
 #include <cstdint>
 #include <vector>

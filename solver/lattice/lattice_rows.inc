@@ -1,8 +1,9 @@
 // The lattice step's row kernels (lattice.cpp): included by exactly two translation units, lattice.cpp
 // (the build's baseline, x86-64-v3: AVX2) and lattice_avx512.cpp (the same source for AVX-512,
 // 512-bit vectors), each defining SLURRY_PLANES as the name of its entry. Everything else here has
-// internal linkage, so the two copies never mix. The arithmetic is written out (no FMA contraction,
-// no reassociation, fixed lanes in the sums), so both give the same bytes (unit_lattice_isa).
+// internal linkage, so the two copies never mix. The arithmetic is written out (fused multiply-adds
+// only where written, no contraction or reassociation, fixed lanes in the sums), so both give the
+// same bytes (unit_lattice_isa).
 #include <algorithm>
 #include <cmath>
 
@@ -44,6 +45,9 @@ void end_offsets(const LatticeGrid& g, int x, const std::int64_t rd_row[Q], cons
     wr[q] = wr_row[q] - cx[q] + wrap(x + cx[q], g.nx) - x;
   }
 }
+
+// a b + c rounded once (IEEE fma): the same bytes in both builds, vectorised or not.
+inline double fmadd(double a, double b, double c) { return std::fma(a, b, c); }
 
 // Density and momentum of the 19 populations.
 template <class T>  // double, or a vector of them (Vec): the same expressions per lane
@@ -129,52 +133,54 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
     if constexpr (kPhi) dm = mcorr * r0, r0 += dm;
     double Fx = bx, Fy = by, Fz = bz;
     if constexpr (kForce) Fx += fxp[i], Fy += fyp[i], Fz += fzp[i];
-    const double inv = 1.0 / r0;
-    const double ux = (jx + 0.5 * Fx) * inv, uy = (jy + 0.5 * Fy) * inv, uz = (jz + 0.5 * Fz) * inv;
-    double S = 0.0;  // mass source of eq. 3 per time step: -(rho/phi_c)(d phi_c/dt + u . grad phi_c)
+    // 1/r0, and with the mass source r0/phi_c: one division, 1/(r0 phi_c), gives both
+    double inv, rop = 0.0, p = 1.0;
     if constexpr (kPhi) {
-      const double p = phic[i];
-      const double gx = 0.5 * (phix[x + 2] - phix[x]);
-      const double gy = 0.5 * (phic[ryp + x] - phic[rym + x]);
-      const double gz = 0.5 * (phic[rzp + x] - phic[rzm + x]);
-      const double dt = p - phic_prev[i];
-      S = -(r0 / p) * (dt + ux * gx + uy * gy + uz * gz);
+      p = phic[i];
+      const double r = 1.0 / (r0 * p);
+      inv = p * r, rop = (r0 * r0) * r;
+    } else {
+      inv = 1.0 / r0;
     }
-    const double rho = kPhi ? r0 + 0.5 * S : r0;
+    const double ux = fmadd(0.5, Fx, jx) * inv, uy = fmadd(0.5, Fy, jy) * inv, uz = fmadd(0.5, Fz, jz) * inv;
+    double S = 0.0;  // mass source of eq. 3 per time step: -(rho/phi_c)(d phi_c/dt + u . grad phi_c)
+    if constexpr (kPhi) {  // grad phi_c by central differences: 0.5 (phi_c(+1) - phi_c(-1)) per axis
+      const double dx = phix[x + 2] - phix[x], dy = phic[ryp + x] - phic[rym + x], dz = phic[rzp + x] - phic[rzm + x];
+      const double ug = fmadd(ux, dx, fmadd(uy, dy, uz * dz));  // 2 u . grad phi_c
+      S = -rop * fmadd(0.5, ug, p - phic_prev[i]);
+    }
+    const double rho = kPhi ? fmadd(0.5, S, r0) : r0;
     double op = op0, om = om0, kp = kp0, km = km0;
     if constexpr (kSgs) smagorinsky_rates(f, dm, rho, ux, uy, uz, Fx, Fy, Fz, c, op, om, kp, km);
     const double usq = ux * ux + uy * uy + uz * uz;
     const double uF = ux * Fx + uy * Fy + uz * Fz;
     const double base = rho * (1.0 - 1.5 * usq);  // rho (1 - u^2 / (2 cs^2))
     const double se0 = kPhi ? S - 3.0 * uF : -(3.0 * uF);  // even Guo part + source, without w_q, c terms
-    // rest population: no odd part
-    const double f0 = kPhi ? f[0] + w[0] * dm : f[0];
-    A[wr[0] + x] = f0 - op * (f0 - w[0] * base) + kp * (w[0] * se0);
-    // The 9 pairs (q, q + 1) = (q, opposite q). With f^+- = (f_q +- f_qb)/2, per pair:
-    //   even = kp w (se0 + 9 cu cF) - op (f^+ - w (base + 4.5 rho cu^2))
-    //   odd  = km w (3 cF + 3 S cu) - om (f^- - 3 w rho cu)
-    // regrouped by powers of cu, with the per-cell factors of the two weight groups (1/18, 1/36)
-    // computed once: even = E + cu (a cF + b cu) - (op/2)(f_q + f_qb), odd = cc cF + d cu - (om/2)(f_q - f_qb).
-    // The same scheme; the rounding differs from the unregrouped form by a few ulps.
-    const double even0 = kp * se0 + op * base;
+    // The collision (TRT, Guo forcing, the source) per pair (q, qb = q + 1 = opposite q), f^+- = (f_q +- f_qb)/2:
+    //   f*_q = f_q - op (f^+ - w (base + 4.5 rho cu^2)) + kp w (se0 + 9 cu cF)      (even part)
+    //              - om (f^- - 3 w rho cu) + km w (3 cF + 3 S cu)                   (odd part)
+    // written as f*_q = al f_q + be f_qb + T1 + T2 and f*_qb = al f_qb + be f_q + T1 - T2 with
+    // al = 1 - (op + om)/2, be = (om - op)/2, T1 = w G + cu (a cF + b cu), T2 = cc cF + d cu, and the
+    // remedy's mass w_q dm folded into G (it enters as (al + be) w dm = (1 - op) w dm), in fused
+    // multiply-adds. The rest population has no odd part: f*_0 = (1 - op) f_0 + w_0 G.
+    const double G = kPhi ? (kp * se0 + op * base) + (1.0 - op) * dm : kp * se0 + op * base;
+    A[wr[0] + x] = fmadd(1.0 - op, f[0], w[0] * G);
     const double odd_u = kPhi ? km * S + om * rho : om * rho;
     double E[2], a[2], b[2], cc[2], d[2];
     for (int k = 0; k < 2; ++k) {
       const double wk = w[k == 0 ? 1 : 7];
-      E[k] = wk * even0, a[k] = 9.0 * kp * wk, b[k] = (4.5 * op * wk) * rho;
+      E[k] = wk * G, a[k] = 9.0 * kp * wk, b[k] = (4.5 * op * wk) * rho;
       cc[k] = 3.0 * km * wk, d[k] = (3.0 * wk) * odd_u;
     }
-    const double hp = 0.5 * op, hm = 0.5 * om;
+    const double al = 1.0 - 0.5 * (op + om), be = 0.5 * (om - op);
 #pragma GCC unroll 9
     for (int q = 1; q < Q; q += 2) {
       const int k = q < 7 ? 0 : 1;
       const double cu = cdot(q, ux, uy, uz), cF = cdot(q, Fx, Fy, Fz);
-      double fa = A[rd[q] + x], fb = A[rd[q + 1] + x];  // read again, not kept from above: fewer spills
-      if constexpr (kPhi) fa += w[q] * dm, fb += w[q] * dm;
-      const double even = E[k] + cu * (a[k] * cF + b[k] * cu) - hp * (fa + fb);
-      const double odd = cc[k] * cF + d[k] * cu - hm * (fa - fb);
-      A[wr[q] + x] = fa + even + odd;
-      A[wr[q + 1] + x] = fb + even - odd;
+      const double t1 = fmadd(cu, fmadd(a[k], cF, b[k] * cu), E[k]), t2 = fmadd(cc[k], cF, d[k] * cu);
+      const double fa = A[rd[q] + x], fb = A[rd[q + 1] + x];  // read again, not kept from above: fewer spills
+      A[wr[q] + x] = fmadd(al, fa, fmadd(be, fb, t1 + t2));
+      A[wr[q + 1] + x] = fmadd(al, fb, fmadd(be, fa, t1 - t2));
     }
     if constexpr (kPhi) src_out[x] = S;
     rho_out[x] = rho;
@@ -200,6 +206,7 @@ inline Vec vload(const double* p) {
 }
 inline void vstore(double* p, Vec v) { __builtin_memcpy(p, &v, sizeof v); }
 inline Vec splat(double a) { return Vec{a, a, a, a, a, a, a, a}; }
+inline Vec fmadd(Vec a, Vec b, Vec c) { return Vec(_mm512_fmadd_pd(__m512d(a), __m512d(b), __m512d(c))); }
 inline Vec with_prev(Vec prev, Vec cur) { return __builtin_shufflevector(prev, cur, 7, 8, 9, 10, 11, 12, 13, 14); }
 inline Vec with_next(Vec cur, Vec next) { return __builtin_shufflevector(cur, next, 1, 2, 3, 4, 5, 6, 7, 8); }
 
@@ -248,50 +255,51 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
     if constexpr (kPhi) dm = mcorr * r0, r0 += dm;
     Vec Fx = splat(c.body[0]), Fy = splat(c.body[1]), Fz = splat(c.body[2]);
     if constexpr (kForce) Fx += vload(c.fx + i), Fy += vload(c.fy + i), Fz += vload(c.fz + i);
-    const Vec inv = 1.0 / r0;
-    const Vec ux = (jx + 0.5 * Fx) * inv, uy = (jy + 0.5 * Fy) * inv, uz = (jz + 0.5 * Fz) * inv;
+    Vec inv, rop = splat(0.0), p = splat(1.0);
+    if constexpr (kPhi) {
+      p = vload(c.phic + i);
+      const Vec r = 1.0 / (r0 * p);
+      inv = p * r, rop = (r0 * r0) * r;
+    } else {
+      inv = 1.0 / r0;
+    }
+    const Vec ux = fmadd(splat(0.5), Fx, jx) * inv, uy = fmadd(splat(0.5), Fy, jy) * inv, uz = fmadd(splat(0.5), Fz, jz) * inv;
     Vec S = splat(0.0);
     if constexpr (kPhi) {
-      const Vec p = vload(c.phic + i);
       // phi_c at x - 1 and x + 1: the row's own blocks shifted in registers, as the streams are; the
       // first and last blocks read the ghost copy (the periodic wrap, or a wall's mirror image)
       const Vec left = k == 0 ? vload(phix + x) : with_prev(phi_before, p);
       const Vec right = k + 1 == K ? vload(phix + x + 2) : with_next(p, vload(c.phic + i + 8));
       phi_before = p;
-      const Vec gx = 0.5 * (right - left);
-      const Vec gy = 0.5 * (vload(c.phic + ryp + x) - vload(c.phic + rym + x));
-      const Vec gz = 0.5 * (vload(c.phic + rzp + x) - vload(c.phic + rzm + x));
-      const Vec dt = p - vload(c.phic_prev + i);
-      S = -(r0 / p) * (dt + ux * gx + uy * gy + uz * gz);
+      const Vec dx = right - left, dy = vload(c.phic + ryp + x) - vload(c.phic + rym + x);
+      const Vec dz = vload(c.phic + rzp + x) - vload(c.phic + rzm + x);
+      const Vec ug = fmadd(ux, dx, fmadd(uy, dy, uz * dz));
+      S = -rop * fmadd(splat(0.5), ug, p - vload(c.phic_prev + i));
     }
-    const Vec rho = kPhi ? r0 + 0.5 * S : r0;
+    const Vec rho = kPhi ? fmadd(splat(0.5), S, r0) : r0;
     const Vec usq = ux * ux + uy * uy + uz * uz;
     const Vec uF = ux * Fx + uy * Fy + uz * Fz;
     const Vec base = rho * (1.0 - 1.5 * usq);
     const Vec se0 = kPhi ? S - 3.0 * uF : -(3.0 * uF);
-    Vec out[Q];
-    const Vec f0 = kPhi ? f[0] + w[0] * dm : f[0];
-    out[0] = f0 - op * (f0 - w[0] * base) + kp * (w[0] * se0);
-    const Vec even0 = kp * se0 + op * base;
+    Vec out[Q];  // `collide`'s form of the collision, lane by lane
+    const Vec G = kPhi ? (kp * se0 + op * base) + (1.0 - op) * dm : kp * se0 + op * base;
+    out[0] = fmadd(splat(1.0 - op), f[0], w[0] * G);
     const Vec odd_u = kPhi ? km * S + om * rho : om * rho;
     Vec E[2], b[2], d[2];
     double a[2], cc[2];
     for (int g = 0; g < 2; ++g) {
       const double wk = w[g == 0 ? 1 : 7];
-      E[g] = wk * even0, a[g] = 9.0 * kp * wk, b[g] = (4.5 * op * wk) * rho;
+      E[g] = wk * G, a[g] = 9.0 * kp * wk, b[g] = (4.5 * op * wk) * rho;
       cc[g] = 3.0 * km * wk, d[g] = (3.0 * wk) * odd_u;
     }
-    const double hp = 0.5 * op, hm = 0.5 * om;
+    const Vec al = splat(1.0 - 0.5 * (op + om)), be = splat(0.5 * (om - op));
 #pragma GCC unroll 9
     for (int q = 1; q < Q; q += 2) {
       const int g = q < 7 ? 0 : 1;
       const Vec cu = cdot(q, ux, uy, uz), cF = cdot(q, Fx, Fy, Fz);
-      Vec fa = f[q], fb = f[q + 1];
-      if constexpr (kPhi) fa += w[q] * dm, fb += w[q] * dm;
-      const Vec even = E[g] + cu * (a[g] * cF + b[g] * cu) - hp * (fa + fb);
-      const Vec odd = cc[g] * cF + d[g] * cu - hm * (fa - fb);
-      out[q] = fa + even + odd;
-      out[q + 1] = fb + even - odd;
+      const Vec t1 = fmadd(cu, fmadd(splat(a[g]), cF, b[g] * cu), E[g]), t2 = fmadd(splat(cc[g]), cF, d[g] * cu);
+      out[q] = fmadd(al, f[q], fmadd(be, f[q + 1], t1 + t2));
+      out[q + 1] = fmadd(al, f[q + 1], fmadd(be, f[q], t1 - t2));
     }
 #pragma GCC unroll 19
     for (int q = 0; q < Q; ++q) {
