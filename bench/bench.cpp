@@ -64,7 +64,11 @@ RooflineResult roofline_mlups(std::int64_t n, int reps) {
 constexpr double kLatticeBytes = 19 * 8 * 2;                    // 304
 constexpr double kLatticeBytesCoupled = kLatticeBytes + 5 * 8;  // 344
 
-struct LatticeResult { int size; Stats mlups, coupled_mlups, fraction, coupled_fraction; double lbm_ref = -1, lbm_ref_ext = -1; };
+struct LatticeResult {
+  int size;
+  Stats mlups, coupled_mlups, fraction, coupled_fraction, probe;  // probe: the samples the fractions are over
+  double lbm_ref = -1, lbm_ref_ext = -1;
+};
 
 // Each repetition times a roofline sample and then the lattice, single phase and coupled, back to
 // back, so every fraction of the roofline is a same-moment ratio; an even number of steps per
@@ -83,13 +87,13 @@ LatticeResult lattice_bench(LatticeGrid g, int reps, int steps, RooflineProbe& r
     return double(steps) * double(n) / std::chrono::duration<double>(Clock::now() - t0).count() * 1e-6;
   };
   lat.step(none, false), lat.step(s, false);  // warm up (page faults, caches)
-  std::vector<double> m, mc, fr, frc;
+  std::vector<double> m, mc, fr, frc, rs;
   for (int r = 0; r < reps; ++r) {
     const double R = roof.sample(), a = mlups(none), b = mlups(s);
-    m.push_back(a), mc.push_back(b);
+    m.push_back(a), mc.push_back(b), rs.push_back(R);
     fr.push_back(a * kLatticeBytes / (R * 304.0)), frc.push_back(b * kLatticeBytesCoupled / (R * 304.0));
   }
-  return {size, stats(m), stats(mc), stats(fr), stats(frc)};
+  return {size, stats(m), stats(mc), stats(fr), stats(frc), stats(rs)};
 }
 
 // The row kernels per step parity (Lattice::Kernels), A/B in one run at one size: MLUPS of the
@@ -311,9 +315,9 @@ std::string run(const Options& o) {
         "   \"particle_updates_per_second\": {:.4g},\n   \"particles\": [\n{}\n   ],\n"
         "   \"base_case\": {{\"seconds_per_step\": {:.4g}, \"seconds_per_d_over_u_inf\": {:.4g}, "
         "\"seconds_per_step_by_module\": {{{}}},\n     \"lattice_alone\": {{\"cells\": [{}, {}, {}], \"mlups\": {}, \"coupled_mlups\": {}, "
-        "\"probe_mlups_same_cells\": {:.4g}, \"fraction_of_probe\": {}, \"coupled_fraction_of_probe\": {}}}}},\n   {}}}{}\n",
+        "\"probe_mlups_same_cells\": {}, \"fraction_of_probe\": {}, \"coupled_fraction_of_probe\": {}}}}},\n   {}}}{}\n",
         combined, part_json, per_step, per_step * lu.steps_per_time_unit, modules, box.nx, box.ny, box.nz, json(box_lat.mlups),
-        json(box_lat.coupled_mlups), box_probe.sample(), json(box_lat.fraction), json(box_lat.coupled_fraction), particle_extra, sep);
+        json(box_lat.coupled_mlups), json(box_lat.probe), json(box_lat.fraction), json(box_lat.coupled_fraction), particle_extra, sep);
   }
   return out + "]\n";
 }

@@ -421,6 +421,12 @@ void SLURRY_PLANES(const StepPlanes& a, int z0, int z1) {
   if (nx % 8 == 0 && !sgs)  // the aligned rows have fixed rates: the Smagorinsky model runs `collide`
     aligned_row = a.parity == 0 ? aligned_row_kernel<true>(a.field_force, a.phi) : aligned_row_kernel<false>(a.field_force, a.phi);
 #endif
+  // row_offsets of a row away from the y and z ends, less the row's index (the same for all of them)
+  std::int64_t inner_rd[Q], inner_wr[Q];
+  if (ny > 2 && nz > 2) {
+    row_offsets(g, a.stride, a.parity, 1, 1, inner_rd, inner_wr);
+    for (int q = 0; q < Q; ++q) inner_rd[q] -= g.index(0, 1, 1), inner_wr[q] -= g.index(0, 1, 1);
+  }
   for (int z = z0; z < z1; ++z) {
     LatticeSums plane;
     for (int y = 0; y < ny; ++y) {
@@ -442,7 +448,11 @@ void SLURRY_PLANES(const StepPlanes& a, int z0, int z1) {
         for (int x = 0; x < nx; ++x) ghost[x + 1] = ph[x];
         if (a.walled[0]) ghost[1] = ph[1], ghost[nx + 1] = ph[nx - 1];  // cells x = 1 and nx - 1
       }
-      row_offsets(g, a.stride, a.parity, y, z, rd, wr);
+      if (y > 0 && y + 1 < ny && z > 0 && z + 1 < nz) {  // an inner row: no wrap in y or z
+        for (int q = 0; q < Q; ++q) rd[q] = inner_rd[q] + row, wr[q] = inner_wr[q] + row;
+      } else {
+        row_offsets(g, a.stride, a.parity, y, z, rd, wr);
+      }
       if (aligned_row) {
         aligned_row(a.A, cr, rd, wr, row, ghost, rym, ryp, rzm, rzp, nx);
       } else if (a.parity == 1) {
