@@ -74,6 +74,11 @@ struct Reference {
           const auto i = g.index(x, y, z);
           double fl[Q], feq[Q], r0, jx, jy, jz;
           pull(x, y, z, fl, r0, jx, jy, jz);
+          if (s.liquid_fraction && s.mass_source && s.mass_correction != 0.0) {  // the remedy: f_q += c w_q rho
+            const double dm = s.mass_correction * r0;
+            for (int q = 0; q < Q; ++q) fl[q] += w[q] * dm;
+            r0 += dm;
+          }
           double Fx = s.body_force[0], Fy = s.body_force[1], Fz = s.body_force[2];
           if (s.force_x) Fx += s.force_x[i], Fy += s.force_y[i], Fz += s.force_z[i];
           const double inv = 1.0 / r0;
@@ -141,9 +146,10 @@ struct Case {
 // contraction can leave after a few steps. A wrong slot or a wrong neighbour shows at O(1e-3).
 constexpr double kRoundOff = 1e-14;
 
-void compare_with_reference(LatticeGrid g, bool force, bool phi, double tau) {
+void compare_with_reference(LatticeGrid g, bool force, bool phi, double tau, double mass_correction = 0.0) {
   const Case c(g);
-  const LatticeSources s = c.sources(force, phi);
+  LatticeSources s = c.sources(force, phi);
+  s.mass_correction = mass_correction;
   Lattice lat(g, tau, kMagic);
   Reference ref(g, tau, kMagic);
   lat.initialise_fields(c.rho, c.ux, c.uy, c.uz);
@@ -181,6 +187,13 @@ TEST(LatticeInPlace, MatchesTwoArrayPullWithForceField) { compare_with_reference
 
 TEST(LatticeInPlace, MatchesTwoArrayPullWithAllSources) {
   for (double tau : {0.55, 1.2}) compare_with_reference({13, 6, 5}, true, true, tau);
+}
+
+// The mass remedy (f_q += c w_q rho before the collision, with the mass source): 1e-4 a step moves the
+// populations by ~5e-6, far above the round-off bound, so a remedy dropped or misplaced shows.
+TEST(LatticeInPlace, MatchesTwoArrayPullWithTheMassRemedy) {
+  for (double tau : {0.55, 1.2}) compare_with_reference({13, 6, 5}, true, true, tau, 1e-4);
+  compare_with_reference({16, 6, 5}, true, true, 0.8, -1e-4);  // nx = 8 K: the AVX-512 rows where the CPU has them
 }
 
 TEST(LatticeInPlace, MatchesTwoArrayPullOnDegenerateBoxes) {

@@ -32,8 +32,9 @@
 // local, so a whole row is one loop from its first cell (64-byte aligned when nx is a multiple of 8:
 // the q-arrays start on cache lines, population_stride); a parity-0 step handles
 // the periodic wrap in x by giving the two end cells of a row their own offsets. A cell may so take
-// the SIMD body at one parity and the scalar path at the other: both round the same (no FMA
-// contraction, CMakeLists.txt), which the exact-restart test checks across parities. The row kernels
+// the SIMD body at one parity and the scalar path at the other: both round the same (fused
+// multiply-adds only where the source writes them, std::fma, and no contraction: CMakeLists.txt),
+// which the exact-restart test checks across parities. The row kernels
 // live in lattice_rows.inc, built twice (this file: the baseline; lattice_avx512.cpp: AVX-512, whose
 // rows of nx = 8 K cells run 8-cell vectors on cache-line boundaries at both parities, the parity-0
 // shifts done in registers); Lattice::select_kernels chooses per parity, the bytes are the same.

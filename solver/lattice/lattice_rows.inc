@@ -82,8 +82,8 @@ inline T cdot(int q, T vx, T vy, T vz) {
 // The Smagorinsky rates of one cell (Hou et al. 1996): tau+ = (tau0 + sqrt(tau0^2 + 18 sqrt(2) C^2
 // |Pi| / rho)) / 2 with Pi the non-equilibrium momentum flux sum_q c c (f_q - f_q^eq), less the
 // Guo force's part -(u F + F u)/2, and tau- from the magic parameter (Lambda = (tau+ - 1/2)(tau- - 1/2),
-// so the walls stay where the magic parameter puts them). f: the populations as collided (with the
-// remedy's mass dm spread in: its w_q dm adds dm/3 to the diagonal).
+// so the walls stay where the magic parameter puts them). f: the streamed populations, without the
+// remedy's w_q dm (the collision adds it; its dm/3 on the diagonal is in `third`).
 inline void smagorinsky_rates(const double f[Q], double dm, double rho, double ux, double uy, double uz, double Fx,
                               double Fy, double Fz, const Collision& c, double& op, double& om, double& kp, double& km) {
   const double third = (rho - dm) / 3.0;  // rho/3 - dm/3: the equilibrium's and the remedy's diagonal
@@ -133,7 +133,8 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
     if constexpr (kPhi) dm = mcorr * r0, r0 += dm;
     double Fx = bx, Fy = by, Fz = bz;
     if constexpr (kForce) Fx += fxp[i], Fy += fyp[i], Fz += fzp[i];
-    // 1/r0, and with the mass source r0/phi_c: one division, 1/(r0 phi_c), gives both
+    // 1/r0, and with the mass source r0/phi_c: one division, 1/(r0 phi_c), gives both (phi_c >= 0.01:
+    // the coupling clips the solids fraction at physics.max_solids_fraction_cell <= 0.99)
     double inv, rop = 0.0, p = 1.0;
     if constexpr (kPhi) {
       p = phic[i];
@@ -422,7 +423,7 @@ void SLURRY_PLANES(const StepPlanes& a, int z0, int z1) {
     aligned_row = a.parity == 0 ? aligned_row_kernel<true>(a.field_force, a.phi) : aligned_row_kernel<false>(a.field_force, a.phi);
 #endif
   // row_offsets of a row away from the y and z ends, less the row's index (the same for all of them)
-  std::int64_t inner_rd[Q], inner_wr[Q];
+  std::int64_t inner_rd[Q] = {}, inner_wr[Q] = {};
   if (ny > 2 && nz > 2) {
     row_offsets(g, a.stride, a.parity, 1, 1, inner_rd, inner_wr);
     for (int q = 0; q < Q; ++q) inner_rd[q] -= g.index(0, 1, 1), inner_wr[q] -= g.index(0, 1, 1);
