@@ -74,7 +74,7 @@ struct Reference {
           const auto i = g.index(x, y, z);
           double fl[Q], feq[Q], r0, jx, jy, jz;
           pull(x, y, z, fl, r0, jx, jy, jz);
-          if (s.liquid_fraction && s.mass_source && s.mass_correction != 0.0) {  // the remedy: f_q += c w_q rho
+          if (s.liquid_fraction && s.mass_source) {  // the remedy, as the lattice applies it: f_q += c w_q rho
             const double dm = s.mass_correction * r0;
             for (int q = 0; q < Q; ++q) fl[q] += w[q] * dm;
             r0 += dm;

@@ -48,6 +48,12 @@ void end_offsets(const LatticeGrid& g, int x, const std::int64_t rd_row[Q], cons
 
 // a b + c rounded once (IEEE fma): the same bytes in both builds, vectorised or not.
 inline double fmadd(double a, double b, double c) { return std::fma(a, b, c); }
+#ifdef SLURRY_ALIGNED_ROWS
+using Vec = double __attribute__((vector_size(64)));  // 8 cells, one cache line (the aligned rows)
+inline Vec splat(double a) { return Vec{a, a, a, a, a, a, a, a}; }
+inline Vec fmadd(Vec a, Vec b, Vec c) { return Vec(_mm512_fmadd_pd(__m512d(a), __m512d(b), __m512d(c))); }
+inline Vec fmadd(double a, Vec b, Vec c) { return fmadd(splat(a), b, c); }
+#endif
 
 // Density and momentum of the 19 populations.
 template <class T>  // double, or a vector of them (Vec): the same expressions per lane
@@ -99,6 +105,70 @@ inline void smagorinsky_rates(const double f[Q], double dm, double rho, double u
   kp = 1.0 - 0.5 * op, km = 1.0 - 0.5 * om;
 }
 
+// The velocity u = (j + F/2)/r0 and, with the mass source (kPhi), S of eq. 3 per time step,
+// -(r0/phi_c)(d phi_c/dt + u . grad phi_c), from the central differences dx, dy, dz = phi_c(+1) -
+// phi_c(-1) (twice grad phi_c) and dphi = phi_c - phi_c before; rho = r0 + S/2. One division,
+// 1/(r0 phi_c), gives both 1/r0 and r0/phi_c (phi_c >= 0.01: the coupling clips the solids fraction
+// at physics.max_solids_fraction_cell <= 0.99). T: double, or a vector of them (Vec), lane by lane.
+template <bool kPhi, class T>
+inline void velocity_and_source(T r0, T jx, T jy, T jz, T Fx, T Fy, T Fz, T p, T dx, T dy, T dz, T dphi, T& ux,
+                                T& uy, T& uz, T& S, T& rho) {
+  T inv, rop{};
+  if constexpr (kPhi) {
+    const T r = 1.0 / (r0 * p);
+    inv = p * r, rop = (r0 * r0) * r;
+  } else {
+    inv = 1.0 / r0;
+  }
+  ux = fmadd(0.5, Fx, jx) * inv, uy = fmadd(0.5, Fy, jy) * inv, uz = fmadd(0.5, Fz, jz) * inv;
+  S = T{};
+  if constexpr (kPhi) S = -rop * fmadd(0.5, fmadd(ux, dx, fmadd(uy, dy, uz * dz)), dphi);
+  rho = kPhi ? fmadd(0.5, S, r0) : r0;
+}
+
+// The collision (TRT, Guo forcing, the source) per pair (q, qb = q + 1 = opposite q), f^+- = (f_q +- f_qb)/2:
+//   f*_q = f_q - op (f^+ - w (base + 4.5 rho cu^2)) + kp w (se0 + 9 cu cF)      (even part)
+//              - om (f^- - 3 w rho cu) + km w (3 cF + 3 S cu)                   (odd part)
+// with base = rho (1 - u^2 / (2 cs^2)) and se0 = S - 3 u . F, written as f*_q = al f_q + be f_qb + T1 + T2
+// and f*_qb = al f_qb + be f_q + T1 - T2 with al = 1 - (op + om)/2, be = (om - op)/2,
+// T1 = w G + cu (a cF + b cu), T2 = cc cF + d cu, and the remedy's mass w_q dm folded into G (it
+// enters as (al + be) w dm = (1 - op) w dm), in fused multiply-adds. The rest population has no odd
+// part: f*_0 = (1 - op) f_0 + w_0 G. Per cell, these terms; per weight group k (w_1 = 1/18 on the
+// axes, w_7 = 1/36 on the diagonals) E, a, b, cc, d.
+template <class T>
+struct CollisionTerms {
+  T G, E[2], b[2], d[2];
+  double a[2], cc[2], al, be, keep;  // keep = 1 - op
+};
+template <bool kPhi, class T>
+inline CollisionTerms<T> collision_terms(T ux, T uy, T uz, T Fx, T Fy, T Fz, T rho, T S, T dm, double op, double om,
+                                         double kp, double km) {
+  CollisionTerms<T> t;
+  const T usq = ux * ux + uy * uy + uz * uz;
+  const T uF = ux * Fx + uy * Fy + uz * Fz;
+  const T base = rho * (1.0 - 1.5 * usq);
+  const T se0 = kPhi ? S - 3.0 * uF : -(3.0 * uF);
+  t.G = kp * se0 + op * base;
+  if constexpr (kPhi) t.G += (1.0 - op) * dm;
+  const T odd_u = kPhi ? km * S + om * rho : om * rho;
+  for (int k = 0; k < 2; ++k) {
+    const double wk = w[k == 0 ? 1 : 7];
+    t.E[k] = wk * t.G, t.a[k] = 9.0 * kp * wk, t.b[k] = (4.5 * op * wk) * rho;
+    t.cc[k] = 3.0 * km * wk, t.d[k] = (3.0 * wk) * odd_u;
+  }
+  t.al = 1.0 - 0.5 * (op + om), t.be = 0.5 * (om - op), t.keep = 1.0 - op;
+  return t;
+}
+template <class T>
+inline T collide_rest(const CollisionTerms<T>& t, T f0) { return fmadd(t.keep, f0, w[0] * t.G); }
+// f*_q and f*_qb of pair q (weight group k = q < 7 ? 0 : 1), cu = c_q . u, cF = c_q . F.
+template <class T>
+inline void collide_pair(const CollisionTerms<T>& t, int k, T cu, T cF, T fa, T fb, T& out_a, T& out_b) {
+  const T t1 = fmadd(cu, fmadd(t.a[k], cF, t.b[k] * cu), t.E[k]), t2 = fmadd(t.cc[k], cF, t.d[k] * cu);
+  out_a = fmadd(t.al, fa, fmadd(t.be, fb, t1 + t2));
+  out_b = fmadd(t.al, fb, fmadd(t.be, fa, t1 - t2));
+}
+
 // Collides cells x0 <= x < x1 of the row starting at cell index `row`. The phi_c neighbours along
 // x come from the row's ghost copy (phix[x] = phi_c(x - 1), phix[x + 2] = phi_c(x + 1), with the
 // periodic wrap); along y and z from rows ym, yp, zm, zp. kSgs: the Smagorinsky rates per cell.
@@ -133,55 +203,21 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
     if constexpr (kPhi) dm = mcorr * r0, r0 += dm;
     double Fx = bx, Fy = by, Fz = bz;
     if constexpr (kForce) Fx += fxp[i], Fy += fyp[i], Fz += fzp[i];
-    // 1/r0, and with the mass source r0/phi_c: one division, 1/(r0 phi_c), gives both (phi_c >= 0.01:
-    // the coupling clips the solids fraction at physics.max_solids_fraction_cell <= 0.99)
-    double inv, rop = 0.0, p = 1.0;
+    double p = 1.0, dx = 0.0, dy = 0.0, dz = 0.0, dphi = 0.0, ux, uy, uz, S, rho;
     if constexpr (kPhi) {
-      p = phic[i];
-      const double r = 1.0 / (r0 * p);
-      inv = p * r, rop = (r0 * r0) * r;
-    } else {
-      inv = 1.0 / r0;
+      p = phic[i], dphi = p - phic_prev[i];
+      dx = phix[x + 2] - phix[x], dy = phic[ryp + x] - phic[rym + x], dz = phic[rzp + x] - phic[rzm + x];
     }
-    const double ux = fmadd(0.5, Fx, jx) * inv, uy = fmadd(0.5, Fy, jy) * inv, uz = fmadd(0.5, Fz, jz) * inv;
-    double S = 0.0;  // mass source of eq. 3 per time step: -(rho/phi_c)(d phi_c/dt + u . grad phi_c)
-    if constexpr (kPhi) {  // grad phi_c by central differences: 0.5 (phi_c(+1) - phi_c(-1)) per axis
-      const double dx = phix[x + 2] - phix[x], dy = phic[ryp + x] - phic[rym + x], dz = phic[rzp + x] - phic[rzm + x];
-      const double ug = fmadd(ux, dx, fmadd(uy, dy, uz * dz));  // 2 u . grad phi_c
-      S = -rop * fmadd(0.5, ug, p - phic_prev[i]);
-    }
-    const double rho = kPhi ? fmadd(0.5, S, r0) : r0;
+    velocity_and_source<kPhi>(r0, jx, jy, jz, Fx, Fy, Fz, p, dx, dy, dz, dphi, ux, uy, uz, S, rho);
     double op = op0, om = om0, kp = kp0, km = km0;
     if constexpr (kSgs) smagorinsky_rates(f, dm, rho, ux, uy, uz, Fx, Fy, Fz, c, op, om, kp, km);
-    const double usq = ux * ux + uy * uy + uz * uz;
-    const double uF = ux * Fx + uy * Fy + uz * Fz;
-    const double base = rho * (1.0 - 1.5 * usq);  // rho (1 - u^2 / (2 cs^2))
-    const double se0 = kPhi ? S - 3.0 * uF : -(3.0 * uF);  // even Guo part + source, without w_q, c terms
-    // The collision (TRT, Guo forcing, the source) per pair (q, qb = q + 1 = opposite q), f^+- = (f_q +- f_qb)/2:
-    //   f*_q = f_q - op (f^+ - w (base + 4.5 rho cu^2)) + kp w (se0 + 9 cu cF)      (even part)
-    //              - om (f^- - 3 w rho cu) + km w (3 cF + 3 S cu)                   (odd part)
-    // written as f*_q = al f_q + be f_qb + T1 + T2 and f*_qb = al f_qb + be f_q + T1 - T2 with
-    // al = 1 - (op + om)/2, be = (om - op)/2, T1 = w G + cu (a cF + b cu), T2 = cc cF + d cu, and the
-    // remedy's mass w_q dm folded into G (it enters as (al + be) w dm = (1 - op) w dm), in fused
-    // multiply-adds. The rest population has no odd part: f*_0 = (1 - op) f_0 + w_0 G.
-    const double G = kPhi ? (kp * se0 + op * base) + (1.0 - op) * dm : kp * se0 + op * base;
-    A[wr[0] + x] = fmadd(1.0 - op, f[0], w[0] * G);
-    const double odd_u = kPhi ? km * S + om * rho : om * rho;
-    double E[2], a[2], b[2], cc[2], d[2];
-    for (int k = 0; k < 2; ++k) {
-      const double wk = w[k == 0 ? 1 : 7];
-      E[k] = wk * G, a[k] = 9.0 * kp * wk, b[k] = (4.5 * op * wk) * rho;
-      cc[k] = 3.0 * km * wk, d[k] = (3.0 * wk) * odd_u;
-    }
-    const double al = 1.0 - 0.5 * (op + om), be = 0.5 * (om - op);
+    const CollisionTerms<double> t = collision_terms<kPhi>(ux, uy, uz, Fx, Fy, Fz, rho, S, dm, op, om, kp, km);
+    A[wr[0] + x] = collide_rest(t, f[0]);
 #pragma GCC unroll 9
     for (int q = 1; q < Q; q += 2) {
-      const int k = q < 7 ? 0 : 1;
       const double cu = cdot(q, ux, uy, uz), cF = cdot(q, Fx, Fy, Fz);
-      const double t1 = fmadd(cu, fmadd(a[k], cF, b[k] * cu), E[k]), t2 = fmadd(cc[k], cF, d[k] * cu);
       const double fa = A[rd[q] + x], fb = A[rd[q + 1] + x];  // read again, not kept from above: fewer spills
-      A[wr[q] + x] = fmadd(al, fa, fmadd(be, fb, t1 + t2));
-      A[wr[q + 1] + x] = fmadd(al, fb, fmadd(be, fa, t1 - t2));
+      collide_pair(t, q < 7 ? 0 : 1, cu, cF, fa, fb, A[wr[q] + x], A[wr[q + 1] + x]);
     }
     if constexpr (kPhi) src_out[x] = S;
     rho_out[x] = rho;
@@ -197,17 +233,15 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
 // (the previous or next block of the stream; across the row's ends, the periodic wrap), and a
 // shifted store is held until the block it completes is known (the first block's until the end).
 // Each cell reads and writes only its own 19 locations, which lie in the blocks of this row alone,
-// so holding stores back is safe. The arithmetic is `collide`'s, lane by lane: the same bytes.
+// so holding stores back is safe. The arithmetic is `collide`'s, the same templates
+// (velocity_and_source, collision_terms, collide_pair) lane by lane: the same bytes.
 #ifdef SLURRY_ALIGNED_ROWS
-using Vec = double __attribute__((vector_size(64)));
 inline Vec vload(const double* p) {
   Vec v;
   __builtin_memcpy(&v, p, sizeof v);
   return v;
 }
 inline void vstore(double* p, Vec v) { __builtin_memcpy(p, &v, sizeof v); }
-inline Vec splat(double a) { return Vec{a, a, a, a, a, a, a, a}; }
-inline Vec fmadd(Vec a, Vec b, Vec c) { return Vec(_mm512_fmadd_pd(__m512d(a), __m512d(b), __m512d(c))); }
 inline Vec with_prev(Vec prev, Vec cur) { return __builtin_shufflevector(prev, cur, 7, 8, 9, 10, 11, 12, 13, 14); }
 inline Vec with_next(Vec cur, Vec next) { return __builtin_shufflevector(cur, next, 1, 2, 3, 4, 5, 6, 7, 8); }
 
@@ -256,52 +290,24 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
     if constexpr (kPhi) dm = mcorr * r0, r0 += dm;
     Vec Fx = splat(c.body[0]), Fy = splat(c.body[1]), Fz = splat(c.body[2]);
     if constexpr (kForce) Fx += vload(c.fx + i), Fy += vload(c.fy + i), Fz += vload(c.fz + i);
-    Vec inv, rop = splat(0.0), p = splat(1.0);
+    Vec p = splat(1.0), dx{}, dy{}, dz{}, dphi{}, ux, uy, uz, S, rho;
     if constexpr (kPhi) {
-      p = vload(c.phic + i);
-      const Vec r = 1.0 / (r0 * p);
-      inv = p * r, rop = (r0 * r0) * r;
-    } else {
-      inv = 1.0 / r0;
-    }
-    const Vec ux = fmadd(splat(0.5), Fx, jx) * inv, uy = fmadd(splat(0.5), Fy, jy) * inv, uz = fmadd(splat(0.5), Fz, jz) * inv;
-    Vec S = splat(0.0);
-    if constexpr (kPhi) {
+      p = vload(c.phic + i), dphi = p - vload(c.phic_prev + i);
       // phi_c at x - 1 and x + 1: the row's own blocks shifted in registers, as the streams are; the
       // first and last blocks read the ghost copy (the periodic wrap, or a wall's mirror image)
       const Vec left = k == 0 ? vload(phix + x) : with_prev(phi_before, p);
       const Vec right = k + 1 == K ? vload(phix + x + 2) : with_next(p, vload(c.phic + i + 8));
       phi_before = p;
-      const Vec dx = right - left, dy = vload(c.phic + ryp + x) - vload(c.phic + rym + x);
-      const Vec dz = vload(c.phic + rzp + x) - vload(c.phic + rzm + x);
-      const Vec ug = fmadd(ux, dx, fmadd(uy, dy, uz * dz));
-      S = -rop * fmadd(splat(0.5), ug, p - vload(c.phic_prev + i));
+      dx = right - left, dy = vload(c.phic + ryp + x) - vload(c.phic + rym + x);
+      dz = vload(c.phic + rzp + x) - vload(c.phic + rzm + x);
     }
-    const Vec rho = kPhi ? fmadd(splat(0.5), S, r0) : r0;
-    const Vec usq = ux * ux + uy * uy + uz * uz;
-    const Vec uF = ux * Fx + uy * Fy + uz * Fz;
-    const Vec base = rho * (1.0 - 1.5 * usq);
-    const Vec se0 = kPhi ? S - 3.0 * uF : -(3.0 * uF);
-    Vec out[Q];  // `collide`'s form of the collision, lane by lane
-    const Vec G = kPhi ? (kp * se0 + op * base) + (1.0 - op) * dm : kp * se0 + op * base;
-    out[0] = fmadd(splat(1.0 - op), f[0], w[0] * G);
-    const Vec odd_u = kPhi ? km * S + om * rho : om * rho;
-    Vec E[2], b[2], d[2];
-    double a[2], cc[2];
-    for (int g = 0; g < 2; ++g) {
-      const double wk = w[g == 0 ? 1 : 7];
-      E[g] = wk * G, a[g] = 9.0 * kp * wk, b[g] = (4.5 * op * wk) * rho;
-      cc[g] = 3.0 * km * wk, d[g] = (3.0 * wk) * odd_u;
-    }
-    const Vec al = splat(1.0 - 0.5 * (op + om)), be = splat(0.5 * (om - op));
+    velocity_and_source<kPhi>(r0, jx, jy, jz, Fx, Fy, Fz, p, dx, dy, dz, dphi, ux, uy, uz, S, rho);
+    const CollisionTerms<Vec> t = collision_terms<kPhi>(ux, uy, uz, Fx, Fy, Fz, rho, S, dm, op, om, kp, km);
+    Vec out[Q];  // `collide`'s collision, lane by lane
+    out[0] = collide_rest(t, f[0]);
 #pragma GCC unroll 9
-    for (int q = 1; q < Q; q += 2) {
-      const int g = q < 7 ? 0 : 1;
-      const Vec cu = cdot(q, ux, uy, uz), cF = cdot(q, Fx, Fy, Fz);
-      const Vec t1 = fmadd(cu, fmadd(splat(a[g]), cF, b[g] * cu), E[g]), t2 = fmadd(splat(cc[g]), cF, d[g] * cu);
-      out[q] = fmadd(al, f[q], fmadd(be, f[q + 1], t1 + t2));
-      out[q + 1] = fmadd(al, f[q + 1], fmadd(be, f[q], t1 - t2));
-    }
+    for (int q = 1; q < Q; q += 2)
+      collide_pair(t, q < 7 ? 0 : 1, cdot(q, ux, uy, uz), cdot(q, Fx, Fy, Fz), f[q], f[q + 1], out[q], out[q + 1]);
 #pragma GCC unroll 19
     for (int q = 0; q < Q; ++q) {
       if (!kShift || cx[q] == 0) {
