@@ -138,33 +138,42 @@ std::string kernel_choice_json(int size, int reps, int steps) {
 
 // Runs one of ../shared/tools/lbmperf's programs (`program args`) at `threads` threads, pinned as its
 // README runs them, on every CPU (taskset: a child inherits the calling thread's CPU set, which the
-// bench's core scaling narrows), and returns the number after "med" on the first line containing
-// `marker`, or a negative value if it did not run.
-double lbmperf_median(const std::string& program, const std::string& args, int threads, const std::string& marker) {
+// bench's core scaling narrows), and returns its output, or nothing if it did not run.
+std::string lbmperf_output(const std::string& program, const std::string& args, int threads) {
   const std::string cmd = fmt::format(
       "OMP_NUM_THREADS={} OMP_PROC_BIND=close OMP_PLACES=cores taskset -c 0-$(($(nproc --all) - 1)) '{}' {} 2>/dev/null",
       threads, program, args);
   FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return -1;
+  if (!pipe) return {};
   std::string text;
   char buf[512];
   while (fgets(buf, sizeof buf, pipe)) text += buf;
-  const int rc = pclose(pipe);
+  return pclose(pipe) == 0 ? text : std::string();
+}
+
+// The number after "med" on the first line of `text` containing `marker`, or -1.
+double median_after(const std::string& text, const std::string& marker) {
   const auto at = text.find(marker);
   const auto med = at == std::string::npos ? at : text.find("med", at);
-  if (rc != 0 || med == std::string::npos) return -1;
-  return std::strtod(text.c_str() + med + 3, nullptr);
+  return med == std::string::npos ? -1 : std::strtod(text.c_str() + med + 3, nullptr);
 }
 
 // lbm_ref's median MLUPS for `kernel size 20 3`.
 double lbm_ref_mlups(const std::string& path, const std::string& kernel, int size, int threads) {
-  return lbmperf_median(path, fmt::format("{} {} 20 3", kernel, size), threads, "MLUPS");
+  return median_after(lbmperf_output(path, fmt::format("{} {} 20 3", kernel, size), threads), "MLUPS");
 }
 
-// stream19's `update-19` over 2^21 cells, median GB/s as MLUPS (* 1000 / 304 B per cell).
-double stream19_mlups(const std::string& path, int threads) {
-  const double gbs = lbmperf_median(path, "2097152 6 256", threads, "update-19 (in place");
-  return gbs > 0 ? gbs * 1000.0 / 304.0 : -1;
+// stream19's in-place update over 2^21 cells, prefetching kPrefetchDistance doubles ahead
+// (`update-19 + SW prefetch`, the variant the probe is) or not (`update-19 (in place`), median GB/s as MLUPS
+// (* 1000 / 304 B per cell). One run of the program gives both.
+struct Stream19Program { double prefetch = -1, plain = -1; };
+Stream19Program stream19_mlups(const std::string& path, int threads) {
+  Stream19Program r;
+  const std::string text = lbmperf_output(path, fmt::format("2097152 6 {}", kPrefetchDistance), threads);
+  const double pf = median_after(text, "update-19 + SW prefetch"), plain = median_after(text, "update-19 (in place");
+  if (pf > 0) r.prefetch = pf * 1000.0 / 304.0;
+  if (plain > 0) r.plain = plain * 1000.0 / 304.0;
+  return r;
 }
 
 RunSpec spec_for(double d_over_dx, double lambda_over_d) {
@@ -234,9 +243,9 @@ std::string run(const Options& o) {
     spdlog::info("bench: {} thread(s): roofline probe ({} cells)", th, roof_cells);
     const RooflineResult roofs = roofline_mlups(roof_cells, o.repetitions);
     const Stats& roof = roofs.probe;
-    const double s19 = o.stream19.empty() ? -1 : stream19_mlups(o.stream19, th);  // right after the probe
-    if (!o.stream19.empty() && s19 <= 0) spdlog::warn("bench: --stream19 {} did not run (see ../shared/tools/lbmperf)", o.stream19);
-    spdlog::info("bench: {} thread(s): probe {:.1f} MLUPS, stream19 update-19 {:.1f} MLUPS (median; ratio {:.3f}, dimensionless)",
+    const Stream19Program s19 = o.stream19.empty() ? Stream19Program{} : stream19_mlups(o.stream19, th);  // right after the probe
+    if (!o.stream19.empty() && s19.prefetch <= 0) spdlog::warn("bench: --stream19 {} did not run (see ../shared/tools/lbmperf)", o.stream19);
+    spdlog::info("bench: {} thread(s): probe {:.1f} MLUPS, stream19 update-19 + SW prefetch rebuilt {:.1f} MLUPS (median; ratio {:.3f}, dimensionless)",
                  th, roof.median, roofs.stream19.median, roof.median / roofs.stream19.median);
     std::vector<LatticeResult> lat;
     {
@@ -260,7 +269,8 @@ std::string run(const Options& o) {
         "   \"lattice_mlups\": {:.4g}, \"lattice_coupled_mlups\": {:.4g}, \"bytes_per_update\": {:.0f}, "
         "\"bytes_per_update_coupled\": {:.0f},\n   \"lattice\": [\n{}\n   ],\n",
         th, json(roof), json(roofs.stream19), roof.median / roofs.stream19.median,
-        s19 > 0 ? fmt::format(" \"stream19_program_mlups\": {:.4g}, \"roofline_over_stream19_program\": {:.3f},", s19, roof.median / s19) : "",
+        s19.prefetch > 0 ? fmt::format(" \"stream19_program_mlups\": {:.4g}, \"roofline_over_stream19_program\": {:.3f}, "
+                                       "\"stream19_program_plain_mlups\": {:.4g},", s19.prefetch, roof.median / s19.prefetch, s19.plain) : "",
         mid.mlups.median, mid.coupled_mlups.median, kLatticeBytes, kLatticeBytesCoupled,
         lattice_json(lat, first_lat, o.threads, ti));
     const char* sep = ti + 1 < o.threads.size() ? "," : "";

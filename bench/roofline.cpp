@@ -21,6 +21,41 @@ WorkSplit& probe_split() {
   static WorkSplit s;
   return s;
 }
+
+// Blocks a <= i < b of the 19 arrays at arr[q] updated in place (whole cache lines: a, b and the
+// stride are multiples of 8), stream19's `update-19 + SW prefetch` loop: per block the 19 lines in
+// turn, each prefetched kPrefetchDistance ahead, with vector moves, 512-bit where the CPU has AVX-512
+// (as the lattice's rows), 256-bit elsewhere. The 19 lines unrolled, from an array of pointers: the
+// probe's earlier loop, its q-arrays' offsets in a counted loop (q * stride), ran at 0.9x of this
+// (2026-12-25, 128^3, 1 thread).
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target("avx2")))  // also in builds without -march=x86-64-v3 (sanitizers, Debug)
+#endif
+void update_lines_256(double* const arr[Q], std::int64_t a, std::int64_t b) {
+  const __m256d f = _mm256_set1_pd(kUpdateFactor);
+  for (std::int64_t i = a; i < b; i += 8)
+#pragma GCC unroll 19
+    for (int q = 0; q < Q; ++q) {
+      _mm_prefetch(reinterpret_cast<const char*>(arr[q] + i + kPrefetchDistance), _MM_HINT_T0);
+      _mm256_store_pd(arr[q] + i, _mm256_mul_pd(f, _mm256_load_pd(arr[q] + i)));
+      _mm256_store_pd(arr[q] + i + 4, _mm256_mul_pd(f, _mm256_load_pd(arr[q] + i + 4)));
+    }
+}
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target("avx512f"))) void update_lines_512(double* const arr[Q], std::int64_t a, std::int64_t b) {
+  const __m512d f = _mm512_set1_pd(kUpdateFactor);
+  for (std::int64_t i = a; i < b; i += 8)
+#pragma GCC unroll 19
+    for (int q = 0; q < Q; ++q) {
+      _mm_prefetch(reinterpret_cast<const char*>(arr[q] + i + kPrefetchDistance), _MM_HINT_T0);
+      _mm512_store_pd(arr[q] + i, _mm512_mul_pd(f, _mm512_load_pd(arr[q] + i)));
+    }
+}
+bool has_avx512() { return __builtin_cpu_supports("avx512f"); }
+#else
+void update_lines_512(double* const arr[Q], std::int64_t a, std::int64_t b) { update_lines_256(arr, a, b); }
+bool has_avx512() { return false; }
+#endif
 }  // namespace
 
 RooflineProbe::RooflineProbe(std::int64_t cells)
@@ -33,6 +68,7 @@ RooflineProbe::RooflineProbe(std::int64_t cells)
 }
 
 void RooflineProbe::sweep() {
+  static const bool wide = has_avx512();
   double* const p = a_.data();
   const std::int64_t s = stride_, n = n_;
   WorkSplit& w = probe_split();
@@ -47,12 +83,10 @@ void RooflineProbe::sweep() {
     };
     const std::int64_t a = std::min(i1, (i0 + 7) / 8 * 8), b = std::max(a, i1 / 8 * 8);
     for (std::int64_t i = i0; i < a; ++i) cell(i);
-    for (std::int64_t i = a; i < b; i += 8)
-      for (int q = 0; q < Q; ++q) {
-        double* __restrict line = p + q * s + i;
-#pragma omp simd
-        for (int j = 0; j < 8; ++j) line[j] *= kUpdateFactor;
-      }
+    double* arr[Q];
+    for (int q = 0; q < Q; ++q) arr[q] = p + q * s;
+    if (wide) update_lines_512(arr, a, b);
+    else update_lines_256(arr, a, b);
     for (std::int64_t i = b; i < i1; ++i) cell(i);
     w.record(omp_get_thread_num(), omp_get_wtime() - t0);
   }
@@ -79,42 +113,20 @@ StreamUpdate19::StreamUpdate19(std::int64_t cells) : n_(cells), stride_((cells +
 
 StreamUpdate19::~StreamUpdate19() { std::free(base_); }
 
-namespace {
-// stream19's loop with 256-bit moves (the build's baseline) or, where the CPU has AVX-512, its
-// original 512-bit ones.
-#if defined(__GNUC__) && defined(__x86_64__)
-__attribute__((target("avx2")))  // also in builds without -march=x86-64-v3 (sanitizers, Debug)
-#endif
-void update_256(double* const a[Q], std::int64_t full) {
-  const __m256d f = _mm256_set1_pd(kUpdateFactor);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < full; i += 8)
-    for (int q = 0; q < Q; ++q) {  // array starts are 64 B aligned: stride is a multiple of 8
-      _mm256_store_pd(a[q] + i, _mm256_mul_pd(f, _mm256_load_pd(a[q] + i)));
-      _mm256_store_pd(a[q] + i + 4, _mm256_mul_pd(f, _mm256_load_pd(a[q] + i + 4)));
-    }
-}
-#if defined(__GNUC__) && defined(__x86_64__)
-__attribute__((target("avx512f"))) void update_512(double* const a[Q], std::int64_t full) {
-  const __m512d f = _mm512_set1_pd(kUpdateFactor);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < full; i += 8)
-    for (int q = 0; q < Q; ++q) _mm512_store_pd(a[q] + i, _mm512_mul_pd(f, _mm512_load_pd(a[q] + i)));
-}
-bool has_avx512() { return __builtin_cpu_supports("avx512f"); }
-#else
-void update_512(double* const a[Q], std::int64_t full) { update_256(a, full); }
-bool has_avx512() { return false; }
-#endif
-}  // namespace
-
+// stream19's loop and split: its own arrays, OpenMP's static split of the whole lines (equal
+// shares in thread order), the lines the probe's (update_lines_*: stream19's loop body).
 void StreamUpdate19::sweep() {
   double* a[Q];
   for (int q = 0; q < Q; ++q) a[q] = base_ + q * stride_;
   const std::int64_t full = n_ / 8 * 8;
   static const bool wide = has_avx512();
-  if (wide) update_512(a, full);
-  else update_256(a, full);
+#pragma omp parallel
+  {
+    const std::int64_t t = omp_get_thread_num(), T = omp_get_num_threads(), lines = full / 8;
+    const std::int64_t i0 = lines * t / T * 8, i1 = lines * (t + 1) / T * 8;
+    if (wide) update_lines_512(a, i0, i1);
+    else update_lines_256(a, i0, i1);
+  }
   for (std::int64_t i = full; i < n_; ++i)
     for (int q = 0; q < Q; ++q) a[q][i] *= kUpdateFactor;
 }

@@ -12,11 +12,16 @@ namespace slurry::bench {
 // Every update multiplies each value by kUpdateFactor (as stream19 does), so both programs give the
 // same bytes (unit_roofline compares them).
 inline constexpr double kUpdateFactor = 1.0000001;
+// Both programs prefetch each array's line this many doubles ahead (2 KiB), as stream19's
+// `update-19 + SW prefetch` with the distance the bench runs it at: on this VM that variant moved
+// 1.06-1.2x the data of the plain loop (2026-12-25), so the plain loop is not the memory's limit.
+inline constexpr std::int64_t kPrefetchDistance = 256;
 
 // The roofline probe: the population array's layout (one huge-page buffer, population_stride between
 // the 19 arrays), cells split between the threads by their measured streaming speed (a WorkSplit of
 // its own, as the lattice splits its planes). Per block of 8 cells (one cache line per array) the 19
-// lines are updated in turn: 19 concurrent read and write streams, vector loads and stores.
+// lines are updated in turn, each stream prefetched kPrefetchDistance ahead: 19 concurrent read and
+// write streams, vector loads and stores.
 class RooflineProbe {
  public:
   explicit RooflineProbe(std::int64_t cells);
@@ -31,9 +36,10 @@ class RooflineProbe {
   HugePageBuffer a_;
 };
 
-// stream19's `update-19` rebuilt: its own arrays (2 MiB aligned, each padded by 576 B), a static
-// OpenMP split, 8 doubles per array per iteration as one 512-bit load, multiply and store, as the
-// original, where the CPU has AVX-512 (two 256-bit ones elsewhere: this build targets x86-64-v3).
+// stream19's `update-19 + SW prefetch` rebuilt: its own arrays (2 MiB aligned, each padded by 576 B),
+// a static OpenMP split, 8 doubles per array per iteration as one prefetch and one 512-bit load,
+// multiply and store, as the original, where the CPU has AVX-512 (two 256-bit ones elsewhere: this
+// build targets x86-64-v3).
 class StreamUpdate19 {
  public:
   explicit StreamUpdate19(std::int64_t cells);

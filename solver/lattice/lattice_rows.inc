@@ -245,9 +245,10 @@ inline void vstore(double* p, Vec v) { __builtin_memcpy(p, &v, sizeof v); }
 inline Vec with_prev(Vec prev, Vec cur) { return __builtin_shufflevector(prev, cur, 7, 8, 9, 10, 11, 12, 13, 14); }
 inline Vec with_next(Vec cur, Vec next) { return __builtin_shufflevector(cur, next, 1, 2, 3, 4, 5, 6, 7, 8); }
 
-// Parity 0's software prefetch distance, in doubles (16 cache lines on each stream): at 128^3, 1
-// thread, the parity-0 step ran at 1.08x with it (distances of 64-192 doubles alike) and the parity-1 step gained nothing
-// (its loads are the probe's pattern, which the hardware prefetchers follow; performance_log.md).
+// The software prefetch distance of every stream, in doubles (16 cache lines), at both parities.
+// At 128^3 the parity-0 step ran at 1.08x with it (1 thread; distances of 64-192 doubles alike),
+// and on 2026-12-25 the parity-1 step at 1.3x single phase, 1 and 2 threads, and 1.15x coupled at
+// 2 threads (performance_log.md): the hardware prefetchers alone leave the memory short of work.
 constexpr int kPrefetchAhead = 128;
 
 // kShift false: a parity-1 row (all local, no shifts), by the same code.
@@ -266,7 +267,7 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
     const int x = 8 * k;
     const std::int64_t i = row + x;
     Vec f[Q];
-    if constexpr (kShift) {  // parity 0: each stream's line kPrefetchAhead doubles on (prefetches do not fault)
+    {  // each stream's line kPrefetchAhead doubles on (prefetches do not fault)
 #pragma GCC unroll 19
       for (int q = 0; q < Q; ++q) __builtin_prefetch(B[q] + x + kPrefetchAhead, 0, 3);
       if constexpr (kPhi) __builtin_prefetch(c.phic + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.phic_prev + i + kPrefetchAhead, 0, 3);
