@@ -44,7 +44,7 @@ std::vector<double> time_calls(const std::function<void()>& f, int calls, int re
   return t;
 }
 
-// The probe and stream19's update-19 rebuilt (roofline.hpp), sampled alternately in one run; the
+// The probe and stream19's update-19 + SW prefetch rebuilt (roofline.hpp), sampled alternately in one run; the
 // ratio of their medians says whether the probe reaches what the memory gives (it should: 0.95-1.05).
 struct RooflineResult { Stats probe, stream19; };
 RooflineResult roofline_mlups(std::int64_t n, int reps) {

@@ -13,7 +13,7 @@ struct Options {
   bool scaling = false;  // also the scaling table (time per step against cells, particles, lambda/d)
   bool quick = false;  // small sizes and few steps, for a smoke test
   bool lattice_only = false;  // the probe, the yardsticks, the lattice sizes and kernels: nothing else
-  std::string stream19;  // path of lbmperf's stream19, built: its update-19 runs right after the probe
+  std::string stream19;  // path of lbmperf's stream19, built: its update-19 (+ SW prefetch) runs right after the probe
   std::string lbm_ref;  // path of ../shared/tools/lbmperf's lbm_ref, built: its aa and aa_ext kernels run beside ours
 };
 

@@ -1,7 +1,8 @@
 // The memory limit of the in-place lattice step, measured in the same run as the lattice (issue 25):
 // 19 arrays read and written back in place, 304 B per cell update, with no arithmetic to speak of.
-// Two programs, written differently, that must agree: the probe (the lattice's own layout) and an
-// equivalent of ../shared/tools/lbmperf/stream19's `update-19` (its layout, its loop, AVX2 moves).
+// Two programs that must agree: the probe (the lattice's own layout and split) and an equivalent of
+// ../shared/tools/lbmperf/stream19's `update-19 + SW prefetch` (its layout and split), both with that
+// program's loop; the program itself (`slurry bench --stream19`) is the independent check.
 #pragma once
 #include <cstdint>
 
