@@ -44,8 +44,10 @@ std::vector<double> time_calls(const std::function<void()>& f, int calls, int re
   return t;
 }
 
-// The probe and stream19's update-19 + SW prefetch rebuilt (roofline.hpp), sampled alternately in one run; the
-// ratio of their medians says whether the probe reaches what the memory gives (it should: 0.95-1.05).
+// The probe and stream19's update-19 + SW prefetch rebuilt (roofline.hpp), sampled alternately in one
+// run. The two share that program's loop, so the ratio of their medians compares the layouts and
+// splits (it should be 0.95-1.05); whether the probe reaches what the memory gives is the program's
+// own figure's question (--stream19, roofline_over_stream19_program).
 struct RooflineResult { Stats probe, stream19; };
 RooflineResult roofline_mlups(std::int64_t n, int reps) {
   RooflineProbe probe(n);
@@ -151,11 +153,16 @@ std::string lbmperf_output(const std::string& program, const std::string& args, 
   return pclose(pipe) == 0 ? text : std::string();
 }
 
-// The number after "med" on the first line of `text` containing `marker`, or -1.
+// The number after "med" on the first line of `text` containing `marker`, or -1 where there is no
+// such line, no "med" on it, or no positive finite number after it.
 double median_after(const std::string& text, const std::string& marker) {
   const auto at = text.find(marker);
-  const auto med = at == std::string::npos ? at : text.find("med", at);
-  return med == std::string::npos ? -1 : std::strtod(text.c_str() + med + 3, nullptr);
+  if (at == std::string::npos) return -1;
+  const std::string line = text.substr(at, text.find('\n', at) - at);
+  const auto med = line.find("med");
+  if (med == std::string::npos) return -1;
+  const double v = std::strtod(line.c_str() + med + 3, nullptr);
+  return std::isfinite(v) && v > 0 ? v : -1;
 }
 
 // lbm_ref's median MLUPS for `kernel size 20 3`.
@@ -244,7 +251,11 @@ std::string run(const Options& o) {
     const RooflineResult roofs = roofline_mlups(roof_cells, o.repetitions);
     const Stats& roof = roofs.probe;
     const Stream19Program s19 = o.stream19.empty() ? Stream19Program{} : stream19_mlups(o.stream19, th);  // right after the probe
-    if (!o.stream19.empty() && s19.prefetch <= 0) spdlog::warn("bench: --stream19 {} did not run (see ../shared/tools/lbmperf)", o.stream19);
+    if (!o.stream19.empty() && s19.prefetch <= 0 && s19.plain <= 0)
+      spdlog::warn("bench: --stream19 {} did not run (see ../shared/tools/lbmperf)", o.stream19);
+    else if (!o.stream19.empty() && (s19.prefetch <= 0 || s19.plain <= 0))
+      spdlog::warn("bench: --stream19 {} printed no median for '{}'", o.stream19,
+                   s19.prefetch <= 0 ? "update-19 + SW prefetch" : "update-19 (in place");
     spdlog::info("bench: {} thread(s): probe {:.1f} MLUPS, stream19 update-19 + SW prefetch rebuilt {:.1f} MLUPS (median; ratio {:.3f}, dimensionless)",
                  th, roof.median, roofs.stream19.median, roof.median / roofs.stream19.median);
     std::vector<LatticeResult> lat;
@@ -269,8 +280,9 @@ std::string run(const Options& o) {
         "   \"lattice_mlups\": {:.4g}, \"lattice_coupled_mlups\": {:.4g}, \"bytes_per_update\": {:.0f}, "
         "\"bytes_per_update_coupled\": {:.0f},\n   \"lattice\": [\n{}\n   ],\n",
         th, json(roof), json(roofs.stream19), roof.median / roofs.stream19.median,
-        s19.prefetch > 0 ? fmt::format(" \"stream19_program_mlups\": {:.4g}, \"roofline_over_stream19_program\": {:.3f}, "
-                                       "\"stream19_program_plain_mlups\": {:.4g},", s19.prefetch, roof.median / s19.prefetch, s19.plain) : "",
+        (s19.prefetch > 0 ? fmt::format(" \"stream19_program_mlups\": {:.4g}, \"roofline_over_stream19_program\": {:.3f},",
+                                        s19.prefetch, roof.median / s19.prefetch) : "") +
+            (s19.plain > 0 ? fmt::format(" \"stream19_program_plain_mlups\": {:.4g},", s19.plain) : ""),
         mid.mlups.median, mid.coupled_mlups.median, kLatticeBytes, kLatticeBytesCoupled,
         lattice_json(lat, first_lat, o.threads, ti));
     const char* sep = ti + 1 < o.threads.size() ? "," : "";

@@ -113,8 +113,9 @@ StreamUpdate19::StreamUpdate19(std::int64_t cells) : n_(cells), stride_((cells +
 
 StreamUpdate19::~StreamUpdate19() { std::free(base_); }
 
-// stream19's loop and split: its own arrays, OpenMP's static split of the whole lines (equal
-// shares in thread order), the lines the probe's (update_lines_*: stream19's loop body).
+// stream19's layout and split: its own arrays, the whole lines in equal shares in thread order (as
+// OpenMP's static schedule, to a line where the lines do not divide evenly), updated by stream19's
+// loop body (update_lines_*, the probe's too).
 void StreamUpdate19::sweep() {
   double* a[Q];
   for (int q = 0; q < Q; ++q) a[q] = base_ + q * stride_;

@@ -247,7 +247,7 @@ inline Vec with_next(Vec cur, Vec next) { return __builtin_shufflevector(cur, ne
 
 // The software prefetch distance of every stream, in doubles (16 cache lines), at both parities.
 // At 128^3 the parity-0 step ran at 1.08x with it (1 thread; distances of 64-192 doubles alike),
-// and on 2026-12-25 the parity-1 step at 1.3x single phase, 1 and 2 threads, and 1.15x coupled at
+// and on 2026-12-25 the parity-1 step at 1.2-1.3x single phase, 1 and 2 threads, and 1.15x coupled at
 // 2 threads (performance_log.md): the hardware prefetchers alone leave the memory short of work.
 constexpr int kPrefetchAhead = 128;
 
