@@ -13,12 +13,15 @@
 namespace slurry::bench {
 
 std::string resolved_json(int reps, bool quick, double roofline_mlups) {
-  // quick: d = 8 Delta in 4 x 2 x 2 d (the smoke test's size); else d = 12 Delta in 8 x 4 x 4 d
+  // quick: d = 8 Delta in 4 x 2 x 2 d (the smoke test's size); else d = 12 Delta in 8 x 4 x 6 d: 72
+  // planes make 4 z slabs of the immersed boundary (immersed_boundary.cpp), two per colour, so a
+  // second thread has a slab to take (8 x 4 x 4 d made 2, one per colour: one thread did them all)
   const double d = quick ? 8.0 : 12.0, box_d = quick ? 4.0 : 8.0;
   const RunSpec spec = parse_run_spec(
       "scene: periodic_settling\n",
       {"physics.coupling=resolved", "physics.rotation=true", fmt::format("numerics.d_over_dx={}", d),
-       fmt::format("suspension.d_over_nx={:.17g}", 1.0 / box_d), "suspension.solids_fraction=0.35"},
+       fmt::format("suspension.d_over_nx={:.17g}", 1.0 / box_d), "suspension.solids_fraction=0.35",
+       quick ? "suspension.box_shape=[2, 1, 1]" : "suspension.box_shape=[2, 1, 1.5]"},
       "bench");
   const LatticeUnits lu = derive_lattice_units(spec);
   PeriodicSettling scene(spec, lu);

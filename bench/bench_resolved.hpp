@@ -1,5 +1,5 @@
 // The resolved step in `slurry bench` (issue 20): the immersed-boundary scene at phi = 0.35,
-// d = 12 Delta (the resolved base case's resolution, in a box of 8 x 4 x 4 d), its MLUPS and the
+// d = 12 Delta (the resolved base case's resolution, in a box of 8 x 4 x 6 d: four z slabs of the boundary), its MLUPS and the
 // fraction of the same run's roofline probe. Returns JSON members, as bench_particles.hpp.
 #pragma once
 #include <string>
