@@ -172,15 +172,20 @@ double lbm_ref_mlups(const std::string& path, const std::string& kernel, int siz
 
 // stream19's in-place update over 2^21 cells, prefetching kPrefetchDistance doubles ahead
 // (`update-19 + SW prefetch`, the variant the probe is) or not (`update-19 (in place`), median GB/s as MLUPS
-// (* 1000 / 304 B per cell). One run of the program gives both.
+// (* 1000 / 304 B per cell), -1 where missing (with a warning). One run of the program gives both.
 struct Stream19Program { double prefetch = -1, plain = -1; };
 Stream19Program stream19_mlups(const std::string& path, int threads) {
-  Stream19Program r;
   const std::string text = lbmperf_output(path, fmt::format("2097152 6 {}", kPrefetchDistance), threads);
-  const double pf = median_after(text, "update-19 + SW prefetch"), plain = median_after(text, "update-19 (in place");
-  if (pf > 0) r.prefetch = pf * 1000.0 / 304.0;
-  if (plain > 0) r.plain = plain * 1000.0 / 304.0;
-  return r;
+  if (text.empty()) {
+    spdlog::warn("bench: --stream19 {} did not run (see ../shared/tools/lbmperf)", path);
+    return {};
+  }
+  auto mlups = [&](const char* marker) {
+    const double gbs = median_after(text, marker);
+    if (gbs <= 0) spdlog::warn("bench: --stream19 {} printed no median for '{}'", path, marker);
+    return gbs > 0 ? gbs * 1000.0 / 304.0 : -1;
+  };
+  return {mlups("update-19 + SW prefetch"), mlups("update-19 (in place")};
 }
 
 RunSpec spec_for(double d_over_dx, double lambda_over_d) {
@@ -251,11 +256,6 @@ std::string run(const Options& o) {
     const RooflineResult roofs = roofline_mlups(roof_cells, o.repetitions);
     const Stats& roof = roofs.probe;
     const Stream19Program s19 = o.stream19.empty() ? Stream19Program{} : stream19_mlups(o.stream19, th);  // right after the probe
-    if (!o.stream19.empty() && s19.prefetch <= 0 && s19.plain <= 0)
-      spdlog::warn("bench: --stream19 {} did not run (see ../shared/tools/lbmperf)", o.stream19);
-    else if (!o.stream19.empty() && (s19.prefetch <= 0 || s19.plain <= 0))
-      spdlog::warn("bench: --stream19 {} printed no median for '{}'", o.stream19,
-                   s19.prefetch <= 0 ? "update-19 + SW prefetch" : "update-19 (in place");
     spdlog::info("bench: {} thread(s): probe {:.1f} MLUPS, stream19 update-19 + SW prefetch rebuilt {:.1f} MLUPS (median; ratio {:.3f}, dimensionless)",
                  th, roof.median, roofs.stream19.median, roof.median / roofs.stream19.median);
     std::vector<LatticeResult> lat;

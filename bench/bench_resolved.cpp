@@ -21,7 +21,7 @@ std::string resolved_json(int reps, bool quick, double roofline_mlups) {
       "scene: periodic_settling\n",
       {"physics.coupling=resolved", "physics.rotation=true", fmt::format("numerics.d_over_dx={}", d),
        fmt::format("suspension.d_over_nx={:.17g}", 1.0 / box_d), "suspension.solids_fraction=0.35",
-       quick ? "suspension.box_shape=[2, 1, 1]" : "suspension.box_shape=[2, 1, 1.5]"},
+       fmt::format("suspension.box_shape=[2, 1, {}]", quick ? 1.0 : 1.5)},
       "bench");
   const LatticeUnits lu = derive_lattice_units(spec);
   PeriodicSettling scene(spec, lu);

@@ -1,6 +1,5 @@
 #include "roofline.hpp"
 
-#include <immintrin.h>
 #include <omp.h>
 #include <sys/mman.h>
 
@@ -22,40 +21,52 @@ WorkSplit& probe_split() {
   return s;
 }
 
-// Blocks a <= i < b of the 19 arrays at arr[q] updated in place (whole cache lines: a, b and the
-// stride are multiples of 8), stream19's `update-19 + SW prefetch` loop: per block the 19 lines in
-// turn, each prefetched kPrefetchDistance ahead, with vector moves, 512-bit where the CPU has AVX-512
-// (as the lattice's rows), 256-bit elsewhere. The 19 lines unrolled, from an array of pointers: the
-// probe's earlier loop, its q-arrays' offsets in a counted loop (q * stride), ran at 0.9x of this
-// (2026-12-25, 128^3, 1 thread).
-#if defined(__GNUC__) && defined(__x86_64__)
-__attribute__((target("avx2")))  // also in builds without -march=x86-64-v3 (sanitizers, Debug)
-#endif
-void update_lines_256(double* const arr[Q], std::int64_t a, std::int64_t b) {
-  const __m256d f = _mm256_set1_pd(kUpdateFactor);
+// Blocks a <= i < b of the 19 arrays at arr[q] updated in place (whole cache lines: a and b are
+// multiples of 8 and the arrays start on cache lines), stream19's `update-19 + SW prefetch` loop:
+// per block the 19 lines in turn, each prefetched kPrefetchDistance ahead, with vector moves of a
+// line, which the two builds below make 512-bit where the CPU has AVX-512 (as the lattice's rows)
+// and 256-bit elsewhere. The 19 lines unrolled, from an array of pointers: the probe's earlier loop,
+// its q-arrays' offsets in a counted loop (q * stride), ran at 0.9x of this (2026-12-25, 128^3,
+// 1 thread).
+using Line = double __attribute__((vector_size(64)));  // 8 doubles, one cache line
+__attribute__((always_inline)) inline void update_lines(double* const arr[Q], std::int64_t a, std::int64_t b) {
+  const Line f = Line{} + kUpdateFactor;
   for (std::int64_t i = a; i < b; i += 8)
 #pragma GCC unroll 19
     for (int q = 0; q < Q; ++q) {
-      _mm_prefetch(reinterpret_cast<const char*>(arr[q] + i + kPrefetchDistance), _MM_HINT_T0);
-      _mm256_store_pd(arr[q] + i, _mm256_mul_pd(f, _mm256_load_pd(arr[q] + i)));
-      _mm256_store_pd(arr[q] + i + 4, _mm256_mul_pd(f, _mm256_load_pd(arr[q] + i + 4)));
+      __builtin_prefetch(arr[q] + i + kPrefetchDistance, 0, 3);
+      Line v;
+      __builtin_memcpy(&v, arr[q] + i, sizeof v);
+      v = f * v;
+      __builtin_memcpy(arr[q] + i, &v, sizeof v);
     }
 }
 #if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target("avx2")))  // also in builds without -march=x86-64-v3 (sanitizers, Debug)
+void update_lines_256(double* const arr[Q], std::int64_t a, std::int64_t b) { update_lines(arr, a, b); }
 __attribute__((target("avx512f"))) void update_lines_512(double* const arr[Q], std::int64_t a, std::int64_t b) {
-  const __m512d f = _mm512_set1_pd(kUpdateFactor);
-  for (std::int64_t i = a; i < b; i += 8)
-#pragma GCC unroll 19
-    for (int q = 0; q < Q; ++q) {
-      _mm_prefetch(reinterpret_cast<const char*>(arr[q] + i + kPrefetchDistance), _MM_HINT_T0);
-      _mm512_store_pd(arr[q] + i, _mm512_mul_pd(f, _mm512_load_pd(arr[q] + i)));
-    }
+  update_lines(arr, a, b);
 }
 bool has_avx512() { return __builtin_cpu_supports("avx512f"); }
 #else
-void update_lines_512(double* const arr[Q], std::int64_t a, std::int64_t b) { update_lines_256(arr, a, b); }
+void update_lines_256(double* const arr[Q], std::int64_t a, std::int64_t b) { update_lines(arr, a, b); }
+void update_lines_512(double* const arr[Q], std::int64_t a, std::int64_t b) { update_lines(arr, a, b); }
 bool has_avx512() { return false; }
 #endif
+
+// Cells i0 <= i < i1 of the 19 arrays at arr[q] updated in place: the whole cache lines inside the
+// range as above, the cells before and after them one by one.
+void update_cells(double* const arr[Q], std::int64_t i0, std::int64_t i1) {
+  static const bool wide = has_avx512();
+  auto cell = [&](std::int64_t i) {
+    for (int q = 0; q < Q; ++q) arr[q][i] *= kUpdateFactor;
+  };
+  const std::int64_t a = std::min(i1, (i0 + 7) / 8 * 8), b = std::max(a, i1 / 8 * 8);
+  for (std::int64_t i = i0; i < a; ++i) cell(i);
+  if (wide) update_lines_512(arr, a, b);
+  else update_lines_256(arr, a, b);
+  for (std::int64_t i = b; i < i1; ++i) cell(i);
+}
 }  // namespace
 
 RooflineProbe::RooflineProbe(std::int64_t cells)
@@ -68,26 +79,16 @@ RooflineProbe::RooflineProbe(std::int64_t cells)
 }
 
 void RooflineProbe::sweep() {
-  static const bool wide = has_avx512();
-  double* const p = a_.data();
-  const std::int64_t s = stride_, n = n_;
+  double* arr[Q];
+  for (int q = 0; q < Q; ++q) arr[q] = a_.data() + q * stride_;
   WorkSplit& w = probe_split();
   w.adapt(omp_get_max_threads());
 #pragma omp parallel
   {
     const double t0 = omp_get_wtime();
     std::int64_t i0, i1;
-    my_range(n, i0, i1, w);
-    auto cell = [&](std::int64_t i) {  // a cell off the share's whole cache lines
-      for (int q = 0; q < Q; ++q) p[q * s + i] *= kUpdateFactor;
-    };
-    const std::int64_t a = std::min(i1, (i0 + 7) / 8 * 8), b = std::max(a, i1 / 8 * 8);
-    for (std::int64_t i = i0; i < a; ++i) cell(i);
-    double* arr[Q];
-    for (int q = 0; q < Q; ++q) arr[q] = p + q * s;
-    if (wide) update_lines_512(arr, a, b);
-    else update_lines_256(arr, a, b);
-    for (std::int64_t i = b; i < i1; ++i) cell(i);
+    my_range(n_, i0, i1, w);
+    update_cells(arr, i0, i1);
     w.record(omp_get_thread_num(), omp_get_wtime() - t0);
   }
 }
@@ -114,22 +115,16 @@ StreamUpdate19::StreamUpdate19(std::int64_t cells) : n_(cells), stride_((cells +
 StreamUpdate19::~StreamUpdate19() { std::free(base_); }
 
 // stream19's layout and split: its own arrays, the whole lines in equal shares in thread order (as
-// OpenMP's static schedule, to a line where the lines do not divide evenly), updated by stream19's
-// loop body (update_lines_*, the probe's too).
+// OpenMP's static schedule, to a line where the lines do not divide evenly; the cells past the last
+// whole line go to the last thread), updated by the probe's update_cells.
 void StreamUpdate19::sweep() {
   double* a[Q];
   for (int q = 0; q < Q; ++q) a[q] = base_ + q * stride_;
-  const std::int64_t full = n_ / 8 * 8;
-  static const bool wide = has_avx512();
 #pragma omp parallel
   {
-    const std::int64_t t = omp_get_thread_num(), T = omp_get_num_threads(), lines = full / 8;
-    const std::int64_t i0 = lines * t / T * 8, i1 = lines * (t + 1) / T * 8;
-    if (wide) update_lines_512(a, i0, i1);
-    else update_lines_256(a, i0, i1);
+    const std::int64_t t = omp_get_thread_num(), T = omp_get_num_threads(), lines = n_ / 8;
+    update_cells(a, lines * t / T * 8, t + 1 == T ? n_ : lines * (t + 1) / T * 8);
   }
-  for (std::int64_t i = full; i < n_; ++i)
-    for (int q = 0; q < Q; ++q) a[q][i] *= kUpdateFactor;
 }
 
 double StreamUpdate19::sample(int sweeps) {

@@ -38,9 +38,9 @@ class RooflineProbe {
 };
 
 // stream19's `update-19 + SW prefetch` rebuilt: its own arrays (2 MiB aligned, each padded by 576 B),
-// a static OpenMP split, 8 doubles per array per iteration as one prefetch and one 512-bit load,
-// multiply and store, as the original, where the CPU has AVX-512 (two 256-bit ones elsewhere: this
-// build targets x86-64-v3).
+// equal shares of whole lines in thread order (its static OpenMP split), and the probe's loop: per
+// 8 doubles of an array one prefetch and one 512-bit load, multiply and store, as the original,
+// where the CPU has AVX-512 (two 256-bit ones elsewhere: this build targets x86-64-v3).
 class StreamUpdate19 {
  public:
   explicit StreamUpdate19(std::int64_t cells);

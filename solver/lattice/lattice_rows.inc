@@ -267,14 +267,13 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
     const int x = 8 * k;
     const std::int64_t i = row + x;
     Vec f[Q];
-    {  // each stream's line kPrefetchAhead doubles on (prefetches do not fault)
+    // each stream's line kPrefetchAhead doubles on (prefetches do not fault)
 #pragma GCC unroll 19
-      for (int q = 0; q < Q; ++q) __builtin_prefetch(B[q] + x + kPrefetchAhead, 0, 3);
-      if constexpr (kPhi) __builtin_prefetch(c.phic + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.phic_prev + i + kPrefetchAhead, 0, 3);
-      if constexpr (kForce)
-        __builtin_prefetch(c.fx + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.fy + i + kPrefetchAhead, 0, 3),
-            __builtin_prefetch(c.fz + i + kPrefetchAhead, 0, 3);
-    }
+    for (int q = 0; q < Q; ++q) __builtin_prefetch(B[q] + x + kPrefetchAhead, 0, 3);
+    if constexpr (kPhi) __builtin_prefetch(c.phic + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.phic_prev + i + kPrefetchAhead, 0, 3);
+    if constexpr (kForce)
+      __builtin_prefetch(c.fx + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.fy + i + kPrefetchAhead, 0, 3),
+          __builtin_prefetch(c.fz + i + kPrefetchAhead, 0, 3);
 #pragma GCC unroll 19
     for (int q = 0; q < Q; ++q) {
       if (!kShift || cx[q] == 0) {
