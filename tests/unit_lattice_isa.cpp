@@ -1,8 +1,10 @@
 // The two builds of the lattice's row kernels (baseline AVX2 and AVX-512, lattice_rows.inc) give the
 // same bytes: populations, fields and sums after odd and even step counts, single phase and with every
 // source, on grids whose rows fill whole vectors (nx = 8 K: AVX-512's aligned rows, one block a row
-// at nx 8) and on ones that leave a remainder (nx 13), and with
-// the kernels mixed per parity as the default runs them; with the Smagorinsky model; and walled. Skipped where the CPU has no AVX-512.
+// at nx 8) and on ones that AVX-512 runs unaligned, 8 cells a vector and a remainder by the per-cell
+// loop (nx 13, 21: one and two vectors a row; nx 9: parity 0's 7 inner cells all in the remainder),
+// and with the kernels mixed per parity; with the Smagorinsky model; and walled, with and without
+// it (the tank's). Skipped where the CPU has no AVX-512.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -98,12 +100,14 @@ TEST_P(LatticeIsa, EverySourceSameBytes) {
   }
 }
 
-// Walls on every axis (the phi_c gradient's mirror images at the rows' ends and the y, z walls).
+// Walls on every axis (the phi_c gradient's mirror images at the rows' ends and the y, z walls),
+// with the Smagorinsky model as well (the tank's step).
 TEST_P(LatticeIsa, WalledSameBytes) {
   if (GetParam().nx < 3 || GetParam().ny < 3 || GetParam().nz < 3) GTEST_SKIP() << "a walled axis needs 3 planes";
   for (int steps : {1, 2, 7})
-    expect_same_bytes(run(GetParam(), K::avx2, K::avx2, steps, true, true, 0.0, true),
-                      run(GetParam(), K::avx512, K::avx512, steps, true, true, 0.0, true));
+    for (double smagorinsky : {0.0, 0.15})
+      expect_same_bytes(run(GetParam(), K::avx2, K::avx2, steps, true, true, smagorinsky, true),
+                        run(GetParam(), K::avx512, K::avx512, steps, true, true, smagorinsky, true));
 }
 
 TEST_P(LatticeIsa, StateDiffersFromInitial) {  // the runs above compare something that moves
@@ -113,7 +117,8 @@ TEST_P(LatticeIsa, StateDiffersFromInitial) {  // the runs above compare somethi
 
 INSTANTIATE_TEST_SUITE_P(Grids, LatticeIsa,
                          ::testing::Values(LatticeGrid{16, 6, 5}, LatticeGrid{13, 4, 3}, LatticeGrid{24, 3, 4}, LatticeGrid{8, 3, 2},
-                                           LatticeGrid{1, 4, 4}, LatticeGrid{2, 3, 3}));
+                                           LatticeGrid{1, 4, 4}, LatticeGrid{2, 3, 3}, LatticeGrid{21, 4, 3},
+                                           LatticeGrid{9, 3, 3}));
 
 TEST(LatticeKernels, AskingForMissingAvx512IsRefused) {
   LatticeGrid g{8, 2, 2};

@@ -5,7 +5,7 @@ A bench A/B on a shared VM swings by 10-30% between runs; when a change must lea
 box's hot loop alone (issue 23: walls and the Smagorinsky model are off there), the instructions
 say so exactly. Compares every `collide*` and `planes_*` function of two object files (addresses,
 immediates and call targets masked; the Smagorinsky flag `, false>` of the new template dropped
-from names so that the plain instantiations pair up).
+from names, `collide<...>` and `collide_row_aligned<...>`, so that the plain instantiations pair up).
 
 Build an old object with the same flags as the build's (build/compile_commands.json), e.g.
   git archive REV solver | tar -x -C /tmp/old && (cd build && <the command of
@@ -24,6 +24,7 @@ def functions(path):
         m = re.match(r"^[0-9a-f]+ <(.*)>:$", line)
         if m:
             name = re.sub(r"collide<(\w+), (\w+), false>", r"collide<\1, \2>", m.group(1))
+            name = re.sub(r"collide_row_aligned<(\w+), (\w+), (\w+), false>", r"collide_row_aligned<\1, \2, \3>", name)
             cur = name if ("collide" in name or "planes" in name) else None
             if cur:
                 out[cur] = []

@@ -37,7 +37,8 @@
 // which the exact-restart test checks across parities. The row kernels
 // live in lattice_rows.inc, built twice (this file: the baseline; lattice_avx512.cpp: AVX-512, whose
 // rows of nx = 8 K cells run 8-cell vectors on cache-line boundaries at both parities, the parity-0
-// shifts done in registers); Lattice::select_kernels chooses per parity, the bytes are the same.
+// shifts done in registers, and other rows 8 cells a vector unaligned); Lattice::select_kernels
+// chooses per parity, the bytes are the same.
 
 namespace slurry {
 using namespace d3q19;
@@ -92,7 +93,7 @@ void Lattice::select_kernels(Kernels parity0, Kernels parity1) {
   }
 }
 
-std::array<Lattice::Kernels, 2> Lattice::default_kernels(const LatticeGrid& grid) {
+std::array<Lattice::Kernels, 2> Lattice::default_kernels(const LatticeGrid&) {  // the same for any nx
   const char* env = std::getenv("SLURRY_LATTICE_KERNELS");
   const std::string choice = env ? env : "auto";
   if (choice == "avx2") return {Kernels::avx2, Kernels::avx2};
@@ -100,7 +101,7 @@ std::array<Lattice::Kernels, 2> Lattice::default_kernels(const LatticeGrid& grid
   if (choice != "auto" && !choice.empty())
     throw std::invalid_argument("SLURRY_LATTICE_KERNELS = '" + choice + "' (allowed: auto, avx2, avx512)");
   const Kernels best = avx512_available() ? Kernels::avx512 : Kernels::avx2;
-  return {grid.nx % 8 == 0 ? best : Kernels::avx2, best};  // AVX-512's aligned rows need nx = 8 K (lattice_rows.inc)
+  return {best, best};
 }
 
 Lattice::Lattice(LatticeGrid grid, double tau, double trt_magic) : grid_(grid), tau_plus_(tau), magic_(trt_magic) {

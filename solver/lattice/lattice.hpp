@@ -60,9 +60,9 @@ class Lattice {
 
   // The row kernels each step parity runs (lattice_rows.hpp): the build's baseline (x86-64-v3, AVX2,
   // loops the compiler vectorises) or the AVX-512 build, whose rows of nx = 8 K cells run explicit
-  // 8-cell vectors with every population access on a cache line (lattice_rows.inc). Both give the
-  // same bytes; they differ in speed only. Default: AVX-512 where the CPU has it (at parity 0 only
-  // when nx = 8 K: its shifted streams are slower off the cache lines than the baseline's);
+  // 8-cell vectors with every population access on a cache line, and whose other rows (the tank's
+  // W + 1) run 8-cell vectors unaligned (lattice_rows.inc), with the Smagorinsky rates per cell too.
+  // Both give the same bytes; they differ in speed only. Default: AVX-512 where the CPU has it;
   // SLURRY_LATTICE_KERNELS=avx2 or avx512 in the environment sets both parities.
   enum class Kernels { avx2, avx512 };
   void select_kernels(Kernels parity0, Kernels parity1);  // throws where AVX-512 is not available

@@ -6,6 +6,7 @@
 // same bytes (unit_lattice_isa).
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "lattice/d3q19.hpp"
 #include "lattice/lattice_rows.hpp"
@@ -17,8 +18,11 @@
 namespace slurry {
 using namespace d3q19;
 namespace {
+// The collision's helpers are inlined into every row kernel: the kernels are many (sources, parity,
+// Smagorinsky), and past GCC's unit-growth limit it left `moments` out of line in most of them.
+#define SLURRY_INLINE [[gnu::always_inline]] inline
 
-inline int wrap(int i, int n) { return i < 0 ? i + n : (i >= n ? i - n : i); }
+SLURRY_INLINE int wrap(int i, int n) { return i < 0 ? i + n : (i >= n ? i - n : i); }
 
 // Offsets such that cell x of row (y, z) reads f_q at A[rd[q] + x] and writes f*_q to A[wr[q] + x],
 // with s doubles per q-array; valid for every x when parity is 1, for 0 < x < nx - 1 when parity
@@ -47,17 +51,19 @@ void end_offsets(const LatticeGrid& g, int x, const std::int64_t rd_row[Q], cons
 }
 
 // a b + c rounded once (IEEE fma): the same bytes in both builds, vectorised or not.
-inline double fmadd(double a, double b, double c) { return std::fma(a, b, c); }
+SLURRY_INLINE double fmadd(double a, double b, double c) { return std::fma(a, b, c); }
+SLURRY_INLINE double vsqrt(double a) { return std::sqrt(a); }  // IEEE-rounded, as the vector one
 #ifdef SLURRY_ALIGNED_ROWS
 using Vec = double __attribute__((vector_size(64)));  // 8 cells, one cache line (the aligned rows)
-inline Vec splat(double a) { return Vec{a, a, a, a, a, a, a, a}; }
-inline Vec fmadd(Vec a, Vec b, Vec c) { return Vec(_mm512_fmadd_pd(__m512d(a), __m512d(b), __m512d(c))); }
-inline Vec fmadd(double a, Vec b, Vec c) { return fmadd(splat(a), b, c); }
+SLURRY_INLINE Vec splat(double a) { return Vec{a, a, a, a, a, a, a, a}; }
+SLURRY_INLINE Vec fmadd(Vec a, Vec b, Vec c) { return Vec(_mm512_fmadd_pd(__m512d(a), __m512d(b), __m512d(c))); }
+SLURRY_INLINE Vec fmadd(double a, Vec b, Vec c) { return fmadd(splat(a), b, c); }
+SLURRY_INLINE Vec vsqrt(Vec a) { return Vec(_mm512_sqrt_pd(__m512d(a))); }
 #endif
 
 // Density and momentum of the 19 populations.
 template <class T>  // double, or a vector of them (Vec): the same expressions per lane
-inline void moments(const T f[Q], T& r0, T& jx, T& jy, T& jz) {
+SLURRY_INLINE void moments(const T f[Q], T& r0, T& jx, T& jy, T& jz) {
   // c_x = +1: 1 7 9 11 13, -1: 2 8 10 12 14; c_y = +1: 3 7 10 15 17, -1: 4 8 9 16 18;
   // c_z = +1: 5 11 14 15 18, -1: 6 12 13 16 17
   jx = ((f[1] - f[2]) + (f[7] - f[8])) + ((f[9] - f[10]) + (f[11] - f[12])) + (f[13] - f[14]);
@@ -70,7 +76,7 @@ inline void moments(const T f[Q], T& r0, T& jx, T& jy, T& jz) {
 // c_q . v with only the non-zero terms of c_q (components -1, 0, 1), in x, y, z order: the same
 // value as cx v_x + cy v_y + cz v_z, without the multiplications by 0 that IEEE rules keep.
 template <class T>
-inline T cdot(int q, T vx, T vy, T vz) {
+SLURRY_INLINE T cdot(int q, T vx, T vy, T vz) {
   const int c[3] = {cx[q], cy[q], cz[q]};
   const T v[3] = {vx, vy, vz};
   T s{};
@@ -85,22 +91,32 @@ inline T cdot(int q, T vx, T vy, T vz) {
 }
 
 
+// The collision's rates, copied from the Collision into each kernel's locals (stores through the
+// population pointer could alias the Collision's fields, so read there they would be reloaded per cell).
+struct Rates {
+  double op, om, kp, km;    // the row's TRT rates and Guo factors (without the Smagorinsky model)
+  double smag18, tau0, magic;  // the Smagorinsky model's constants (Collision)
+};
+SLURRY_INLINE Rates rates_of(const Collision& c) { return {c.op, c.om, c.kp, c.km, c.smag18, c.tau0, c.magic}; }
+
 // The Smagorinsky rates of one cell (Hou et al. 1996): tau+ = (tau0 + sqrt(tau0^2 + 18 sqrt(2) C^2
 // |Pi| / rho)) / 2 with Pi the non-equilibrium momentum flux sum_q c c (f_q - f_q^eq), less the
 // Guo force's part -(u F + F u)/2, and tau- from the magic parameter (Lambda = (tau+ - 1/2)(tau- - 1/2),
 // so the walls stay where the magic parameter puts them). f: the streamed populations, without the
-// remedy's w_q dm (the collision adds it; its dm/3 on the diagonal is in `third`).
-inline void smagorinsky_rates(const double f[Q], double dm, double rho, double ux, double uy, double uz, double Fx,
-                              double Fy, double Fz, const Collision& c, double& op, double& om, double& kp, double& km) {
-  const double third = (rho - dm) / 3.0;  // rho/3 - dm/3: the equilibrium's and the remedy's diagonal
-  const double pxx = (((f[1] + f[2]) + (f[7] + f[8])) + ((f[9] + f[10]) + (f[11] + f[12])) + (f[13] + f[14])) - third - rho * ux * ux + ux * Fx;
-  const double pyy = (((f[3] + f[4]) + (f[7] + f[8])) + ((f[9] + f[10]) + (f[15] + f[16])) + (f[17] + f[18])) - third - rho * uy * uy + uy * Fy;
-  const double pzz = (((f[5] + f[6]) + (f[11] + f[12])) + ((f[13] + f[14]) + (f[15] + f[16])) + (f[17] + f[18])) - third - rho * uz * uz + uz * Fz;
-  const double pxy = ((f[7] + f[8]) - (f[9] + f[10])) - rho * ux * uy + 0.5 * (ux * Fy + uy * Fx);
-  const double pxz = ((f[11] + f[12]) - (f[13] + f[14])) - rho * ux * uz + 0.5 * (ux * Fz + uz * Fx);
-  const double pyz = ((f[15] + f[16]) - (f[17] + f[18])) - rho * uy * uz + 0.5 * (uy * Fz + uz * Fy);
-  const double pp = (pxx * pxx + pyy * pyy + pzz * pzz) + 2.0 * (pxy * pxy + pxz * pxz + pyz * pyz);
-  const double tau = 0.5 * (c.tau0 + std::sqrt(c.tau0 * c.tau0 + c.smag18 * std::sqrt(pp) / rho));
+// remedy's w_q dm (the collision adds it; its dm/3 on the diagonal is in `third`). T: double, or a
+// vector of them (Vec), lane by lane the same operations.
+template <class T>
+SLURRY_INLINE void smagorinsky_rates(const T f[Q], T dm, T rho, T ux, T uy, T uz, T Fx, T Fy, T Fz, const Rates& c, T& op,
+                              T& om, T& kp, T& km) {
+  const T third = (rho - dm) / 3.0;  // rho/3 - dm/3: the equilibrium's and the remedy's diagonal
+  const T pxx = (((f[1] + f[2]) + (f[7] + f[8])) + ((f[9] + f[10]) + (f[11] + f[12])) + (f[13] + f[14])) - third - rho * ux * ux + ux * Fx;
+  const T pyy = (((f[3] + f[4]) + (f[7] + f[8])) + ((f[9] + f[10]) + (f[15] + f[16])) + (f[17] + f[18])) - third - rho * uy * uy + uy * Fy;
+  const T pzz = (((f[5] + f[6]) + (f[11] + f[12])) + ((f[13] + f[14]) + (f[15] + f[16])) + (f[17] + f[18])) - third - rho * uz * uz + uz * Fz;
+  const T pxy = ((f[7] + f[8]) - (f[9] + f[10])) - rho * ux * uy + 0.5 * (ux * Fy + uy * Fx);
+  const T pxz = ((f[11] + f[12]) - (f[13] + f[14])) - rho * ux * uz + 0.5 * (ux * Fz + uz * Fx);
+  const T pyz = ((f[15] + f[16]) - (f[17] + f[18])) - rho * uy * uz + 0.5 * (uy * Fz + uz * Fy);
+  const T pp = (pxx * pxx + pyy * pyy + pzz * pzz) + 2.0 * (pxy * pxy + pxz * pxz + pyz * pyz);
+  const T tau = 0.5 * (c.tau0 + vsqrt(c.tau0 * c.tau0 + c.smag18 * vsqrt(pp) / rho));
   op = 1.0 / tau, om = 1.0 / (0.5 + c.magic / (tau - 0.5));
   kp = 1.0 - 0.5 * op, km = 1.0 - 0.5 * om;
 }
@@ -111,7 +127,7 @@ inline void smagorinsky_rates(const double f[Q], double dm, double rho, double u
 // 1/(r0 phi_c), gives both 1/r0 and r0/phi_c (phi_c >= 0.01: the coupling clips the solids fraction
 // at physics.max_solids_fraction_cell <= 0.99). T: double, or a vector of them (Vec), lane by lane.
 template <bool kPhi, class T>
-inline void velocity_and_source(T r0, T jx, T jy, T jz, T Fx, T Fy, T Fz, T p, T dx, T dy, T dz, T dphi, T& ux,
+SLURRY_INLINE void velocity_and_source(T r0, T jx, T jy, T jz, T Fx, T Fy, T Fz, T p, T dx, T dy, T dz, T dphi, T& ux,
                                 T& uy, T& uz, T& S, T& rho) {
   T inv, rop{};
   if constexpr (kPhi) {
@@ -134,16 +150,16 @@ inline void velocity_and_source(T r0, T jx, T jy, T jz, T Fx, T Fy, T Fz, T p, T
 // T1 = w G + cu (a cF + b cu), T2 = cc cF + d cu, and the remedy's mass w_q dm folded into G (it
 // enters as (al + be) w dm = (1 - op) w dm), in fused multiply-adds. The rest population has no odd
 // part: f*_0 = (1 - op) f_0 + w_0 G. Per cell, these terms; per weight group k (w_1 = 1/18 on the
-// axes, w_7 = 1/36 on the diagonals) E, a, b, cc, d.
-template <class T>
+// axes, w_7 = 1/36 on the diagonals) E, a, b, cc, d. R: the rates' type, double (one set for the
+// row) or T (the Smagorinsky model's, per cell).
+template <class T, class R = double>
 struct CollisionTerms {
   T G, E[2], b[2], d[2];
-  double a[2], cc[2], al, be, keep;  // keep = 1 - op
+  R a[2], cc[2], al, be, keep;  // keep = 1 - op
 };
-template <bool kPhi, class T>
-inline CollisionTerms<T> collision_terms(T ux, T uy, T uz, T Fx, T Fy, T Fz, T rho, T S, T dm, double op, double om,
-                                         double kp, double km) {
-  CollisionTerms<T> t;
+template <bool kPhi, class T, class R>
+SLURRY_INLINE CollisionTerms<T, R> collision_terms(T ux, T uy, T uz, T Fx, T Fy, T Fz, T rho, T S, T dm, R op, R om, R kp, R km) {
+  CollisionTerms<T, R> t;
   const T usq = ux * ux + uy * uy + uz * uz;
   const T uF = ux * Fx + uy * Fy + uz * Fz;
   const T base = rho * (1.0 - 1.5 * usq);
@@ -159,14 +175,28 @@ inline CollisionTerms<T> collision_terms(T ux, T uy, T uz, T Fx, T Fy, T Fz, T r
   t.al = 1.0 - 0.5 * (op + om), t.be = 0.5 * (om - op), t.keep = 1.0 - op;
   return t;
 }
-template <class T>
-inline T collide_rest(const CollisionTerms<T>& t, T f0) { return fmadd(t.keep, f0, w[0] * t.G); }
+template <class T, class R>
+SLURRY_INLINE T collide_rest(const CollisionTerms<T, R>& t, T f0) { return fmadd(t.keep, f0, w[0] * t.G); }
 // f*_q and f*_qb of pair q (weight group k = q < 7 ? 0 : 1), cu = c_q . u, cF = c_q . F.
-template <class T>
-inline void collide_pair(const CollisionTerms<T>& t, int k, T cu, T cF, T fa, T fb, T& out_a, T& out_b) {
+template <class T, class R>
+SLURRY_INLINE void collide_pair(const CollisionTerms<T, R>& t, int k, T cu, T cF, T fa, T fb, T& out_a, T& out_b) {
   const T t1 = fmadd(cu, fmadd(t.a[k], cF, t.b[k] * cu), t.E[k]), t2 = fmadd(t.cc[k], cF, t.d[k] * cu);
   out_a = fmadd(t.al, fa, fmadd(t.be, fb, t1 + t2));
   out_b = fmadd(t.al, fb, fmadd(t.be, fa, t1 - t2));
+}
+
+// The collision's terms of a cell (or 8 of them, T = Vec) with the row's rates, or (kSgs) the
+// Smagorinsky model's from the cell's own streamed populations f.
+template <bool kPhi, bool kSgs, class T>
+SLURRY_INLINE CollisionTerms<T, std::conditional_t<kSgs, T, double>> cell_terms(const T f[Q], T dm, T rho, T ux, T uy, T uz, T Fx,
+                                                                         T Fy, T Fz, T S, const Rates& c) {
+  if constexpr (kSgs) {
+    T op, om, kp, km;
+    smagorinsky_rates(f, dm, rho, ux, uy, uz, Fx, Fy, Fz, c, op, om, kp, km);
+    return collision_terms<kPhi>(ux, uy, uz, Fx, Fy, Fz, rho, S, dm, op, om, kp, km);
+  } else {
+    return collision_terms<kPhi>(ux, uy, uz, Fx, Fy, Fz, rho, S, dm, c.op, c.om, c.kp, c.km);
+  }
 }
 
 // Collides cells x0 <= x < x1 of the row starting at cell index `row`. The phi_c neighbours along
@@ -178,7 +208,7 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
              std::int64_t rzm, std::int64_t rzp, int x0, int x1) {
   std::int64_t rd[Q], wr[Q];
   for (int q = 0; q < Q; ++q) rd[q] = rd_in[q], wr[q] = wr_in[q];
-  const double op0 = c.op, om0 = c.om, kp0 = c.kp, km0 = c.km;
+  const Rates rates = rates_of(c);
   const double bx = c.body[0], by = c.body[1], bz = c.body[2];
   const double* __restrict phic = c.phic;
   const double* __restrict phic_prev = c.phic_prev;
@@ -209,9 +239,7 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
       dx = phix[x + 2] - phix[x], dy = phic[ryp + x] - phic[rym + x], dz = phic[rzp + x] - phic[rzm + x];
     }
     velocity_and_source<kPhi>(r0, jx, jy, jz, Fx, Fy, Fz, p, dx, dy, dz, dphi, ux, uy, uz, S, rho);
-    double op = op0, om = om0, kp = kp0, km = km0;
-    if constexpr (kSgs) smagorinsky_rates(f, dm, rho, ux, uy, uz, Fx, Fy, Fz, c, op, om, kp, km);
-    const CollisionTerms<double> t = collision_terms<kPhi>(ux, uy, uz, Fx, Fy, Fz, rho, S, dm, op, om, kp, km);
+    const auto t = cell_terms<kPhi, kSgs>(f, dm, rho, ux, uy, uz, Fx, Fy, Fz, S, rates);
     A[wr[0] + x] = collide_rest(t, f[0]);
 #pragma GCC unroll 9
     for (int q = 1; q < Q; q += 2) {
@@ -236,14 +264,14 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
 // so holding stores back is safe. The arithmetic is `collide`'s, the same templates
 // (velocity_and_source, collision_terms, collide_pair) lane by lane: the same bytes.
 #ifdef SLURRY_ALIGNED_ROWS
-inline Vec vload(const double* p) {
+SLURRY_INLINE Vec vload(const double* p) {
   Vec v;
   __builtin_memcpy(&v, p, sizeof v);
   return v;
 }
-inline void vstore(double* p, Vec v) { __builtin_memcpy(p, &v, sizeof v); }
-inline Vec with_prev(Vec prev, Vec cur) { return __builtin_shufflevector(prev, cur, 7, 8, 9, 10, 11, 12, 13, 14); }
-inline Vec with_next(Vec cur, Vec next) { return __builtin_shufflevector(cur, next, 1, 2, 3, 4, 5, 6, 7, 8); }
+SLURRY_INLINE void vstore(double* p, Vec v) { __builtin_memcpy(p, &v, sizeof v); }
+SLURRY_INLINE Vec with_prev(Vec prev, Vec cur) { return __builtin_shufflevector(prev, cur, 7, 8, 9, 10, 11, 12, 13, 14); }
+SLURRY_INLINE Vec with_next(Vec cur, Vec next) { return __builtin_shufflevector(cur, next, 1, 2, 3, 4, 5, 6, 7, 8); }
 
 // The software prefetch distance of every stream, in doubles (16 cache lines), at both parities.
 // At 128^3 the parity-0 step ran at 1.08x with it (1 thread; distances of 64-192 doubles alike),
@@ -251,12 +279,12 @@ inline Vec with_next(Vec cur, Vec next) { return __builtin_shufflevector(cur, ne
 // 2 threads (performance_log.md): the hardware prefetchers alone leave the memory short of work.
 constexpr int kPrefetchAhead = 128;
 
-// kShift false: a parity-1 row (all local, no shifts), by the same code.
-template <bool kForce, bool kPhi, bool kShift = true>
+// kShift false: a parity-1 row (all local, no shifts), by the same code. kSgs: the Smagorinsky rates.
+template <bool kForce, bool kPhi, bool kShift = true, bool kSgs = false>
 void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q], const std::int64_t wr[Q],
                          std::int64_t row, const double* phix, std::int64_t rym, std::int64_t ryp,
                          std::int64_t rzm, std::int64_t rzp, int nx) {
-  const double op = c.op, om = c.om, kp = c.kp, km = c.km;
+  const Rates rates = rates_of(c);
   const double mcorr = c.mass_correction;
   double* B[Q];  // stream q's row as cell x reads it: B[q][x - c_x]
   double* C[Q];  // and as it writes it: C[q][x + c_x]
@@ -302,7 +330,7 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
       dz = vload(c.phic + rzp + x) - vload(c.phic + rzm + x);
     }
     velocity_and_source<kPhi>(r0, jx, jy, jz, Fx, Fy, Fz, p, dx, dy, dz, dphi, ux, uy, uz, S, rho);
-    const CollisionTerms<Vec> t = collision_terms<kPhi>(ux, uy, uz, Fx, Fy, Fz, rho, S, dm, op, om, kp, km);
+    const auto t = cell_terms<kPhi, kSgs>(f, dm, rho, ux, uy, uz, Fx, Fy, Fz, S, rates);
     Vec out[Q];  // `collide`'s collision, lane by lane
     out[0] = collide_rest(t, f[0]);
 #pragma GCC unroll 9
@@ -329,10 +357,63 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
 }
 
 // The row kernel for these sources at one parity (kShift: parity 0).
-template <bool kShift>
+template <bool kShift, bool kSgs>
 auto aligned_row_kernel(bool field_force, bool phi) {
-  return field_force ? (phi ? &collide_row_aligned<true, true, kShift> : &collide_row_aligned<true, false, kShift>)
-                     : (phi ? &collide_row_aligned<false, true, kShift> : &collide_row_aligned<false, false, kShift>);
+  return field_force ? (phi ? &collide_row_aligned<true, true, kShift, kSgs> : &collide_row_aligned<true, false, kShift, kSgs>)
+                     : (phi ? &collide_row_aligned<false, true, kShift, kSgs> : &collide_row_aligned<false, false, kShift, kSgs>);
+}
+template <bool kShift>
+auto aligned_row_kernel(bool field_force, bool phi, bool sgs) {
+  return sgs ? aligned_row_kernel<kShift, true>(field_force, phi) : aligned_row_kernel<kShift, false>(field_force, phi);
+}
+
+// Cells x0 <= x < x1 of any row (any nx, any alignment: the tank's rows of W + 1 cells), `collide`'s
+// offsets, 8 cells a vector with unaligned loads and stores, the remainder by `collide` itself: the
+// same templates lane by lane, so the same bytes. Each cell reads and writes only its own 19
+// locations and a vector's loads all come before its stores, so the update stays in place.
+template <bool kForce, bool kPhi, bool kSgs>
+void collide_cells_vec(double* A, const Collision& c, const std::int64_t rd[Q], const std::int64_t wr[Q],
+                       std::int64_t row, const double* phix, std::int64_t rym, std::int64_t ryp, std::int64_t rzm,
+                       std::int64_t rzp, int x0, int x1) {
+  const Rates rates = rates_of(c);
+  const double mcorr = c.mass_correction;
+  int x = x0;
+  for (; x + 8 <= x1; x += 8) {
+    const std::int64_t i = row + x;
+#pragma GCC unroll 19
+    for (int q = 0; q < Q; ++q) __builtin_prefetch(A + rd[q] + x + kPrefetchAhead, 0, 3);
+    if constexpr (kPhi) __builtin_prefetch(c.phic + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.phic_prev + i + kPrefetchAhead, 0, 3);
+    if constexpr (kForce)
+      __builtin_prefetch(c.fx + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.fy + i + kPrefetchAhead, 0, 3),
+          __builtin_prefetch(c.fz + i + kPrefetchAhead, 0, 3);
+    Vec f[Q];
+#pragma GCC unroll 19
+    for (int q = 0; q < Q; ++q) f[q] = vload(A + rd[q] + x);
+    Vec r0, jx, jy, jz;
+    moments(f, r0, jx, jy, jz);
+    Vec dm = splat(0.0);
+    if constexpr (kPhi) dm = mcorr * r0, r0 += dm;
+    Vec Fx = splat(c.body[0]), Fy = splat(c.body[1]), Fz = splat(c.body[2]);
+    if constexpr (kForce) Fx += vload(c.fx + i), Fy += vload(c.fy + i), Fz += vload(c.fz + i);
+    Vec p = splat(1.0), dx{}, dy{}, dz{}, dphi{}, ux, uy, uz, S, rho;
+    if constexpr (kPhi) {
+      p = vload(c.phic + i), dphi = p - vload(c.phic_prev + i);
+      dx = vload(phix + x + 2) - vload(phix + x), dy = vload(c.phic + ryp + x) - vload(c.phic + rym + x);
+      dz = vload(c.phic + rzp + x) - vload(c.phic + rzm + x);
+    }
+    velocity_and_source<kPhi>(r0, jx, jy, jz, Fx, Fy, Fz, p, dx, dy, dz, dphi, ux, uy, uz, S, rho);
+    const auto t = cell_terms<kPhi, kSgs>(f, dm, rho, ux, uy, uz, Fx, Fy, Fz, S, rates);
+    vstore(A + wr[0] + x, collide_rest(t, f[0]));
+#pragma GCC unroll 9
+    for (int q = 1; q < Q; q += 2) {
+      Vec a, b;
+      collide_pair(t, q < 7 ? 0 : 1, cdot(q, ux, uy, uz), cdot(q, Fx, Fy, Fz), f[q], f[q + 1], a, b);
+      vstore(A + wr[q] + x, a), vstore(A + wr[q + 1] + x, b);
+    }
+    if constexpr (kPhi) vstore(c.source + x, S);
+    vstore(c.rho + x, rho), vstore(c.ux + x, ux), vstore(c.uy + x, uy), vstore(c.uz + x, uz);
+  }
+  if (x < x1) collide<kForce, kPhi, kSgs>(A, c, rd, wr, row, phix, rym, ryp, rzm, rzp, x, x1);
 }
 #endif
 
@@ -416,17 +497,24 @@ void SLURRY_PLANES(const StepPlanes& a, int z0, int z1) {
   double* const ghost = a.ghost;
   double* const source = a.source;
   const bool sgs = a.c.smag18 > 0.0;
-  auto run = sgs ? (a.field_force ? (a.phi ? &collide<true, true, true> : &collide<true, false, true>)
-                                  : (a.phi ? &collide<false, true, true> : &collide<false, false, true>))
-                 : (a.field_force ? (a.phi ? &collide<true, true> : &collide<true, false>)
-                                  : (a.phi ? &collide<false, true> : &collide<false, false>));
-  // The AVX-512 build runs rows of nx = 8 K cells in aligned 8-cell vectors (a Vec is one register
-  // there; in the baseline's it would be two, and slower).
+  // The baseline runs `collide`, a loop the compiler vectorises; the AVX-512 build runs rows of nx =
+  // 8 K cells in aligned 8-cell vectors, and any other row (or its end cells) 8 cells a vector
+  // unaligned (a Vec is one register there; in the baseline's it would be two, and slower).
+#ifdef SLURRY_ALIGNED_ROWS
+#define SLURRY_CELLS collide_cells_vec
+#else
+#define SLURRY_CELLS collide
+#endif
+  auto run = sgs ? (a.field_force ? (a.phi ? &SLURRY_CELLS<true, true, true> : &SLURRY_CELLS<true, false, true>)
+                                  : (a.phi ? &SLURRY_CELLS<false, true, true> : &SLURRY_CELLS<false, false, true>))
+                 : (a.field_force ? (a.phi ? &SLURRY_CELLS<true, true, false> : &SLURRY_CELLS<true, false, false>)
+                                  : (a.phi ? &SLURRY_CELLS<false, true, false> : &SLURRY_CELLS<false, false, false>));
+#undef SLURRY_CELLS
   void (*aligned_row)(double*, const Collision&, const std::int64_t*, const std::int64_t*, std::int64_t,
                       const double*, std::int64_t, std::int64_t, std::int64_t, std::int64_t, int) = nullptr;
 #ifdef SLURRY_ALIGNED_ROWS
-  if (nx % 8 == 0 && !sgs)  // the aligned rows have fixed rates: the Smagorinsky model runs `collide`
-    aligned_row = a.parity == 0 ? aligned_row_kernel<true>(a.field_force, a.phi) : aligned_row_kernel<false>(a.field_force, a.phi);
+  if (nx % 8 == 0)
+    aligned_row = a.parity == 0 ? aligned_row_kernel<true>(a.field_force, a.phi, sgs) : aligned_row_kernel<false>(a.field_force, a.phi, sgs);
 #endif
   // row_offsets of a row away from the y and z ends, less the row's index (the same for all of them)
   std::int64_t inner_rd[Q] = {}, inner_wr[Q] = {};
@@ -480,3 +568,4 @@ void SLURRY_PLANES(const StepPlanes& a, int z0, int z1) {
 }
 }  // namespace lattice_rows
 }  // namespace slurry
+#undef SLURRY_INLINE
