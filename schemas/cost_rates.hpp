@@ -19,8 +19,10 @@ inline constexpr double kPerMarker = 2.0e-7;
 // scene: stirred_tank (slurry info's "scene"), from the paper's tank (W = 110, 1.13 M cells, 283,689
 // particles, lambda 1.5 Delta) on 1 thread, quiet machine, 2026-12-24 (docs/tank.md): the liquid alone
 // 21.5 steps/s -> 41 ns per cell and step (walls, Smagorinsky collision, impeller forcing) in place of
-// kPerCell, 31 ns since the AVX-512 kernels took the tank's rows and the model's rates (2026-12-25:
-// `slurry run` 0.25 revolutions, 23.5 -> 31.1 steps/s, the two binaries in the same minutes); with particles 0.323 s per step -> 0.975 us per particle and step, 0.41 us above the box's
+// kPerCell; 31 ns = 41 x 23.5 / 31.1 since the AVX-512 kernels took the tank's rows and the model's
+// rates (2026-12-25: `slurry run` 0.25 revolutions, 23.5 -> 31.1 steps/s, the two binaries in the same
+// minutes; scaled to the fit's machine state, 28.4 ns as read that day). The particle term is kept: the
+// lattice with phi_c gained as much as the liquid alone (a driver, 27.7 -> 39.9 MLUPS); with particles 0.323 s per step -> 0.975 us per particle and step, 0.41 us above the box's
 // kPerParticle + kPerStencilCell W^3 (wall and impeller contacts, the bed's denser contacts and
 // lubrication); its set-up (the bed's packing, 23-32 s) ~100 us per particle.
 inline constexpr double kTankPerCell = 31.0e-9;

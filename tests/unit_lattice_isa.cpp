@@ -94,7 +94,7 @@ TEST_P(LatticeIsa, EverySourceSameBytes) {
   for (int steps : {1, 2, 7}) {
     const StepResult base = run(GetParam(), K::avx2, K::avx2, steps, true, true);
     expect_same_bytes(base, run(GetParam(), K::avx512, K::avx512, steps, true, true));
-    expect_same_bytes(base, run(GetParam(), K::avx2, K::avx512, steps, true, true));  // the default's mix
+    expect_same_bytes(base, run(GetParam(), K::avx2, K::avx512, steps, true, true));  // the builds mixed per parity
     expect_same_bytes(run(GetParam(), K::avx2, K::avx2, steps, true, false),
                       run(GetParam(), K::avx512, K::avx2, steps, true, false));
   }

@@ -41,6 +41,9 @@ def main():
     for name, ins in old.items():
         verdict = "missing" if name not in new else ("same" if new[name] == ins else "DIFFERENT")
         print(f"{verdict:9s} {len(ins):5d} -> {len(new.get(name, [])):5d} instructions  {name[:90]}")
+    for name, ins in new.items():  # functions only the new object has ("missing" ones may be inlined into these)
+        if name not in old:
+            print(f"{'new':9s} {0:5d} -> {len(ins):5d} instructions  {name[:90]}")
 
 
 if __name__ == "__main__":

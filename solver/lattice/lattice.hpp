@@ -92,8 +92,8 @@ class Lattice {
   // Smagorinsky sub-grid model (Hou et al. 1996) in the TRT collision: tau+ per cell from the
   // local non-equilibrium momentum flux, nu_t = (C Delta)^2 |S|, tau- from the magic parameter.
   // C = 0: off (the default; the periodic box's step is then the plain one, to the byte). With C > 0
-  // the rows run the per-cell loop `collide` of the selected build (the AVX-512 build's aligned rows
-  // have fixed rates and are skipped). Allowed 0 <= C <= 1.
+  // the baseline build runs the per-cell loop `collide`, the AVX-512 build its vector kernels with
+  // the rates per cell (the same bytes). Allowed 0 <= C <= 1.
   void set_smagorinsky(double c);
   double smagorinsky() const { return smagorinsky_; }
 

@@ -54,7 +54,7 @@ void end_offsets(const LatticeGrid& g, int x, const std::int64_t rd_row[Q], cons
 SLURRY_INLINE double fmadd(double a, double b, double c) { return std::fma(a, b, c); }
 SLURRY_INLINE double vsqrt(double a) { return std::sqrt(a); }  // IEEE-rounded, as the vector one
 #ifdef SLURRY_ALIGNED_ROWS
-using Vec = double __attribute__((vector_size(64)));  // 8 cells, one cache line (the aligned rows)
+using Vec = double __attribute__((vector_size(64)));  // 8 cells (one cache line in the aligned rows)
 SLURRY_INLINE Vec splat(double a) { return Vec{a, a, a, a, a, a, a, a}; }
 SLURRY_INLINE Vec fmadd(Vec a, Vec b, Vec c) { return Vec(_mm512_fmadd_pd(__m512d(a), __m512d(b), __m512d(c))); }
 SLURRY_INLINE Vec fmadd(double a, Vec b, Vec c) { return fmadd(splat(a), b, c); }
@@ -262,7 +262,8 @@ void collide(double* __restrict A, const Collision& c, const std::int64_t rd_in[
 // shifted store is held until the block it completes is known (the first block's until the end).
 // Each cell reads and writes only its own 19 locations, which lie in the blocks of this row alone,
 // so holding stores back is safe. The arithmetic is `collide`'s, the same templates
-// (velocity_and_source, collision_terms, collide_pair) lane by lane: the same bytes.
+// (velocity_and_source, cell_terms with smagorinsky_rates and collision_terms, collide_pair) lane by
+// lane: the same bytes.
 #ifdef SLURRY_ALIGNED_ROWS
 SLURRY_INLINE Vec vload(const double* p) {
   Vec v;
