@@ -258,7 +258,7 @@ double Manager::predict(const PlannedRun& p, unsigned threads) {
     }
     const double markers = n["markers_per_sphere"] ? n["markers_per_sphere"].as<double>() : 0.0;  // resolved runs
     const bool tank = n["scene"] && n["scene"].as<std::string>() == "stirred_tank";  // its own rates (cost_rates.hpp)
-    const double per_cell = tank ? cost_rates::kTankPerCell : kCostPerCell;
+    const double per_cell = tank ? (parts > 0 ? cost_rates::kTankPerCell : cost_rates::kTankLiquidPerCell) : kCostPerCell;
     const double per_particle = kCostPerParticle + (tank ? cost_rates::kTankExtraPerParticle : 0.0);
     const double one_thread = steps * (cells * per_cell + parts * (per_particle + kCostPerStencilCell * stencil +
                                                                   cost_rates::kPerMarker * markers));

@@ -26,6 +26,10 @@ inline constexpr double kPerMarker = 2.0e-7;
 // kPerParticle + kPerStencilCell W^3 (wall and impeller contacts, the bed's denser contacts and
 // lubrication); its set-up (the bed's packing, 23-32 s) ~100 us per particle.
 inline constexpr double kTankPerCell = 31.0e-9;
+// The tank's liquid alone (tank.solids_fraction 0) computes the bare velocity only at the impeller's
+// stencil cells and clears only the cells it forced: 25 ns = 41 x 23.5 / 39.0 (2026-12-25, `slurry run`
+// 0.25 revolutions at 39.0 steps/s, the same scaling as above).
+inline constexpr double kTankLiquidPerCell = 25.0e-9;
 inline constexpr double kTankExtraPerParticle = 0.41e-6;
 inline constexpr double kTankStartPerParticle = 100e-6;
 // A run on T threads costs T / S(T) times the core-seconds of one on 1 thread, with the speedup

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "scene_helpers.hpp"
 #include "io/h5archive.hpp"
@@ -120,6 +121,31 @@ TEST(TankLiquid, ResumeIsBitIdentical) {
   other.W = 28;
   StirredTankLiquid wrong(other, 1440.0, 0.1, 0.1);
   EXPECT_THROW(wrong.load(io::H5Reader(path, "slurry-test-tank", 1)), io::CorruptFile);
+}
+
+// The liquid alone clears only the cells the impeller forced last step and computes the bare
+// velocity only where its markers read it: the same bytes as clearing and computing everywhere,
+// which the path with particles does (given zero coupling forces, its step is the liquid's). The
+// drive torque is compared every step, the populations at the end; a tank alternating the two paths
+// checks the hand-over both ways (a full clear after a step with particles).
+TEST(TankLiquid, ImpellerCellsOnlyGiveTheSameBytes) {
+  TankGeometry g;
+  g.W = 20;
+  StirredTankLiquid everywhere(g, 1440.0, 0.1, 0.1), cells_only(g, 1440.0, 0.1, 0.1), alternating(g, 1440.0, 0.1, 0.1);
+  const auto n = everywhere.lattice().grid().n();
+  const std::vector<double> zero(n, 0.0);
+  LatticeSources none;  // the coupling's sources with no particle in the tank
+  none.force_x = zero.data(), none.force_y = zero.data(), none.force_z = zero.data();
+  for (int t = 0; t < 40; ++t) {
+    everywhere.step(&none, t % 7 == 0);
+    cells_only.step(nullptr, t % 7 == 0);
+    alternating.step(t % 3 == 0 ? &none : nullptr, t % 7 == 0);
+    ASSERT_EQ(everywhere.power_number(), cells_only.power_number()) << "step " << t;
+    ASSERT_EQ(everywhere.power_number(), alternating.power_number()) << "step " << t;
+  }
+  EXPECT_NE(everywhere.power_number(), 0.0);  // the impeller did work: the comparison is not of zeros
+  EXPECT_EQ(everywhere.lattice().populations(), cells_only.lattice().populations());
+  EXPECT_EQ(everywhere.lattice().populations(), alternating.lattice().populations());
 }
 
 // The scene through the solver (`scene: stirred_tank`): slurry info prints the tank's cells and

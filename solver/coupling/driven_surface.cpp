@@ -29,8 +29,7 @@ DrivenSurface::DrivenSurface(LatticeGrid grid, SurfaceMarkers body, const double
   fl_.assign(3 * body_.size(), 0.0);
 }
 
-void DrivenSurface::force(const double* ux, const double* uy, const double* uz, const double b[3], double* fx,
-                          double* fy, double* fz) {
+void DrivenSurface::place() {
   const int a1 = (axis_ + 1) % 3, a2 = (axis_ + 2) % 3;
   const double c = std::cos(angle_), s = std::sin(angle_);
   const std::size_t L = body_.size();
@@ -47,6 +46,18 @@ void DrivenSurface::force(const double* ux, const double* uy, const double* uz, 
     u[axis_] = 0.0, u[a1] = -omega_ * r[a2], u[a2] = omega_ * r[a1];
     roma_stencil(grid_, origin_[0] + r[0], origin_[1] + r[1], origin_[2] + r[2], st_[l]);
   }
+}
+
+void DrivenSurface::stencil_cells(std::vector<std::int64_t>& cells) {
+  place();
+  for (const RomaStencil& st : st_) for_roma_cells(st, [&](std::int64_t i, double) { cells.push_back(i); });
+}
+
+void DrivenSurface::force(const double* ux, const double* uy, const double* uz, const double b[3], double* fx,
+                          double* fy, double* fz) {
+  const int a1 = (axis_ + 1) % 3, a2 = (axis_ + 2) % 3;
+  const std::size_t L = body_.size();
+  place();
   std::fill(fl_.begin(), fl_.end(), 0.0);
   for (int it = 0; it < iterations_; ++it)
     for (std::size_t l = 0; l < L; ++l) {

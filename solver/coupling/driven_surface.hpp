@@ -51,6 +51,9 @@ class DrivenSurface {
   // is part of the velocity the markers see), given the bare velocity u and the body force b.
   void force(const double* ux, const double* uy, const double* uz, const double body[3], double* fx, double* fy,
              double* fz);
+  // The cells force() reads and writes at the current motion (27 a marker, repeats included),
+  // appended to `cells`: where the bare velocity is needed and where the forcing lands.
+  void stencil_cells(std::vector<std::int64_t>& cells);
   // Of the last force(): the force and the torque about the axis that drive the surface, i.e. what
   // it exerts on the liquid (the liquid exerts the opposite on it), lattice units.
   double drive_force[3] = {0, 0, 0};
@@ -69,6 +72,7 @@ class DrivenSurface {
   std::vector<double> fl_;       // per marker and component: its force of the last force() (diagnostics)
   std::vector<double> r_, u_;    // per marker and component: position about the axis, velocity (scratch)
   std::vector<RomaStencil> st_;  // per marker: its kernel cells (scratch)
+  void place();                  // r_, u_ and st_ at the current motion
 };
 
 }  // namespace slurry

@@ -229,6 +229,27 @@ void Lattice::bare_velocity(std::vector<double>& vx, std::vector<double>& vy, st
   }
 }
 
+void Lattice::bare_velocity_at(const std::vector<std::int64_t>& cells, std::vector<double>& vx, std::vector<double>& vy,
+                               std::vector<double>& vz) const {
+  const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
+  const std::int64_t n = grid_.n();
+  if (std::int64_t(vx.size()) != n) vx.resize(n);
+  if (std::int64_t(vy.size()) != n) vy.resize(n);
+  if (std::int64_t(vz.size()) != n) vz.resize(n);
+  const double* A = pop();
+  for (const std::int64_t i : cells) {
+    const int x = int(i % nx), y = int(i / nx % ny), z = int(i / (std::int64_t(nx) * ny));
+    double f[Q];  // what the coming step's cell reads (row_offsets, end_offsets)
+    for (int q = 0; q < Q; ++q)
+      f[q] = parity_ == 1 ? A[opposite[q] * stride_ + i]
+                          : A[q * stride_ + grid_.index(wrap(x - cx[q], nx), wrap(y - cy[q], ny), wrap(z - cz[q], nz))];
+    double r0, jx, jy, jz;
+    moments(f, r0, jx, jy, jz);
+    const double inv = 1.0 / r0;
+    vx[i] = jx * inv, vy[i] = jy * inv, vz[i] = jz * inv;
+  }
+}
+
 void Lattice::step(const LatticeSources& s, bool write_fields) {
   const int nx = grid_.nx, nz = grid_.nz;
   Collision c;

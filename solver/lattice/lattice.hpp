@@ -101,6 +101,11 @@ class Lattice {
   // force of the step. The coupling interpolates this, not the previous step's velocity: a lagged
   // liquid velocity makes the two-way drag exchange unstable in dense regions.
   void bare_velocity(std::vector<double>& ux, std::vector<double>& uy, std::vector<double>& uz) const;
+  // The same j/rho at the listed cells only (cell indices, any order, repeats allowed; the same bytes
+  // as bare_velocity there), the other entries left as they are: for a scene that reads a few cells
+  // (the tank's impeller, without particles). The vectors are sized n() if they are not.
+  void bare_velocity_at(const std::vector<std::int64_t>& cells, std::vector<double>& ux, std::vector<double>& uy,
+                        std::vector<double>& uz) const;
 
   // Macroscopic fields of the last collision: rho and the second-order velocity (incl. half force).
   const std::vector<double>& rho() const { return rho_; }

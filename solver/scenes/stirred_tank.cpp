@@ -93,17 +93,29 @@ StirredTankLiquid::StirredTankLiquid(const TankGeometry& g, double re, double ti
 }
 
 void StirredTankLiquid::step(const LatticeSources* particles, bool keep_fields) {
+  const double omega = 2.0 * M_PI * n_;
+  impeller_.set_motion(omega * double(step_), omega);
   if (particles) {  // the coupling's force field is part of the velocity the markers see
     const auto n = std::ptrdiff_t(fx_.size());
     std::copy(particles->force_x, particles->force_x + n, fx_.begin());
     std::copy(particles->force_y, particles->force_y + n, fy_.begin());
     std::copy(particles->force_z, particles->force_z + n, fz_.begin());
+    force_everywhere_ = true;
+    prepare_step();
   } else {
-    std::fill(fx_.begin(), fx_.end(), 0.0), std::fill(fy_.begin(), fy_.end(), 0.0), std::fill(fz_.begin(), fz_.end(), 0.0);
+    // The liquid alone: the force field is the impeller's, so only the cells it wrote last step are
+    // cleared, and the bare velocity is needed only where its markers read it (a few percent of the
+    // cells): the same bytes as clearing and computing everywhere (tests/validation_tank.cpp).
+    if (force_everywhere_) {
+      std::fill(fx_.begin(), fx_.end(), 0.0), std::fill(fy_.begin(), fy_.end(), 0.0), std::fill(fz_.begin(), fz_.end(), 0.0);
+    } else {
+      for (const std::int64_t i : forced_cells_) fx_[i] = 0.0, fy_[i] = 0.0, fz_[i] = 0.0;
+    }
+    force_everywhere_ = false;
+    forced_cells_.clear();
+    impeller_.stencil_cells(forced_cells_);
+    if (!bare_ready_) lattice_.bare_velocity_at(forced_cells_, ux_, uy_, uz_);  // bare_ready_ stays false
   }
-  prepare_step();
-  const double omega = 2.0 * M_PI * n_;
-  impeller_.set_motion(omega * double(step_), omega);
   const double none[3] = {0, 0, 0};
   impeller_.force(ux_.data(), uy_.data(), uz_.data(), none, fx_.data(), fy_.data(), fz_.data());
   LatticeSources src = particles ? *particles : LatticeSources{};

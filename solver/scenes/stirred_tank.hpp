@@ -103,7 +103,9 @@ class StirredTankLiquid {
   DrivenSurface impeller_;
   std::vector<double> ux_, uy_, uz_, fx_, fy_, fz_;
   std::int64_t step_ = 0;
-  bool bare_ready_ = false;
+  bool bare_ready_ = false;        // ux_, uy_, uz_ hold the bare velocity of every cell for the coming step
+  std::vector<std::int64_t> forced_cells_;  // the impeller's stencil cells of the last liquid-alone step
+  bool force_everywhere_ = false;  // fx_ .. may be non-zero anywhere (a step with particles wrote them)
   template <class F> void for_each_liquid_cell(F&& f) const {  // f(cell index), the solid planes skipped
     const auto& gr = lattice_.grid();
     for (int z = 1; z < gr.nz; ++z)

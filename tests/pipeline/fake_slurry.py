@@ -108,7 +108,9 @@ def info(spec):
     cells = [nx, nx // 2, nx // 2]
     n = cells[0] * cells[1] * cells[2]
     steps = int(round(getf(spec, "run.duration", 50) / getf(spec, "run.sample_every", 0.1))) * STEPS_PER_SAMPLE
-    return {"scene": spec.get("scene", "periodic_settling"), "cells": cells, "n_cells": n, "particles": 400,
+    scene = spec.get("scene", "periodic_settling")
+    liquid_tank = scene == "stirred_tank" and getf(spec, "tank.solids_fraction", 0.0) == 0.0  # the liquid alone
+    return {"scene": scene, "cells": cells, "n_cells": n, "particles": 0 if liquid_tank else 400,
             "total_steps": steps,
             "steps_per_d_over_u_inf": STEPS_PER_SAMPLE / getf(spec, "run.sample_every", 0.1)}
 

@@ -202,21 +202,26 @@ TEST(Pipeline, DryRunPredictsCoreSecondsForTheRunsThreads) {
 // dry run prints 3 significant digits: 0.5%.
 TEST(Pipeline, DryRunPredictsATankWithTheTanksRates) {
   std::map<std::string, double> predicted;
-  for (std::string scene : {"periodic_settling", "stirred_tank"}) {
-    Campaign c("cost_" + scene, spec_text("cost_" + scene, "  run.seed: [1]\n", 5, 1,
-                                           fmt::format("  scene: {}\n  run.threads: 1\n", scene)));
+  const std::map<std::string, std::string> bases = {
+      {"periodic_settling", "  scene: periodic_settling\n"},
+      {"stirred_tank", "  scene: stirred_tank\n  tank.solids_fraction: 0.1\n"},
+      {"liquid_tank", "  scene: stirred_tank\n"}};  // the liquid alone: no particles (fake_slurry.py)
+  for (const auto& [name, base] : bases) {
+    Campaign c("cost_" + name, spec_text("cost_" + name, "  run.seed: [1]\n", 5, 1, base + "  run.threads: 1\n"));
     ASSERT_EQ(c.run("submit spec.yaml --dry-run > dry.txt"), 0) << read_file(c.dir.path + "/campaign.log");
     const auto rows = dry_rows(read_file(c.dir.path + "/dry.txt"));
     ASSERT_EQ(rows.size(), 2u);
-    predicted[scene] = std::stod(rows[1][4]);
+    predicted[name] = std::stod(rows[1][4]);
   }
   namespace r = slurry::cost_rates;
   const double steps = 5 / 0.02 * 10, cells = 24 * 12 * 12, parts = 400;  // fake_slurry.py's info at the defaults
   const double box = steps * (cells * r::kPerCell + parts * r::kPerParticle) + parts * 50e-6;
   const double tank = steps * (cells * r::kTankPerCell + parts * (r::kPerParticle + r::kTankExtraPerParticle)) +
                       parts * r::kTankStartPerParticle;
+  const double liquid_tank = steps * cells * r::kTankLiquidPerCell;
   EXPECT_NEAR(predicted["periodic_settling"] / box, 1.0, 0.005);
   EXPECT_NEAR(predicted["stirred_tank"] / tank, 1.0, 0.005);
+  EXPECT_NEAR(predicted["liquid_tank"] / liquid_tank, 1.0, 0.005);
 }
 
 // Calibration on finished runs compares them with the threads they ran on, not with those this
