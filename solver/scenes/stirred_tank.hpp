@@ -61,7 +61,8 @@ class StirredTankLiquid {
   // keep_fields false: rho, u are not written (Lattice::step); the next step's forcing reads j/rho.
   void step(const LatticeSources* particles = nullptr, bool keep_fields = true);
   // The bare velocity j/rho at the start of the coming step (what the impeller's forcing and the
-  // particles' drag read), computed once per step.
+  // particles' drag read), computed once per step. bare_ux() .. are whole only after prepare_step():
+  // a step of the liquid alone computes them at the impeller's stencil cells only.
   void prepare_step() {
     if (!bare_ready_) lattice_.bare_velocity(ux_, uy_, uz_), bare_ready_ = true;
   }
