@@ -230,6 +230,29 @@ TEST(LatticeInPlace, PopulationsAreCanonicalAndRestartOfOddStepIsExact) {
   }
 }
 
+// bare_velocity_at, cell by cell in reverse order, gives bare_velocity's bytes at every cell after odd
+// and even step counts (the row ends' wrap in x, y and z included), and leaves unlisted cells alone.
+TEST(LatticeInPlace, BareVelocityAtListedCellsIsBareVelocity) {
+  const LatticeGrid g{13, 5, 4};
+  const Case c(g, 3);
+  const LatticeSources s = c.sources(true, true);
+  Lattice lat(g, 0.6, kMagic);
+  lat.initialise_fields(c.rho, c.ux, c.uy, c.uz);
+  std::vector<std::int64_t> all;
+  for (std::int64_t i = g.n() - 1; i >= 0; --i) all.push_back(i);
+  for (int t = 0; t < 4; ++t) {
+    lat.step(s);
+    std::vector<double> ax, ay, az, bx, by, bz;
+    lat.bare_velocity(ax, ay, az);
+    lat.bare_velocity_at(all, bx, by, bz);
+    EXPECT_TRUE(same_bytes(ax, bx) && same_bytes(ay, by) && same_bytes(az, bz)) << "parity " << lat.parity();
+    std::vector<double> cx(g.n(), 7.0), cy(g.n(), 7.0), cz(g.n(), 7.0);
+    lat.bare_velocity_at({5}, cx, cy, cz);
+    EXPECT_EQ(cx[5], ax[5]);
+    EXPECT_EQ(cx[4], 7.0);  // not listed: untouched
+  }
+}
+
 TEST(LatticeInPlace, SetPopulationsRefusesWrongSize) {
   Lattice lat({4, 4, 4}, 0.6, kMagic);
   EXPECT_THROW(lat.set_populations(std::vector<double>(19 * 64 - 1)), std::invalid_argument);

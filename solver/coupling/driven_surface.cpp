@@ -30,6 +30,8 @@ DrivenSurface::DrivenSurface(LatticeGrid grid, SurfaceMarkers body, const double
 }
 
 void DrivenSurface::place() {
+  if (placed_) return;
+  placed_ = true;
   const int a1 = (axis_ + 1) % 3, a2 = (axis_ + 2) % 3;
   const double c = std::cos(angle_), s = std::sin(angle_);
   const std::size_t L = body_.size();

@@ -41,7 +41,7 @@ class DrivenSurface {
  public:
   // axis: 0, 1, 2 (x, y, z); origin in cells (cell i's centre at i + 1/2).
   DrivenSurface(LatticeGrid grid, SurfaceMarkers body, const double origin[3], int axis, int iterations);
-  void set_motion(double angle, double omega) { angle_ = angle, omega_ = omega; }
+  void set_motion(double angle, double omega) { angle_ = angle, omega_ = omega, placed_ = false; }
   double angle() const { return angle_; }
   double omega() const { return omega_; }
   int iterations() const { return iterations_; }
@@ -72,7 +72,8 @@ class DrivenSurface {
   std::vector<double> fl_;       // per marker and component: its force of the last force() (diagnostics)
   std::vector<double> r_, u_;    // per marker and component: position about the axis, velocity (scratch)
   std::vector<RomaStencil> st_;  // per marker: its kernel cells (scratch)
-  void place();                  // r_, u_ and st_ at the current motion
+  bool placed_ = false;          // r_, u_ and st_ are those of the current motion
+  void place();                  // sets them, once per motion (stencil_cells and force share them)
 };
 
 }  // namespace slurry

@@ -231,22 +231,17 @@ void Lattice::bare_velocity(std::vector<double>& vx, std::vector<double>& vy, st
 
 void Lattice::bare_velocity_at(const std::vector<std::int64_t>& cells, std::vector<double>& vx, std::vector<double>& vy,
                                std::vector<double>& vz) const {
-  const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
+  const int nx = grid_.nx, ny = grid_.ny;
   const std::int64_t n = grid_.n();
   if (std::int64_t(vx.size()) != n) vx.resize(n);
   if (std::int64_t(vy.size()) != n) vy.resize(n);
   if (std::int64_t(vz.size()) != n) vz.resize(n);
-  const double* A = pop();
-  for (const std::int64_t i : cells) {
-    const int x = int(i % nx), y = int(i / nx % ny), z = int(i / (std::int64_t(nx) * ny));
-    double f[Q];  // what the coming step's cell reads (row_offsets, end_offsets)
-    for (int q = 0; q < Q; ++q)
-      f[q] = parity_ == 1 ? A[opposite[q] * stride_ + i]
-                          : A[q * stride_ + grid_.index(wrap(x - cx[q], nx), wrap(y - cy[q], ny), wrap(z - cz[q], nz))];
-    double r0, jx, jy, jz;
-    moments(f, r0, jx, jy, jz);
-    const double inv = 1.0 / r0;
-    vx[i] = jx * inv, vy[i] = jy * inv, vz[i] = jz * inv;
+  std::int64_t rd[Q], wr[Q], erd[Q], ewr[Q], row = -1;
+  for (const std::int64_t i : cells) {  // bare_velocity's cell alone: its row's offsets (once for a run of
+    const int x = int(i % nx);          // cells in one row, as a stencil lists them), at parity 0 those of its x
+    if (i - x != row) row = i - x, row_offsets(grid_, stride_, parity_, int(i / nx % ny), int(i / (std::int64_t(nx) * ny)), rd, wr);
+    if (parity_ == 0) end_offsets(grid_, x, rd, wr, erd, ewr);
+    bare_cells(pop(), parity_ == 0 ? erd : rd, row, vx.data(), vy.data(), vz.data(), x, x + 1);
   }
 }
 

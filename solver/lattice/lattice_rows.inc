@@ -280,6 +280,25 @@ SLURRY_INLINE Vec with_next(Vec cur, Vec next) { return __builtin_shufflevector(
 // 2 threads (performance_log.md): the hardware prefetchers alone leave the memory short of work.
 constexpr int kPrefetchAhead = 128;
 
+// Each stream's line (line(q): where the block reads stream q) and the coupling fields' (cell i)
+// kPrefetchAhead doubles on (prefetches do not fault).
+template <bool kForce, bool kPhi, class Line>
+SLURRY_INLINE void prefetch_ahead(Line line, const Collision& c, std::int64_t i) {
+#pragma GCC unroll 19
+  for (int q = 0; q < Q; ++q) __builtin_prefetch(line(q) + kPrefetchAhead, 0, 3);
+  if constexpr (kPhi) __builtin_prefetch(c.phic + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.phic_prev + i + kPrefetchAhead, 0, 3);
+  if constexpr (kForce)
+    __builtin_prefetch(c.fx + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.fy + i + kPrefetchAhead, 0, 3),
+        __builtin_prefetch(c.fz + i + kPrefetchAhead, 0, 3);
+}
+
+// The force of cells i .. i + 7: the body force, plus the field force (kForce).
+template <bool kForce>
+SLURRY_INLINE void block_force(const Collision& c, std::int64_t i, Vec& Fx, Vec& Fy, Vec& Fz) {
+  Fx = splat(c.body[0]), Fy = splat(c.body[1]), Fz = splat(c.body[2]);
+  if constexpr (kForce) Fx += vload(c.fx + i), Fy += vload(c.fy + i), Fz += vload(c.fz + i);
+}
+
 // kShift false: a parity-1 row (all local, no shifts), by the same code. kSgs: the Smagorinsky rates.
 template <bool kForce, bool kPhi, bool kShift = true, bool kSgs = false>
 void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q], const std::int64_t wr[Q],
@@ -296,13 +315,7 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
     const int x = 8 * k;
     const std::int64_t i = row + x;
     Vec f[Q];
-    // each stream's line kPrefetchAhead doubles on (prefetches do not fault)
-#pragma GCC unroll 19
-    for (int q = 0; q < Q; ++q) __builtin_prefetch(B[q] + x + kPrefetchAhead, 0, 3);
-    if constexpr (kPhi) __builtin_prefetch(c.phic + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.phic_prev + i + kPrefetchAhead, 0, 3);
-    if constexpr (kForce)
-      __builtin_prefetch(c.fx + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.fy + i + kPrefetchAhead, 0, 3),
-          __builtin_prefetch(c.fz + i + kPrefetchAhead, 0, 3);
+    prefetch_ahead<kForce, kPhi>([&](int q) { return B[q] + x; }, c, i);
 #pragma GCC unroll 19
     for (int q = 0; q < Q; ++q) {
       if (!kShift || cx[q] == 0) {
@@ -317,8 +330,8 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
     moments(f, r0, jx, jy, jz);
     Vec dm = splat(0.0);
     if constexpr (kPhi) dm = mcorr * r0, r0 += dm;
-    Vec Fx = splat(c.body[0]), Fy = splat(c.body[1]), Fz = splat(c.body[2]);
-    if constexpr (kForce) Fx += vload(c.fx + i), Fy += vload(c.fy + i), Fz += vload(c.fz + i);
+    Vec Fx, Fy, Fz;
+    block_force<kForce>(c, i, Fx, Fy, Fz);
     Vec p = splat(1.0), dx{}, dy{}, dz{}, dphi{}, ux, uy, uz, S, rho;
     if constexpr (kPhi) {
       p = vload(c.phic + i), dphi = p - vload(c.phic_prev + i);
@@ -381,12 +394,7 @@ void collide_cells_vec(double* A, const Collision& c, const std::int64_t rd[Q], 
   int x = x0;
   for (; x + 8 <= x1; x += 8) {
     const std::int64_t i = row + x;
-#pragma GCC unroll 19
-    for (int q = 0; q < Q; ++q) __builtin_prefetch(A + rd[q] + x + kPrefetchAhead, 0, 3);
-    if constexpr (kPhi) __builtin_prefetch(c.phic + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.phic_prev + i + kPrefetchAhead, 0, 3);
-    if constexpr (kForce)
-      __builtin_prefetch(c.fx + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.fy + i + kPrefetchAhead, 0, 3),
-          __builtin_prefetch(c.fz + i + kPrefetchAhead, 0, 3);
+    prefetch_ahead<kForce, kPhi>([&](int q) { return A + rd[q] + x; }, c, i);
     Vec f[Q];
 #pragma GCC unroll 19
     for (int q = 0; q < Q; ++q) f[q] = vload(A + rd[q] + x);
@@ -394,8 +402,8 @@ void collide_cells_vec(double* A, const Collision& c, const std::int64_t rd[Q], 
     moments(f, r0, jx, jy, jz);
     Vec dm = splat(0.0);
     if constexpr (kPhi) dm = mcorr * r0, r0 += dm;
-    Vec Fx = splat(c.body[0]), Fy = splat(c.body[1]), Fz = splat(c.body[2]);
-    if constexpr (kForce) Fx += vload(c.fx + i), Fy += vload(c.fy + i), Fz += vload(c.fz + i);
+    Vec Fx, Fy, Fz;
+    block_force<kForce>(c, i, Fx, Fy, Fz);
     Vec p = splat(1.0), dx{}, dy{}, dz{}, dphi{}, ux, uy, uz, S, rho;
     if constexpr (kPhi) {
       p = vload(c.phic + i), dphi = p - vload(c.phic_prev + i);
