@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "lattice/huge_page_buffer.hpp"
 #include "lattice/lattice.hpp"
 
 namespace slurry::bench {
@@ -24,7 +25,7 @@ inline std::string json(const Stats& s) {
 
 // The coupling fields a coupled lattice step really reads: phi_c, previous phi_c, a force field.
 struct CoupledFields {
-  std::vector<double> phic, prev, fx, fy, fz;
+  CellField phic, prev, fx, fy, fz;  // the coupling's own storage (coupling/coupling.hpp)
   explicit CoupledFields(std::int64_t n) : phic(n), prev(n), fx(n, 1e-6), fy(n, 0.0), fz(n, 0.0) {
     for (std::int64_t i = 0; i < n; ++i) phic[i] = 0.65 + 0.05 * std::sin(0.1 * double(i)), prev[i] = phic[i];
   }

@@ -18,7 +18,7 @@ struct Totals { double mass, momentum[3]; };
 Totals totals(const PeriodicSettling& scene) {
   using namespace d3q19;
   const std::vector<double> f = scene.lattice().populations();
-  const std::vector<double>& phi = scene.coupling().liquid_fraction_prev();
+  const auto& phi = scene.coupling().liquid_fraction_prev();
   const std::size_t n = phi.size();
   Totals t{0, {0, 0, 0}};
   for (std::size_t i = 0; i < n; ++i) {

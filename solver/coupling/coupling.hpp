@@ -7,6 +7,7 @@
 
 #include "coupling/drag.hpp"
 #include "coupling/mapping_kernel.hpp"
+#include "lattice/huge_page_buffer.hpp"
 #include "lattice/lattice.hpp"
 #include "parallel/thread_rows.hpp"
 #include "particles/particles.hpp"
@@ -54,12 +55,13 @@ class Coupling {
   // value per particle and must be sized by the caller.
   void interpolate_field(const std::vector<double>& f, std::vector<double>& out) const;
 
-  const std::vector<double>& liquid_fraction() const { return phic_; }
-  const std::vector<double>& liquid_fraction_prev() const { return phic_prev_; }
-  std::vector<double>& liquid_fraction_prev_mut() { return phic_prev_; }
+  // The fields the lattice step reads (CellField: on cache lines, lattice/huge_page_buffer.hpp).
+  const CellField& liquid_fraction() const { return phic_; }
+  const CellField& liquid_fraction_prev() const { return phic_prev_; }
+  void set_liquid_fraction_prev(const std::vector<double>& v) { phic_prev_.assign(v.begin(), v.end()); }
   const std::vector<double>& solids_fraction() const { return phi_; }
-  void set_force(std::vector<double> x, std::vector<double> y, std::vector<double> z) {
-    fsx_ = std::move(x), fsy_ = std::move(y), fsz_ = std::move(z);
+  void set_force(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& z) {
+    fsx_.assign(x.begin(), x.end()), fsy_.assign(y.begin(), y.end()), fsz_.assign(z.begin(), z.end());
   }
   const double* force_x() const { return fsx_.data(); }
   const double* force_y() const { return fsy_.data(); }
@@ -150,7 +152,8 @@ class Coupling {
   struct PlaneEntry { int k, c; };              // particle k's c-th z plane of its stencil
   std::vector<int> plane_start_;
   std::vector<PlaneEntry> plane_entries_;       // per z plane, in the canonical order
-  std::vector<double> phi_, phic_, phic_prev_, fsx_, fsy_, fsz_;
+  std::vector<double> phi_;
+  CellField phic_, phic_prev_, fsx_, fsy_, fsz_;
   bool have_prev_ = false;
   double global_phi_ = 0;
   bool undisturbed_ = false;

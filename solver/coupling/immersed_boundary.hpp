@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "lattice/huge_page_buffer.hpp"
 #include "lattice/lattice.hpp"
 #include "particles/particles.hpp"
 
@@ -126,7 +127,7 @@ class ImmersedBoundary {
   LatticeGrid grid_;
   double d_, rm_, dv_;
   std::vector<double> ux_, uy_, uz_;  // unit marker directions (Fibonacci sphere)
-  std::vector<double> fx_, fy_, fz_;  // force field of the step
+  CellField fx_, fy_, fz_;  // force field of the step (on cache lines: the lattice reads it)
   int slabs_ = 1;
   std::vector<int> slab_start_, slab_members_, slab_of_;  // spheres per slab (counting sort, storage order)
 };

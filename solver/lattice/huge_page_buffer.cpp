@@ -2,6 +2,7 @@
 
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <new>
@@ -36,5 +37,18 @@ HugePageBuffer& HugePageBuffer::operator=(HugePageBuffer o) noexcept {
 }
 
 HugePageBuffer::~HugePageBuffer() { std::free(p_); }
+
+void* allocate_cell_storage(std::size_t bytes) {
+  constexpr std::size_t kLine = 64;
+  const bool huge = bytes >= kHugePage;
+  const std::size_t align = huge ? kHugePage : kLine;
+  const std::size_t rounded = (std::max<std::size_t>(bytes, 1) + align - 1) / align * align;
+  void* p = std::aligned_alloc(align, rounded);
+  if (!p) throw std::bad_alloc();
+  if (huge) madvise(p, rounded, MADV_HUGEPAGE);  // before the vector's first touch; advice only
+  return p;
+}
+
+void free_cell_storage(void* p) noexcept { std::free(p); }
 
 }  // namespace slurry

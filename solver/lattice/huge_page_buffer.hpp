@@ -1,8 +1,11 @@
 // An owning, zero-filled array of doubles on 2 MiB boundaries, with transparent huge pages asked
 // for (madvise(MADV_HUGEPAGE)): with THP in `madvise` mode a std::vector gets 4 KiB pages only.
 // For the population array (and the bench's roofline probe, so both stream from the same pages).
+// CellField: a std::vector of one double per cell on the same kind of storage, for the fields the
+// lattice step reads 8 cells a vector (the coupling's phi_c and force).
 #pragma once
 #include <cstddef>
+#include <vector>
 
 namespace slurry {
 
@@ -25,5 +28,25 @@ class HugePageBuffer {
   double* p_ = nullptr;
   std::size_t n_ = 0;
 };
+
+// Storage for cell fields: on a cache line, and from 2 MiB on, on 2 MiB boundaries with transparent
+// huge pages asked for. A std::vector's large blocks start 16 bytes past a page (glibc), so each
+// 64-byte vector load of such a field straddles two lines; the coupled step ran 1.1-1.2x with its
+// fields here (docs/performance.md).
+void* allocate_cell_storage(std::size_t bytes);
+void free_cell_storage(void* p) noexcept;
+
+template <class T>
+struct CellAllocator {
+  using value_type = T;
+  CellAllocator() = default;
+  template <class U>
+  CellAllocator(const CellAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) { return static_cast<T*>(allocate_cell_storage(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t) noexcept { free_cell_storage(p); }
+  template <class U>
+  bool operator==(const CellAllocator<U>&) const noexcept { return true; }
+};
+using CellField = std::vector<double, CellAllocator<double>>;
 
 }  // namespace slurry

@@ -280,12 +280,14 @@ SLURRY_INLINE Vec with_next(Vec cur, Vec next) { return __builtin_shufflevector(
 // 2 threads (performance_log.md): the hardware prefetchers alone leave the memory short of work.
 constexpr int kPrefetchAhead = 128;
 
-// Each stream's line (line(q): where the block reads stream q) and the coupling fields' (cell i)
-// kPrefetchAhead doubles on (prefetches do not fault).
-template <bool kForce, bool kPhi, class Line>
-SLURRY_INLINE void prefetch_ahead(Line line, const Collision& c, std::int64_t i) {
-#pragma GCC unroll 19
-  for (int q = 0; q < Q; ++q) __builtin_prefetch(line(q) + kPrefetchAhead, 0, 3);
+// A stream's line kPrefetchAhead doubles past p (prefetches do not fault). The kernels issue it next
+// to the stream's load, which holds the stream's row pointer in a register for both: issued as a
+// block of 19 before the loads, GCC reloaded each pointer from the stack twice (1.03-1.05x, 2026-12-25).
+SLURRY_INLINE void prefetch_ahead(const double* p) { __builtin_prefetch(p + kPrefetchAhead, 0, 3); }
+
+// The coupling fields' lines kPrefetchAhead doubles past cell i.
+template <bool kForce, bool kPhi>
+SLURRY_INLINE void prefetch_fields(const Collision& c, std::int64_t i) {
   if constexpr (kPhi) __builtin_prefetch(c.phic + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.phic_prev + i + kPrefetchAhead, 0, 3);
   if constexpr (kForce)
     __builtin_prefetch(c.fx + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.fy + i + kPrefetchAhead, 0, 3),
@@ -306,18 +308,22 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
                          std::int64_t rzm, std::int64_t rzp, int nx) {
   const Rates rates = rates_of(c);
   const double mcorr = c.mass_correction;
-  double* B[Q];  // stream q's row as cell x reads it: B[q][x - c_x]
-  double* C[Q];  // and as it writes it: C[q][x + c_x]
-  for (int q = 0; q < Q; ++q) B[q] = A + rd[q] + (kShift ? cx[q] : 0), C[q] = A + wr[q] - (kShift ? cx[q] : 0);
+  // stream q's row as cell x reads it, B[q][x - c_x]; it writes stream q at C(q)[x + c_x], which is
+  // B[opposite q] (at both parities the location a cell writes f*_q to is the one it read f_qb from:
+  // 19 row pointers, not 38)
+  double* B[Q];
+  for (int q = 0; q < Q; ++q) B[q] = A + rd[q] + (kShift ? cx[q] : 0);
+  auto C = [&](int q) { return B[opposite[q]]; };
   const int K = nx / 8;
   Vec held[Q], first[Q], phi_before;  // phi_before: the previous block's phi_c (its lane 7 is x - 1's)
   for (int k = 0; k < K; ++k) {
     const int x = 8 * k;
     const std::int64_t i = row + x;
     Vec f[Q];
-    prefetch_ahead<kForce, kPhi>([&](int q) { return B[q] + x; }, c, i);
+    prefetch_fields<kForce, kPhi>(c, i);
 #pragma GCC unroll 19
     for (int q = 0; q < Q; ++q) {
+      prefetch_ahead(B[q] + x);
       if (!kShift || cx[q] == 0) {
         f[q] = vload(B[q] + x);
       } else if (cx[q] > 0) {  // lane 7 of the block before (the row's last for block 0): this chunk's
@@ -353,11 +359,11 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
 #pragma GCC unroll 19
     for (int q = 0; q < Q; ++q) {
       if (!kShift || cx[q] == 0) {
-        vstore(C[q] + x, out[q]);
+        vstore(C(q) + x, out[q]);
       } else {
         if (k == 0) first[q] = out[q];
-        else if (cx[q] > 0) vstore(C[q] + x, with_prev(held[q], out[q]));      // cells x - 1 .. x + 6
-        else vstore(C[q] + x - 8, with_next(held[q], out[q]));                 // cells x - 7 .. x
+        else if (cx[q] > 0) vstore(C(q) + x, with_prev(held[q], out[q]));      // cells x - 1 .. x + 6
+        else vstore(C(q) + x - 8, with_next(held[q], out[q]));                 // cells x - 7 .. x
         held[q] = out[q];
       }
     }
@@ -365,8 +371,8 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
     vstore(c.rho + x, rho), vstore(c.ux + x, ux), vstore(c.uy + x, uy), vstore(c.uz + x, uz);
   }
   for (int q = 0; q < Q && kShift; ++q) {  // the blocks across the wrap: cell nx - 1 into block 0, cell 0 into the last
-    if (cx[q] > 0) vstore(C[q], with_prev(held[q], first[q]));
-    if (cx[q] < 0) vstore(C[q] + nx - 8, with_next(held[q], first[q]));
+    if (cx[q] > 0) vstore(C(q), with_prev(held[q], first[q]));
+    if (cx[q] < 0) vstore(C(q) + nx - 8, with_next(held[q], first[q]));
   }
 }
 
@@ -394,10 +400,10 @@ void collide_cells_vec(double* A, const Collision& c, const std::int64_t rd[Q], 
   int x = x0;
   for (; x + 8 <= x1; x += 8) {
     const std::int64_t i = row + x;
-    prefetch_ahead<kForce, kPhi>([&](int q) { return A + rd[q] + x; }, c, i);
+    prefetch_fields<kForce, kPhi>(c, i);
     Vec f[Q];
 #pragma GCC unroll 19
-    for (int q = 0; q < Q; ++q) f[q] = vload(A + rd[q] + x);
+    for (int q = 0; q < Q; ++q) prefetch_ahead(A + rd[q] + x), f[q] = vload(A + rd[q] + x);
     Vec r0, jx, jy, jz;
     moments(f, r0, jx, jy, jz);
     Vec dm = splat(0.0);

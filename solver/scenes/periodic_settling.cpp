@@ -322,7 +322,7 @@ Sample PeriodicSettling::sample() {
   s.step = step_;
   s.t = double(step_) / lu_.steps_per_time_unit;
   if (ib_) ib_->liquid_fraction(p_, liquid_);  // resolved: the cells' liquid volume, from the spheres
-  const auto& phic = ib_ ? liquid_ : coupling_->liquid_fraction();
+  const double* phic = ib_ ? liquid_.data() : coupling_->liquid_fraction().data();
   const auto &ux = lattice_.ux(), &uy = lattice_.uy(), &uz = lattice_.uz();
   double w = 0, sx = 0, sxx = 0, syy = 0, szz = 0;
   // The liquid statistics need the fields of the last collision: the driver keeps them on the steps
@@ -378,7 +378,7 @@ void PeriodicSettling::save(io::H5Writer& w) const {
   w.put("populations", lattice_.populations());
   // no rho, u: the next step computes them from the populations (files that have them still load)
   if (coupling_) {  // resolved: the boundary force is recomputed from the populations and spheres
-    w.put("liquid_fraction_prev", coupling_->liquid_fraction_prev());
+    w.put("liquid_fraction_prev", coupling_->liquid_fraction_prev().data(), coupling_->liquid_fraction_prev().size());
     w.put("force_x", coupling_->force_x(), lu_.n_cells), w.put("force_y", coupling_->force_y(), lu_.n_cells);
     w.put("force_z", coupling_->force_z(), lu_.n_cells);
   }
@@ -416,7 +416,7 @@ void PeriodicSettling::load(const io::H5Reader& r) {
   step_ = scalar_i64("step");
   lattice_.set_populations(expect(r.get_f64("populations"), 19 * n, "populations"));
   if (coupling_) {
-    coupling_->liquid_fraction_prev_mut() = expect(r.get_f64("liquid_fraction_prev"), n, "liquid_fraction_prev");
+    coupling_->set_liquid_fraction_prev(expect(r.get_f64("liquid_fraction_prev"), n, "liquid_fraction_prev"));
     coupling_->set_has_previous(true);
     coupling_->set_force(expect(r.get_f64("force_x"), n, "force_x"), expect(r.get_f64("force_y"), n, "force_y"),
                         expect(r.get_f64("force_z"), n, "force_z"));

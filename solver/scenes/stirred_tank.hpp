@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "coupling/driven_surface.hpp"
+#include "lattice/huge_page_buffer.hpp"
 #include "lattice/lattice.hpp"
 
 namespace slurry {
@@ -102,7 +103,8 @@ class StirredTankLiquid {
   double n_;  // revolutions per step
   Lattice lattice_;
   DrivenSurface impeller_;
-  std::vector<double> ux_, uy_, uz_, fx_, fy_, fz_;
+  std::vector<double> ux_, uy_, uz_;
+  CellField fx_, fy_, fz_;  // the lattice reads them 8 cells a vector (lattice/huge_page_buffer.hpp)
   std::int64_t step_ = 0;
   bool bare_ready_ = false;        // ux_, uy_, uz_ hold the bare velocity of every cell for the coming step
   std::vector<std::int64_t> forced_cells_;  // the impeller's stencil cells of the last liquid-alone step

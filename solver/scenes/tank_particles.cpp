@@ -253,7 +253,7 @@ void TankParticles::save(io::H5Writer& w) const {
   w.put("px", p_.x), w.put("py", p_.y), w.put("pz", p_.z);
   w.put("pux", p_.ux), w.put("puy", p_.uy), w.put("puz", p_.uz);
   w.put_i64("pid", p_.id);
-  w.put("liquid_fraction_prev", coupling_.liquid_fraction_prev());
+  w.put("liquid_fraction_prev", coupling_.liquid_fraction_prev().data(), coupling_.liquid_fraction_prev().size());
   w.put("particle_accumulators", {max_overlap_since_row_});
   w.put("mass_remedy", {mass0_, mass_correction_, mass_correction_since_row_});
   if (!neighbours_.searched_x().empty())
@@ -281,7 +281,7 @@ void TankParticles::load(const io::H5Reader& r, const StirredTankLiquid& liquid)
       throw io::CorruptFile(fmt::format("restart dataset 'pid' is not a permutation of 0..{} (value {})", N - 1, i));
     seen[std::size_t(i)] = true;
   }
-  coupling_.liquid_fraction_prev_mut() = get("liquid_fraction_prev", n);
+  coupling_.set_liquid_fraction_prev(get("liquid_fraction_prev", n));
   coupling_.set_has_previous(true);
   max_overlap_since_row_ = get("particle_accumulators", 1)[0];
   if (r.has("mass_remedy")) {  // files written before the tank's mass remedy have none: it starts from this state
