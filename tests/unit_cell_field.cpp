@@ -1,6 +1,6 @@
 // CellField (lattice/huge_page_buffer.hpp): the storage of the fields the lattice step reads 8 cells
-// a vector starts on a cache line, and a large one on a 2 MiB boundary, through every way a
-// std::vector gets new storage; the coupling's fields are CellFields.
+// a vector starts on a cache line, and a large one on a 2 MiB boundary, through construction, copy,
+// reserve, growth, assign and shrink_to_fit; the coupling's fields are CellFields.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -36,11 +36,13 @@ TEST(CellField, LargeFieldsStartOnAHugePage) {
   EXPECT_EQ(f[n - 1], 0.0);  // value-initialised, as a std::vector
   const CellField copy = f;  // a copy gets its own storage, with the same alignment
   EXPECT_EQ(offset(copy.data(), kHuge), 0u);
-  EXPECT_NE(copy.data(), f.data());
+  EXPECT_EQ(copy, f);
 }
 
 TEST(CellField, GrowthAssignAndResizeKeepTheAlignment) {
   CellField f;
+  f.reserve(3);
+  EXPECT_EQ(offset(f.data(), kLine), 0u);
   for (int i = 0; i < 70000; ++i) {  // push_back's reallocations, up to 560 KB
     f.push_back(double(i));
     ASSERT_EQ(offset(f.data(), kLine), 0u) << "size " << f.size();
@@ -60,8 +62,10 @@ TEST(CellField, TheLatticeReadsCellFields) {
   static_assert(std::is_same_v<std::decay_t<decltype(std::declval<Coupling>().liquid_fraction_prev())>, CellField>);
   LatticeGrid g{24, 12, 12};
   Coupling c(g, 1.5, 0.9);
-  for (const double* p : {c.liquid_fraction().data(), c.liquid_fraction_prev().data(), c.force_x(), c.force_y(), c.force_z()})
+  for (const double* p : {c.liquid_fraction().data(), c.liquid_fraction_prev().data(), c.force_x(), c.force_y(), c.force_z()}) {
+    ASSERT_NE(p, nullptr);
     EXPECT_EQ(offset(p, kLine), 0u);
+  }
 }
 
 }  // namespace

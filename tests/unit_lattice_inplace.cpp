@@ -108,13 +108,15 @@ struct Reference {
   }
 };
 
-double max_abs_diff(const std::vector<double>& a, const std::vector<double>& b) {
+template <class A, class B>  // std::vector<double> or CellField
+double max_abs_diff(const A& a, const B& b) {
   EXPECT_EQ(a.size(), b.size());
   double m = 0;
   for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) m = std::fmax(m, std::abs(a[i] - b[i]));
   return m;
 }
-bool same_bytes(const std::vector<double>& a, const std::vector<double>& b) {
+template <class A, class B>  // std::vector<double> or CellField
+bool same_bytes(const A& a, const B& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
@@ -270,7 +272,7 @@ TEST(LatticeInPlace, OneAndTwoThreadsGiveTheSameBytes) {
     lat.initialise_fields(c.rho, c.ux, c.uy, c.uz);
     for (int t = 0; t < 7; ++t) lat.step(s);
     std::vector<double> by, bz;
-    f[th - 1] = lat.populations(), u[th - 1] = lat.ux();
+    f[th - 1] = lat.populations(), u[th - 1].assign(lat.ux().begin(), lat.ux().end());
     lat.bare_velocity(v[th - 1], by, bz);
   }
   omp_set_num_threads(threads);

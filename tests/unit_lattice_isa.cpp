@@ -57,7 +57,7 @@ StepResult run(LatticeGrid g, K p0, K p1, int steps, bool sources, bool phi, dou
   lat.initialise_fields(r, a, b, c);
   const LatticeSources s = sources ? fields.sources(phi) : LatticeSources{};
   for (int t = 0; t < steps; ++t) lat.step(s, t + 1 == steps || t % 3 == 0);
-  return {lat.populations(), lat.rho(), lat.ux(), lat.sums()};
+  return {lat.populations(), {lat.rho().begin(), lat.rho().end()}, {lat.ux().begin(), lat.ux().end()}, lat.sums()};
 }
 
 void expect_same_bytes(const StepResult& x, const StepResult& y) {

@@ -20,7 +20,8 @@ using namespace slurry;
 namespace {
 constexpr double kMagic = 0.1875;
 
-bool same_bytes(const std::vector<double>& a, const std::vector<double>& b) {
+template <class A, class B>  // std::vector<double> or CellField
+bool same_bytes(const A& a, const B& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 bool same_sums(const LatticeSums& a, const LatticeSums& b) { return std::memcmp(&a, &b, sizeof(LatticeSums)) == 0; }

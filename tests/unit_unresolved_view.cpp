@@ -57,7 +57,7 @@ TEST(UnresolvedView, IsTheUnresolvedInterpolationOfTheCoarseField) {
     UnresolvedView view(fine, d, lambda_over_d);
     ASSERT_EQ(view.coarse_cells(0), nc[0]);
     std::vector<double> seen;
-    view.velocity_x(p, liquid, ux, seen);
+    view.velocity_x(p, liquid, ux.data(), seen);
     Coupling c(grid, lambda_over_d, 0.9);
     c.map_solids_fraction(pc);
     c.interpolate(pc, coarse, zero, zero);
@@ -83,7 +83,7 @@ TEST(UnresolvedView, WeighsByTheLiquidAndSeesAUniformLiquidExactly) {
     for (double lambda_over_d : {1.0, 3.0, double(INFINITY)}) {
       UnresolvedView view(fine, d, lambda_over_d);
       std::vector<double> seen;
-      view.velocity_x(p, liquid, ux, seen);
+      view.velocity_x(p, liquid, ux.data(), seen);
       for (double s : seen) EXPECT_NEAR(s, 1.0, 1e-12) << "lambda/d " << lambda_over_d;
     }
   }
@@ -99,6 +99,6 @@ TEST(UnresolvedView, WeighsByTheLiquidAndSeesAUniformLiquidExactly) {
   EXPECT_EQ(view.coarse_cells(0), 6);
   EXPECT_NEAR(view.coarse_spacing(0), 50.0 / 6.0, 1e-15);
   std::vector<double> seen;
-  view.velocity_x(p, liquid, ux, seen);
+  view.velocity_x(p, liquid, ux.data(), seen);
   for (double s : seen) EXPECT_NEAR(s, 0.25, 1e-14);
 }

@@ -16,7 +16,8 @@ using namespace slurry;
 namespace {
 constexpr double kMagic = 0.1875;
 
-double max_abs_diff(const std::vector<double>& a, const std::vector<double>& b) {
+template <class A, class B>  // std::vector<double> or CellField
+double max_abs_diff(const A& a, const B& b) {
   double m = 0;
   for (std::size_t i = 0; i < a.size(); ++i) m = std::fmax(m, std::abs(a[i] - b[i]));
   return m;

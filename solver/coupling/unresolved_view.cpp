@@ -25,7 +25,7 @@ UnresolvedView::UnresolvedView(LatticeGrid fine, double d, double lambda_over_d)
   sum_l_.assign(sum_lu_.size(), 0.0);
 }
 
-void UnresolvedView::velocity_x(const Particles& p, const std::vector<double>& liquid, const std::vector<double>& u,
+void UnresolvedView::velocity_x(const Particles& p, const std::vector<double>& liquid, const double* u,
                                 std::vector<double>& out) {
   out.assign(p.size(), 0.0);
   std::fill(sum_lu_.begin(), sum_lu_.end(), 0.0);

@@ -23,8 +23,8 @@ class UnresolvedView {
   // width in diameters (inf: uniform).
   UnresolvedView(LatticeGrid fine, double d, double lambda_over_d);
   // Per sphere, the x velocity of the coarse-grained liquid interpolated at its centre. Serial; for
-  // the samples. liquid: each fine cell's liquid fraction; u: the fine x velocity.
-  void velocity_x(const Particles& p, const std::vector<double>& liquid, const std::vector<double>& u,
+  // the samples. liquid: each fine cell's liquid fraction; u: the fine x velocity (one per fine cell).
+  void velocity_x(const Particles& p, const std::vector<double>& liquid, const double* u,
                   std::vector<double>& out);
   int coarse_cells(int axis) const { return nc_[axis]; }
   double coarse_spacing(int axis) const { return h_[axis]; }

@@ -201,8 +201,8 @@ struct Driver {
   void snapshot() {
     const auto& p = scene->particles();
     const auto& L = scene->lattice();
-    auto scaled = [](const std::vector<double>& v, double by) {
-      std::vector<double> out(v);
+    auto scaled = [](const CellField& v, double by) {
+      std::vector<double> out(v.begin(), v.end());
       for (double& x : out) x /= by;
       return out;
     };

@@ -3,6 +3,7 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <new>
@@ -42,6 +43,7 @@ void* allocate_cell_storage(std::size_t bytes) {
   constexpr std::size_t kLine = 64;
   const bool huge = bytes >= kHugePage;
   const std::size_t align = huge ? kHugePage : kLine;
+  if (bytes > std::size_t(PTRDIFF_MAX) - align) throw std::bad_alloc();  // no wrap in the rounding
   const std::size_t rounded = (std::max<std::size_t>(bytes, 1) + align - 1) / align * align;
   void* p = std::aligned_alloc(align, rounded);
   if (!p) throw std::bad_alloc();

@@ -1,8 +1,9 @@
 // An owning, zero-filled array of doubles on 2 MiB boundaries, with transparent huge pages asked
 // for (madvise(MADV_HUGEPAGE)): with THP in `madvise` mode a std::vector gets 4 KiB pages only.
 // For the population array (and the bench's roofline probe, so both stream from the same pages).
-// CellField: a std::vector of one double per cell on the same kind of storage, for the fields the
-// lattice step reads 8 cells a vector (the coupling's phi_c and force).
+// CellField: a std::vector of one double per cell on a cache line (and, from 2 MiB on, on huge pages
+// too), for the fields the lattice step reads or writes 8 cells a vector: the coupling's phi_c and
+// force, the immersed boundary's and the tank's force, the lattice's own rho and u.
 #pragma once
 #include <cstddef>
 #include <vector>
@@ -31,8 +32,8 @@ class HugePageBuffer {
 
 // Storage for cell fields: on a cache line, and from 2 MiB on, on 2 MiB boundaries with transparent
 // huge pages asked for. A std::vector's large blocks start 16 bytes past a page (glibc), so each
-// 64-byte vector load of such a field straddles two lines; the coupled step ran 1.1-1.2x with its
-// fields here (docs/performance.md).
+// 64-byte vector load of such a field straddles two lines; the coupled step ran 1.13-1.46x as fast
+// at 128^3-192^3 on 1 thread with its fields here (docs/performance.md).
 void* allocate_cell_storage(std::size_t bytes);
 void free_cell_storage(void* p) noexcept;
 

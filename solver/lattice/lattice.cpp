@@ -151,7 +151,8 @@ void Lattice::initialise(double rho0, double u0x, double u0y, double u0z) {
 void Lattice::initialise_fields(const std::vector<double>& rho, const std::vector<double>& ux,
                                 const std::vector<double>& uy, const std::vector<double>& uz) {
   const auto n = grid_.n();
-  rho_ = rho, ux_ = ux, uy_ = uy, uz_ = uz;
+  rho_.assign(rho.begin(), rho.end()), ux_.assign(ux.begin(), ux.end());
+  uy_.assign(uy.begin(), uy.end()), uz_.assign(uz.begin(), uz.end());
   fields_current_ = true;
   for (std::int64_t i = 0; i < n; ++i) {
     const double usq = ux[i] * ux[i] + uy[i] * uy[i] + uz[i] * uz[i];

@@ -107,11 +107,12 @@ class Lattice {
   void bare_velocity_at(const std::vector<std::int64_t>& cells, std::vector<double>& ux, std::vector<double>& uy,
                         std::vector<double>& uz) const;
 
-  // Macroscopic fields of the last collision: rho and the second-order velocity (incl. half force).
-  const std::vector<double>& rho() const { return rho_; }
-  const std::vector<double>& ux() const { return ux_; }
-  const std::vector<double>& uy() const { return uy_; }
-  const std::vector<double>& uz() const { return uz_; }
+  // Macroscopic fields of the last collision: rho and the second-order velocity (incl. half force);
+  // CellFields, as the step writes them 8 cells a vector.
+  const CellField& rho() const { return rho_; }
+  const CellField& ux() const { return ux_; }
+  const CellField& uy() const { return uy_; }
+  const CellField& uz() const { return uz_; }
 
   // Set equilibrium at density rho0 and velocity u (fills the macroscopic fields too).
   void initialise(double rho0, double u0x, double u0y, double u0z);
@@ -147,7 +148,7 @@ class Lattice {
   using RowKernels = void (*)(const lattice_rows::StepPlanes&, int, int);
   RowKernels kernels_[2];
   Kernels kernel_kind_[2];
-  std::vector<double> rho_, ux_, uy_, uz_;
+  CellField rho_, ux_, uy_, uz_;
   bool fields_current_ = true;
   LatticeSums sums_;
   std::unique_ptr<WallLinks> walls_;  // null: no walls

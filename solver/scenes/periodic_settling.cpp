@@ -346,7 +346,7 @@ Sample PeriodicSettling::sample() {
   // of side ~d (the unresolved grid at d = Delta) and interpolated with the kernel of half width
   // lambda_over_d x d (UnresolvedView)
   std::vector<double> filtered;
-  if (view_ && lattice_.fields_current()) view_->velocity_x(p_, liquid_, ux, filtered);
+  if (view_ && lattice_.fields_current()) view_->velocity_x(p_, liquid_, ux.data(), filtered);
   const std::vector<double>& seen_x = ib_ ? filtered : coupling_->u_seen_x;
   for (std::size_t k = 0; k < p_.size(); ++k) {
     px += p_.ux[k], pyy += p_.uy[k] * p_.uy[k], pzz += p_.uz[k] * p_.uz[k];
