@@ -60,8 +60,14 @@ TEST(CellField, GrowthAssignAndResizeKeepTheAlignment) {
 TEST(CellField, TheLatticeReadsCellFields) {
   static_assert(std::is_same_v<std::decay_t<decltype(std::declval<Coupling>().liquid_fraction())>, CellField>);
   static_assert(std::is_same_v<std::decay_t<decltype(std::declval<Coupling>().liquid_fraction_prev())>, CellField>);
+  static_assert(std::is_same_v<std::decay_t<decltype(std::declval<Lattice>().ux())>, CellField>);
   LatticeGrid g{24, 12, 12};
   Coupling c(g, 1.5, 0.9);
+  const Lattice lat(g, 0.6, 0.1875);
+  for (const double* p : {lat.rho().data(), lat.ux().data(), lat.uy().data(), lat.uz().data()}) {
+    ASSERT_NE(p, nullptr);
+    EXPECT_EQ(offset(p, kLine), 0u);
+  }
   for (const double* p : {c.liquid_fraction().data(), c.liquid_fraction_prev().data(), c.force_x(), c.force_y(), c.force_z()}) {
     ASSERT_NE(p, nullptr);
     EXPECT_EQ(offset(p, kLine), 0u);

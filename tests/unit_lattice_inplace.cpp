@@ -280,3 +280,18 @@ TEST(LatticeInPlace, OneAndTwoThreadsGiveTheSameBytes) {
   EXPECT_TRUE(same_bytes(u[0], u[1]));
   EXPECT_TRUE(same_bytes(v[0], v[1]));
 }
+
+// Fields of another grid's size are refused with the sizes named, before anything is read or set.
+TEST(LatticeInPlace, InitialiseFieldsRefusesAnotherGridsSize) {
+  const LatticeGrid g{8, 4, 4};
+  Lattice lat(g, 0.6, kMagic);
+  const std::vector<double> ones(g.n(), 1.0), zeros(g.n(), 0.0), short_field(g.n() - 1, 0.0);
+  try {
+    lat.initialise_fields(ones, zeros, short_field, zeros);
+    FAIL() << "a field of n - 1 values was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("127 values for a grid of 128 cells"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(lat.rho()[0], 1.0);  // the lattice's own fields untouched (constructed at rest, rho 1)
+  EXPECT_NO_THROW(lat.initialise_fields(ones, zeros, zeros, zeros));
+}

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   for (double lod : {1.0, 1.5, 2.0, 3.0, double(INFINITY)}) {
     slurry::UnresolvedView view(grid, d, lod);
     std::vector<double> seen;
-    view.velocity_x(p, liquid, ux, seen);
+    view.velocity_x(p, liquid, ux.data(), seen);
     double s = 0;
     for (double v : seen) s += v;
     std::printf("lambda/d %.1f  us_seen %.4f (dimensionless, / u_inf)\n", lod, (1 - phis) * std::fabs(s / double(seen.size()) - mp));

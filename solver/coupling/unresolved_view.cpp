@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 #include "coupling/mapping_kernel.hpp"
 
@@ -27,6 +29,9 @@ UnresolvedView::UnresolvedView(LatticeGrid fine, double d, double lambda_over_d)
 
 void UnresolvedView::velocity_x(const Particles& p, const std::vector<double>& liquid, const double* u,
                                 std::vector<double>& out) {
+  if (std::int64_t(liquid.size()) != fine_.n())
+    throw std::invalid_argument("UnresolvedView::velocity_x: " + std::to_string(liquid.size()) +
+                                " liquid fractions for a grid of " + std::to_string(fine_.n()) + " cells");
   out.assign(p.size(), 0.0);
   std::fill(sum_lu_.begin(), sum_lu_.end(), 0.0);
   std::fill(sum_l_.begin(), sum_l_.end(), 0.0);

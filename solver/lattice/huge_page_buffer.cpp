@@ -17,6 +17,7 @@ constexpr std::size_t kHugePage = std::size_t(2) << 20;
 
 HugePageBuffer::HugePageBuffer(std::size_t n) : n_(n) {
   if (n == 0) return;
+  if (n > (std::size_t(PTRDIFF_MAX) - kHugePage) / sizeof(double)) throw std::bad_alloc();
   const std::size_t bytes = (n * sizeof(double) + kHugePage - 1) / kHugePage * kHugePage;
   p_ = static_cast<double*>(std::aligned_alloc(kHugePage, bytes));
   if (!p_) throw std::bad_alloc();

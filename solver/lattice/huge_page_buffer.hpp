@@ -6,6 +6,8 @@
 // force, the immersed boundary's and the tank's force, the lattice's own rho and u.
 #pragma once
 #include <cstddef>
+#include <cstdint>
+#include <new>
 #include <vector>
 
 namespace slurry {
@@ -43,7 +45,10 @@ struct CellAllocator {
   CellAllocator() = default;
   template <class U>
   CellAllocator(const CellAllocator<U>&) noexcept {}
-  T* allocate(std::size_t n) { return static_cast<T*>(allocate_cell_storage(n * sizeof(T))); }
+  T* allocate(std::size_t n) {
+    if (n > std::size_t(PTRDIFF_MAX) / sizeof(T)) throw std::bad_array_new_length();
+    return static_cast<T*>(allocate_cell_storage(n * sizeof(T)));
+  }
   void deallocate(T* p, std::size_t) noexcept { free_cell_storage(p); }
   template <class U>
   bool operator==(const CellAllocator<U>&) const noexcept { return true; }

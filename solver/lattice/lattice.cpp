@@ -151,6 +151,10 @@ void Lattice::initialise(double rho0, double u0x, double u0y, double u0z) {
 void Lattice::initialise_fields(const std::vector<double>& rho, const std::vector<double>& ux,
                                 const std::vector<double>& uy, const std::vector<double>& uz) {
   const auto n = grid_.n();
+  for (const auto* v : {&rho, &ux, &uy, &uz})
+    if (std::int64_t(v->size()) != n)
+      throw std::invalid_argument("Lattice::initialise_fields: a field of " + std::to_string(v->size()) +
+                                  " values for a grid of " + std::to_string(n) + " cells");
   rho_.assign(rho.begin(), rho.end()), ux_.assign(ux.begin(), ux.end());
   uy_.assign(uy.begin(), uy.end()), uz_.assign(uz.begin(), uz.end());
   fields_current_ = true;
