@@ -290,7 +290,8 @@ TEST(LatticeInPlace, InitialiseFieldsRefusesAnotherGridsSize) {
     lat.initialise_fields(ones, zeros, short_field, zeros);
     FAIL() << "a field of n - 1 values was taken";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("127 values for a grid of 128 cells"), std::string::npos) << e.what();
+    const std::string sizes = std::to_string(g.n() - 1) + " values for a grid of " + std::to_string(g.n()) + " cells";
+    EXPECT_NE(std::string(e.what()).find(sizes), std::string::npos) << e.what();
   }
   EXPECT_EQ(lat.rho()[0], 1.0);  // the lattice's own fields untouched (constructed at rest, rho 1)
   EXPECT_NO_THROW(lat.initialise_fields(ones, zeros, zeros, zeros));

@@ -284,7 +284,7 @@ TEST(TankParticles, DeepestContactNamesThePair) {
     w.put("px", x), w.put("py", y), w.put("pz", z);
     w.put("pux", p.ux), w.put("puy", p.uy), w.put("puz", p.uz);
     w.put_i64("pid", p.id);
-    w.put("liquid_fraction_prev", p1.coupling().liquid_fraction_prev().data(), p1.coupling().liquid_fraction_prev().size());
+    w.put("liquid_fraction_prev", p1.coupling().liquid_fraction_prev());
     w.put("particle_accumulators", {0.0});
     w.commit();
   }

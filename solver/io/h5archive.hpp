@@ -63,6 +63,8 @@ class H5Writer {
   // data may be null when n == 0.
   void put(const std::string& name, const double* data, std::size_t n);
   void put(const std::string& name, const std::vector<double>& v);
+  template <class Alloc>  // a CellField (deduced, so a braced list still means std::vector<double>)
+  void put(const std::string& name, const std::vector<double, Alloc>& v) { put(name, v.data(), v.size()); }
   void put_i64(const std::string& name, const std::vector<std::int64_t>& v);
   void put_u64(const std::string& name, const std::vector<std::uint64_t>& v);
   void put_string(const std::string& name, const std::string& s);  // any bytes, including '\0'

@@ -13,16 +13,26 @@ namespace slurry {
 
 namespace {
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
+
+// At least `bytes` (rounded up to `align`, a power of two) on an `align` boundary; with huge pages
+// asked for where align is kHugePage (advice only: without THP the block works on 4 KiB pages).
+// *rounded: the block's size.
+void* aligned_block(std::size_t bytes, std::size_t align, std::size_t* rounded) {
+  if (bytes > std::size_t(PTRDIFF_MAX) - align) throw std::bad_alloc();  // no wrap in the rounding
+  *rounded = (std::max<std::size_t>(bytes, 1) + align - 1) / align * align;
+  void* p = std::aligned_alloc(align, *rounded);
+  if (!p) throw std::bad_alloc();
+  if (align == kHugePage) madvise(p, *rounded, MADV_HUGEPAGE);  // before the first touch
+  return p;
 }
+}  // namespace
 
 HugePageBuffer::HugePageBuffer(std::size_t n) : n_(n) {
   if (n == 0) return;
-  if (n > (std::size_t(PTRDIFF_MAX) - kHugePage) / sizeof(double)) throw std::bad_alloc();
-  const std::size_t bytes = (n * sizeof(double) + kHugePage - 1) / kHugePage * kHugePage;
-  p_ = static_cast<double*>(std::aligned_alloc(kHugePage, bytes));
-  if (!p_) throw std::bad_alloc();
-  madvise(p_, bytes, MADV_HUGEPAGE);  // advice only: without THP the buffer still works on 4 KiB pages
-  std::memset(p_, 0, bytes);          // first touch here, after the advice
+  if (n > std::size_t(PTRDIFF_MAX) / sizeof(double)) throw std::bad_alloc();
+  std::size_t bytes = 0;
+  p_ = static_cast<double*>(aligned_block(n * sizeof(double), kHugePage, &bytes));
+  std::memset(p_, 0, bytes);  // first touch here, after the advice
 }
 
 HugePageBuffer::HugePageBuffer(const HugePageBuffer& o) : HugePageBuffer(o.n_) {
@@ -42,14 +52,8 @@ HugePageBuffer::~HugePageBuffer() { std::free(p_); }
 
 void* allocate_cell_storage(std::size_t bytes) {
   constexpr std::size_t kLine = 64;
-  const bool huge = bytes >= kHugePage;
-  const std::size_t align = huge ? kHugePage : kLine;
-  if (bytes > std::size_t(PTRDIFF_MAX) - align) throw std::bad_alloc();  // no wrap in the rounding
-  const std::size_t rounded = (std::max<std::size_t>(bytes, 1) + align - 1) / align * align;
-  void* p = std::aligned_alloc(align, rounded);
-  if (!p) throw std::bad_alloc();
-  if (huge) madvise(p, rounded, MADV_HUGEPAGE);  // before the vector's first touch; advice only
-  return p;
+  std::size_t rounded = 0;
+  return aligned_block(bytes, bytes >= kHugePage ? kHugePage : kLine, &rounded);  // the vector touches it first
 }
 
 void free_cell_storage(void* p) noexcept { std::free(p); }

@@ -288,10 +288,8 @@ SLURRY_INLINE void prefetch_ahead(const double* p) { __builtin_prefetch(p + kPre
 // The coupling fields' lines kPrefetchAhead doubles past cell i.
 template <bool kForce, bool kPhi>
 SLURRY_INLINE void prefetch_fields(const Collision& c, std::int64_t i) {
-  if constexpr (kPhi) __builtin_prefetch(c.phic + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.phic_prev + i + kPrefetchAhead, 0, 3);
-  if constexpr (kForce)
-    __builtin_prefetch(c.fx + i + kPrefetchAhead, 0, 3), __builtin_prefetch(c.fy + i + kPrefetchAhead, 0, 3),
-        __builtin_prefetch(c.fz + i + kPrefetchAhead, 0, 3);
+  if constexpr (kPhi) prefetch_ahead(c.phic + i), prefetch_ahead(c.phic_prev + i);
+  if constexpr (kForce) prefetch_ahead(c.fx + i), prefetch_ahead(c.fy + i), prefetch_ahead(c.fz + i);
 }
 
 // The force of cells i .. i + 7: the body force, plus the field force (kForce).

@@ -378,7 +378,7 @@ void PeriodicSettling::save(io::H5Writer& w) const {
   w.put("populations", lattice_.populations());
   // no rho, u: the next step computes them from the populations (files that have them still load)
   if (coupling_) {  // resolved: the boundary force is recomputed from the populations and spheres
-    w.put("liquid_fraction_prev", coupling_->liquid_fraction_prev().data(), coupling_->liquid_fraction_prev().size());
+    w.put("liquid_fraction_prev", coupling_->liquid_fraction_prev());
     w.put("force_x", coupling_->force_x(), lu_.n_cells), w.put("force_y", coupling_->force_y(), lu_.n_cells);
     w.put("force_z", coupling_->force_z(), lu_.n_cells);
   }

@@ -253,7 +253,7 @@ void TankParticles::save(io::H5Writer& w) const {
   w.put("px", p_.x), w.put("py", p_.y), w.put("pz", p_.z);
   w.put("pux", p_.ux), w.put("puy", p_.uy), w.put("puz", p_.uz);
   w.put_i64("pid", p_.id);
-  w.put("liquid_fraction_prev", coupling_.liquid_fraction_prev().data(), coupling_.liquid_fraction_prev().size());
+  w.put("liquid_fraction_prev", coupling_.liquid_fraction_prev());
   w.put("particle_accumulators", {max_overlap_since_row_});
   w.put("mass_remedy", {mass0_, mass_correction_, mass_correction_since_row_});
   if (!neighbours_.searched_x().empty())
