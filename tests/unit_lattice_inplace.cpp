@@ -6,13 +6,13 @@
 #include <omp.h>
 
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <stdexcept>
 #include <vector>
 
 #include "lattice/d3q19.hpp"
 #include "lattice/lattice.hpp"
+#include "compare.hpp"
 
 using namespace slurry;
 using namespace slurry::d3q19;
@@ -108,17 +108,8 @@ struct Reference {
   }
 };
 
-template <class A, class B>  // std::vector<double> or CellField
-double max_abs_diff(const A& a, const B& b) {
-  EXPECT_EQ(a.size(), b.size());
-  double m = 0;
-  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) m = std::fmax(m, std::abs(a[i] - b[i]));
-  return m;
-}
-template <class A, class B>  // std::vector<double> or CellField
-bool same_bytes(const A& a, const B& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
+using test::max_abs_diff;
+using test::same_bytes;
 
 // Random but smooth enough initial fields and sources (O(1e-2) velocities, phi_c in [0.5, 0.9]).
 struct Case {

@@ -14,16 +14,14 @@
 
 #include "lattice/d3q19.hpp"
 #include "lattice/lattice.hpp"
+#include "compare.hpp"
 
 using namespace slurry;
 
 namespace {
 constexpr double kMagic = 0.1875;
 
-template <class A, class B>  // std::vector<double> or CellField
-bool same_bytes(const A& a, const B& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
+using test::same_bytes;
 bool same_sums(const LatticeSums& a, const LatticeSums& b) { return std::memcmp(&a, &b, sizeof(LatticeSums)) == 0; }
 
 // A liquid in motion with a non-uniform phi_c, a changing phi_c and a field force: every term of the

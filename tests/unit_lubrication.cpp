@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <vector>
 
@@ -15,6 +14,7 @@
 #include "particles/neighbour_search.hpp"
 #include "particles/packing.hpp"
 #include "scene_helpers.hpp"
+#include "compare.hpp"
 
 using namespace slurry;
 
@@ -53,9 +53,7 @@ Particles moving_packing(unsigned seed, int scale = 1) {
   for (std::size_t k = 0; k < p.size(); ++k) p.ux[k] = u(rng), p.uy[k] = u(rng), p.uz[k] = u(rng);
   return p;
 }
-bool same_bytes(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
+using test::same_bytes;
 }  // namespace
 
 // Three spheres in a line at the saturated gap (g = 2 c dt / m = 1.095 per step at the base case),

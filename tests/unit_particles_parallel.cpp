@@ -16,6 +16,7 @@
 #include "particles/neighbour_search.hpp"
 #include "parallel/work_split.hpp"
 #include "particles/packing.hpp"
+#include "compare.hpp"
 
 using namespace slurry;
 
@@ -36,10 +37,7 @@ Particles dense_particles(double Lx, double Ly, double Lz, std::size_t n, unsign
   return p;
 }
 
-bool same_bytes(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
-bool same_bytes(const double* a, const double* b, std::size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+using test::same_bytes;
 
 struct ThreadGuard {
   int saved = omp_get_max_threads();

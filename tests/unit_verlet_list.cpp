@@ -24,8 +24,10 @@
 #include "particles/spatial_order.hpp"
 #include "scene_helpers.hpp"
 #include "parallel/work_split.hpp"
+#include "compare.hpp"
 
 using namespace slurry;
+using test::same_bytes;
 
 namespace {
 // The scene's list for the base case (d = Delta = 1, as the packings below), from LatticeUnits,
@@ -263,9 +265,6 @@ TEST(VerletList, SceneResumedWhileTheListIsKeptEqualsStraight) {
   for (int s = 0; s < 4; ++s) straight.step(), resumed.step();
   EXPECT_EQ(resumed.neighbour_search()->searches() - restored,
             straight.neighbour_search()->searches() - searches[split - 1]);
-  auto same_bytes = [](const std::vector<double>& x, const std::vector<double>& y) {  // empty ones: no memcmp of null
-    return x.size() == y.size() && (x.empty() || std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0);
-  };
   const Particles &a = straight.particles(), &b = resumed.particles();
   for (std::size_t v = 0; v < a.arrays().size(); ++v) EXPECT_TRUE(same_bytes(*a.arrays()[v], *b.arrays()[v])) << v;
   EXPECT_TRUE(same_bytes(straight.lattice().populations(), resumed.lattice().populations()));

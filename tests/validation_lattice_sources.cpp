@@ -10,18 +10,14 @@
 #include "coupling/coupling.hpp"
 #include "lattice/lattice.hpp"
 #include "particles/particles.hpp"
+#include "compare.hpp"
 
 using namespace slurry;
 
 namespace {
 constexpr double kMagic = 0.1875;
 
-template <class A, class B>  // std::vector<double> or CellField
-double max_abs_diff(const A& a, const B& b) {
-  double m = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) m = std::fmax(m, std::abs(a[i] - b[i]));
-  return m;
-}
+using test::max_abs_diff;
 }  // namespace
 
 TEST(LatticeSources, UniformConstantLiquidFractionReducesToPlainLbm) {
