@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <optional>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -70,12 +71,16 @@ struct LatticeResult {
   int size;
   Stats mlups, coupled_mlups, fraction, coupled_fraction, probe;  // probe: the samples the fractions are over
   double lbm_ref = -1, lbm_ref_ext = -1;
+  // Over a probe of the lattice's own cells (`same_cells` of lattice_bench), where one was given
+  Stats probe_same, fraction_same, coupled_fraction_same;
+  bool has_same = false;
 };
 
 // Each repetition times a roofline sample and then the lattice, single phase and coupled, back to
 // back, so every fraction of the roofline is a same-moment ratio; an even number of steps per
-// sample weighs both AA step kinds equally.
-LatticeResult lattice_bench(LatticeGrid g, int reps, int steps, RooflineProbe& roof) {
+// sample weighs both AA step kinds equally. same_cells: a probe of as many cells as the lattice,
+// sampled beside `roof` (the same object: its samples serve both), or null.
+LatticeResult lattice_bench(LatticeGrid g, int reps, int steps, RooflineProbe& roof, RooflineProbe* same_cells = nullptr) {
   const int size = g.nx;
   Lattice lat(g, 0.55, 0.1875);
   LatticeSources none;
@@ -89,13 +94,19 @@ LatticeResult lattice_bench(LatticeGrid g, int reps, int steps, RooflineProbe& r
     return double(steps) * double(n) / std::chrono::duration<double>(Clock::now() - t0).count() * 1e-6;
   };
   lat.step(none, false), lat.step(s, false);  // warm up (page faults, caches)
-  std::vector<double> m, mc, fr, frc, rs;
+  if (same_cells && same_cells != &roof) same_cells->sample(1);  // its first sweep faults its pages in
+  std::vector<double> m, mc, fr, frc, rs, ss, fs, fsc;
   for (int r = 0; r < reps; ++r) {
-    const double R = roof.sample(), a = mlups(none), b = mlups(s);
+    const double R = roof.sample();
+    const double Rs = !same_cells ? 0.0 : same_cells == &roof ? R : same_cells->sample();
+    const double a = mlups(none), b = mlups(s);
     m.push_back(a), mc.push_back(b), rs.push_back(R);
     fr.push_back(a * kLatticeBytes / (R * 304.0)), frc.push_back(b * kLatticeBytesCoupled / (R * 304.0));
+    if (same_cells) ss.push_back(Rs), fs.push_back(a * kLatticeBytes / (Rs * 304.0)), fsc.push_back(b * kLatticeBytesCoupled / (Rs * 304.0));
   }
-  return {size, stats(m), stats(mc), stats(fr), stats(frc), stats(rs)};
+  LatticeResult res{size, stats(m), stats(mc), stats(fr), stats(frc), stats(rs)};
+  if (same_cells) res.probe_same = stats(ss), res.fraction_same = stats(fs), res.coupled_fraction_same = stats(fsc), res.has_same = true;
+  return res;
 }
 
 // The row kernels per step parity (Lattice::Kernels), A/B in one run at one size: MLUPS of the
@@ -230,10 +241,15 @@ std::string lattice_json(const std::vector<LatticeResult>& lat, const std::vecto
       ref = fmt::format(",\n     \"lbm_ref_aa_mlups\": {:.4g}, \"lbm_ref_aa_ext_mlups\": {:.4g}, "
                         "\"fraction_of_lbm_ref_aa\": {:.3f}, \"coupled_fraction_of_lbm_ref_aa_ext\": {:.3f}",
                         l.lbm_ref, l.lbm_ref_ext, l.mlups.median / l.lbm_ref, l.coupled_mlups.median / l.lbm_ref_ext);
+    std::string same;
+    if (l.has_same)
+      same = fmt::format(",\n     \"probe_mlups_same_cells\": {}, \"fraction_of_probe_same_cells\": {}, "
+                         "\"coupled_fraction_of_probe_same_cells\": {}",
+                         json(l.probe_same), json(l.fraction_same), json(l.coupled_fraction_same));
     lat_json += fmt::format("{}    {{\"cells_per_side\": {}, \"mlups\": {}, \"coupled_mlups\": {},\n"
-                            "     \"fraction_of_roofline\": {}, \"coupled_fraction_of_roofline\": {}{}{}}}",
+                            "     \"fraction_of_roofline\": {}, \"coupled_fraction_of_roofline\": {}{}{}{}}}",
                             lat_json.empty() ? "" : ",\n", l.size, json(l.mlups), json(l.coupled_mlups),
-                            json(l.fraction), json(l.coupled_fraction), speedup, ref);
+                            json(l.fraction), json(l.coupled_fraction), same, speedup, ref);
   }
   return lat_json;
 }
@@ -263,7 +279,12 @@ std::string run(const Options& o) {
       RooflineProbe probe(roof_cells);
       for (int n : o.sizes) {
         spdlog::info("bench: {} thread(s): lattice {}^3", th, n);
-        lat.push_back(lattice_bench(LatticeGrid{n, n, n}, o.repetitions, n >= 192 ? std::max(1, steps / 2) : steps, probe));
+        // a probe of the lattice's own cells beside the memory's: where the populations (partly) fit in
+        // a cache (64^3: 38 MiB) it reads well above the memory's limit, and the step's limit is that
+        const LatticeGrid g{n, n, n};
+        std::optional<RooflineProbe> own;
+        if (g.n() != probe.cells()) own.emplace(g.n());
+        lat.push_back(lattice_bench(g, o.repetitions, n >= 192 ? std::max(1, steps / 2) : steps, probe, own ? &*own : &probe));
         if (!o.lbm_ref.empty()) {  // the independent kernels, right after ours
           lat.back().lbm_ref = lbm_ref_mlups(o.lbm_ref, "aa", n, th);
           lat.back().lbm_ref_ext = lbm_ref_mlups(o.lbm_ref, "aa_ext", n, th);
