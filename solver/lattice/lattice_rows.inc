@@ -280,16 +280,27 @@ SLURRY_INLINE Vec with_next(Vec cur, Vec next) { return __builtin_shufflevector(
 // 2 threads (performance_log.md): the hardware prefetchers alone leave the memory short of work.
 constexpr int kPrefetchAhead = 128;
 
-// A stream's line kPrefetchAhead doubles past p (prefetches do not fault). The kernels issue it next
+// A stream's line kPrefetchAhead doubles past p (prefetches do not fault), with the locality hint
+// kLocality (3: into every cache level; 0: non-temporal, prefetchnta). The kernels issue it next
 // to the stream's load, which holds the stream's row pointer in a register for both: issued as a
 // block of 19 before the loads, GCC reloaded each pointer from the stack twice (1.03-1.05x, 2026-12-25).
-SLURRY_INLINE void prefetch_ahead(const double* p) { __builtin_prefetch(p + kPrefetchAhead, 0, 3); }
+template <int kLocality = 3>
+SLURRY_INLINE void prefetch_ahead(const double* p) { __builtin_prefetch(p + kPrefetchAhead, 0, kLocality); }
 
-// The coupling fields' lines kPrefetchAhead doubles past cell i.
+// The locality of the streams a step reads once (the populations, phi_c before, the force). With the
+// mass source, non-temporal: phi_c's rows are read again, as the z -+ 1 neighbours of the planes
+// before and after, and the once-read streams then leave them in the caches. Coupled parity 1 ran
+// 1.04-1.24x, the coupled step 1.0-1.1x at 128^3-192^3 (1 thread, rounds alternated, 2026-12-25;
+// reports/performance_log.md); single phase, with nothing to keep, lost 0-5% with it: full hint.
+template <bool kPhi>
+inline constexpr int kOnceLocality = kPhi ? 0 : 3;
+
+// The coupling fields' lines kPrefetchAhead doubles past cell i: phi_c itself with the full hint.
 template <bool kForce, bool kPhi>
 SLURRY_INLINE void prefetch_fields(const Collision& c, std::int64_t i) {
-  if constexpr (kPhi) prefetch_ahead(c.phic + i), prefetch_ahead(c.phic_prev + i);
-  if constexpr (kForce) prefetch_ahead(c.fx + i), prefetch_ahead(c.fy + i), prefetch_ahead(c.fz + i);
+  constexpr int L = kOnceLocality<kPhi>;
+  if constexpr (kPhi) prefetch_ahead(c.phic + i), prefetch_ahead<L>(c.phic_prev + i);
+  if constexpr (kForce) prefetch_ahead<L>(c.fx + i), prefetch_ahead<L>(c.fy + i), prefetch_ahead<L>(c.fz + i);
 }
 
 // The force of cells i .. i + 7: the body force, plus the field force (kForce).
@@ -321,7 +332,7 @@ void collide_row_aligned(double* A, const Collision& c, const std::int64_t rd[Q]
     prefetch_fields<kForce, kPhi>(c, i);
 #pragma GCC unroll 19
     for (int q = 0; q < Q; ++q) {
-      prefetch_ahead(B[q] + x);
+      prefetch_ahead<kOnceLocality<kPhi>>(B[q] + x);
       if (!kShift || cx[q] == 0) {
         f[q] = vload(B[q] + x);
       } else if (cx[q] > 0) {  // lane 7 of the block before (the row's last for block 0): this chunk's
@@ -401,7 +412,7 @@ void collide_cells_vec(double* A, const Collision& c, const std::int64_t rd[Q], 
     prefetch_fields<kForce, kPhi>(c, i);
     Vec f[Q];
 #pragma GCC unroll 19
-    for (int q = 0; q < Q; ++q) prefetch_ahead(A + rd[q] + x), f[q] = vload(A + rd[q] + x);
+    for (int q = 0; q < Q; ++q) prefetch_ahead<kOnceLocality<kPhi>>(A + rd[q] + x), f[q] = vload(A + rd[q] + x);
     Vec r0, jx, jy, jz;
     moments(f, r0, jx, jy, jz);
     Vec dm = splat(0.0);
