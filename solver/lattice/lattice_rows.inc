@@ -279,13 +279,20 @@ SLURRY_INLINE Vec with_next(Vec cur, Vec next) { return __builtin_shufflevector(
 // and on 2026-12-25 the parity-1 step at 1.2-1.3x single phase, 1 and 2 threads, and 1.15x coupled at
 // 2 threads (performance_log.md): the hardware prefetchers alone leave the memory short of work.
 constexpr int kPrefetchAhead = 128;
+// The distance of the non-temporal prefetches (below): 8 lines. Against 16, coupled parity 1 ran
+// 1.03-1.2x and the coupled step at 192^3 1.1x (1 thread, five rounds alternated, 2026-12-25); 4 and
+// 12 lines read alike within the noise.
+constexpr int kPrefetchAheadOnce = 64;
 
 // A stream's line kPrefetchAhead doubles past p (prefetches do not fault), with the locality hint
-// kLocality (3: into every cache level; 0: non-temporal, prefetchnta). The kernels issue it next
-// to the stream's load, which holds the stream's row pointer in a register for both: issued as a
-// block of 19 before the loads, GCC reloaded each pointer from the stack twice (1.03-1.05x, 2026-12-25).
+// kLocality (3: into every cache level; 0: non-temporal, prefetchnta, kPrefetchAheadOnce past p).
+// The kernels issue it next to the stream's load, which holds the stream's row pointer in a
+// register for both: issued as a block of 19 before the loads, GCC reloaded each pointer from the
+// stack twice (1.03-1.05x, 2026-12-25).
 template <int kLocality = 3>
-SLURRY_INLINE void prefetch_ahead(const double* p) { __builtin_prefetch(p + kPrefetchAhead, 0, kLocality); }
+SLURRY_INLINE void prefetch_ahead(const double* p) {
+  __builtin_prefetch(p + (kLocality == 0 ? kPrefetchAheadOnce : kPrefetchAhead), 0, kLocality);
+}
 
 // The locality of the streams a step reads once (the populations, phi_c before, the force). With the
 // mass source, non-temporal: phi_c's rows are read again, as the z -+ 1 neighbours of the planes
