@@ -71,16 +71,14 @@ struct LatticeResult {
   int size;
   Stats mlups, coupled_mlups, fraction, coupled_fraction, probe;  // probe: the samples the fractions are over
   double lbm_ref = -1, lbm_ref_ext = -1;
-  // Over a probe of the lattice's own cells (`same_cells` of lattice_bench), where one was given
-  Stats probe_same, fraction_same, coupled_fraction_same;
-  bool has_same = false;
+  Stats probe_same, fraction_same, coupled_fraction_same;  // over the probe of the lattice's own cells
 };
 
 // Each repetition times a roofline sample and then the lattice, single phase and coupled, back to
 // back, so every fraction of the roofline is a same-moment ratio; an even number of steps per
 // sample weighs both AA step kinds equally. same_cells: a probe of as many cells as the lattice,
-// sampled beside `roof` (the same object: its samples serve both), or null.
-LatticeResult lattice_bench(LatticeGrid g, int reps, int steps, RooflineProbe& roof, RooflineProbe* same_cells = nullptr) {
+// sampled beside `roof` (the same object where the sizes agree: its samples then serve both).
+LatticeResult lattice_bench(LatticeGrid g, int reps, int steps, RooflineProbe& roof, RooflineProbe& same_cells) {
   const int size = g.nx;
   Lattice lat(g, 0.55, 0.1875);
   LatticeSources none;
@@ -94,19 +92,19 @@ LatticeResult lattice_bench(LatticeGrid g, int reps, int steps, RooflineProbe& r
     return double(steps) * double(n) / std::chrono::duration<double>(Clock::now() - t0).count() * 1e-6;
   };
   lat.step(none, false), lat.step(s, false);  // warm up (page faults, caches)
-  if (same_cells && same_cells != &roof) same_cells->sample(1);  // its first sweep faults its pages in
+  const bool own = &same_cells != &roof;
+  if (own) same_cells.sample(1);  // its first sweep faults its pages in
+  // bytes moved per second over the probe's
+  auto fraction = [](double mlups, double bytes, double probe) { return mlups * bytes / (probe * kProbeBytesPerUpdate); };
   std::vector<double> m, mc, fr, frc, rs, ss, fs, fsc;
   for (int r = 0; r < reps; ++r) {
-    const double R = roof.sample();
-    const double Rs = !same_cells ? 0.0 : same_cells == &roof ? R : same_cells->sample();
+    const double R = roof.sample(), Rs = own ? same_cells.sample() : R;
     const double a = mlups(none), b = mlups(s);
-    m.push_back(a), mc.push_back(b), rs.push_back(R);
-    fr.push_back(a * kLatticeBytes / (R * 304.0)), frc.push_back(b * kLatticeBytesCoupled / (R * 304.0));
-    if (same_cells) ss.push_back(Rs), fs.push_back(a * kLatticeBytes / (Rs * 304.0)), fsc.push_back(b * kLatticeBytesCoupled / (Rs * 304.0));
+    m.push_back(a), mc.push_back(b), rs.push_back(R), ss.push_back(Rs);
+    fr.push_back(fraction(a, kLatticeBytes, R)), frc.push_back(fraction(b, kLatticeBytesCoupled, R));
+    fs.push_back(fraction(a, kLatticeBytes, Rs)), fsc.push_back(fraction(b, kLatticeBytesCoupled, Rs));
   }
-  LatticeResult res{size, stats(m), stats(mc), stats(fr), stats(frc), stats(rs)};
-  if (same_cells) res.probe_same = stats(ss), res.fraction_same = stats(fs), res.coupled_fraction_same = stats(fsc), res.has_same = true;
-  return res;
+  return {size, stats(m), stats(mc), stats(fr), stats(frc), stats(rs), -1, -1, stats(ss), stats(fs), stats(fsc)};
 }
 
 // The row kernels per step parity (Lattice::Kernels), A/B in one run at one size: MLUPS of the
@@ -194,7 +192,7 @@ Stream19Program stream19_mlups(const std::string& path, int threads) {
   auto mlups = [&](const char* marker) {
     const double gbs = median_after(text, marker);
     if (gbs <= 0) spdlog::warn("bench: --stream19 {} printed no median for '{}'", path, marker);
-    return gbs > 0 ? gbs * 1000.0 / 304.0 : -1;
+    return gbs > 0 ? gbs * 1000.0 / kProbeBytesPerUpdate : -1;
   };
   return {mlups("update-19 + SW prefetch"), mlups("update-19 (in place")};
 }
@@ -241,11 +239,9 @@ std::string lattice_json(const std::vector<LatticeResult>& lat, const std::vecto
       ref = fmt::format(",\n     \"lbm_ref_aa_mlups\": {:.4g}, \"lbm_ref_aa_ext_mlups\": {:.4g}, "
                         "\"fraction_of_lbm_ref_aa\": {:.3f}, \"coupled_fraction_of_lbm_ref_aa_ext\": {:.3f}",
                         l.lbm_ref, l.lbm_ref_ext, l.mlups.median / l.lbm_ref, l.coupled_mlups.median / l.lbm_ref_ext);
-    std::string same;
-    if (l.has_same)
-      same = fmt::format(",\n     \"probe_mlups_same_cells\": {}, \"fraction_of_probe_same_cells\": {}, "
-                         "\"coupled_fraction_of_probe_same_cells\": {}",
-                         json(l.probe_same), json(l.fraction_same), json(l.coupled_fraction_same));
+    const std::string same = fmt::format(",\n     \"probe_mlups_same_cells\": {}, \"fraction_of_probe_same_cells\": {}, "
+                                         "\"coupled_fraction_of_probe_same_cells\": {}",
+                                         json(l.probe_same), json(l.fraction_same), json(l.coupled_fraction_same));
     lat_json += fmt::format("{}    {{\"cells_per_side\": {}, \"mlups\": {}, \"coupled_mlups\": {},\n"
                             "     \"fraction_of_roofline\": {}, \"coupled_fraction_of_roofline\": {}{}{}{}}}",
                             lat_json.empty() ? "" : ",\n", l.size, json(l.mlups), json(l.coupled_mlups),
@@ -284,7 +280,7 @@ std::string run(const Options& o) {
         const LatticeGrid g{n, n, n};
         std::optional<RooflineProbe> own;
         if (g.n() != probe.cells()) own.emplace(g.n());
-        lat.push_back(lattice_bench(g, o.repetitions, n >= 192 ? std::max(1, steps / 2) : steps, probe, own ? &*own : &probe));
+        lat.push_back(lattice_bench(g, o.repetitions, n >= 192 ? std::max(1, steps / 2) : steps, probe, own ? *own : probe));
         if (!o.lbm_ref.empty()) {  // the independent kernels, right after ours
           lat.back().lbm_ref = lbm_ref_mlups(o.lbm_ref, "aa", n, th);
           lat.back().lbm_ref_ext = lbm_ref_mlups(o.lbm_ref, "aa_ext", n, th);
@@ -296,11 +292,11 @@ std::string run(const Options& o) {
     const auto& mid = lat[std::min<std::size_t>(1, lat.size() - 1)];
     // this thread count's probe, yardsticks and lattice entries: the head of its object in both modes
     const std::string head_json = fmt::format(
-        "  {{\"threads\": {}, \"roofline_mlups\": {}, \"roofline_bytes_per_update\": 304,\n"
+        "  {{\"threads\": {}, \"roofline_mlups\": {}, \"roofline_bytes_per_update\": {:.0f},\n"
         "   \"stream19_update19_mlups\": {}, \"roofline_over_stream19\": {:.3f},{}\n"
         "   \"lattice_mlups\": {:.4g}, \"lattice_coupled_mlups\": {:.4g}, \"bytes_per_update\": {:.0f}, "
         "\"bytes_per_update_coupled\": {:.0f},\n   \"lattice\": [\n{}\n   ],\n",
-        th, json(roof), json(roofs.stream19), roof.median / roofs.stream19.median,
+        th, json(roof), kProbeBytesPerUpdate, json(roofs.stream19), roof.median / roofs.stream19.median,
         (s19.prefetch > 0 ? fmt::format(" \"stream19_program_mlups\": {:.4g}, \"roofline_over_stream19_program\": {:.3f},",
                                         s19.prefetch, roof.median / s19.prefetch) : "") +
             (s19.plain > 0 ? fmt::format(" \"stream19_program_plain_mlups\": {:.4g},", s19.plain) : ""),
@@ -331,7 +327,7 @@ std::string run(const Options& o) {
     // populations, in L2), against a probe of as many cells: a cache's speed, not the memory's.
     const LatticeGrid box{lu.nx, lu.ny, lu.nz};
     RooflineProbe box_probe(box.n());
-    const LatticeResult box_lat = lattice_bench(box, o.repetitions, o.quick ? 20 : 400, box_probe);
+    const LatticeResult box_lat = lattice_bench(box, o.repetitions, o.quick ? 20 : 400, box_probe, box_probe);
     std::string part_json;
     for (const auto& r : part)
       part_json += fmt::format("{}    {{\"d_over_dx\": {}, \"lambda_over_d\": {}, \"stencil_cells\": {:.0f}, "

@@ -13,6 +13,8 @@ namespace slurry::bench {
 // Every update multiplies each value by kUpdateFactor (as stream19 does), so both programs give the
 // same bytes (unit_roofline compares them).
 inline constexpr double kUpdateFactor = 1.0000001;
+// Bytes a cell update of the probe moves: 19 doubles read and written back in place.
+inline constexpr double kProbeBytesPerUpdate = 19 * 2 * sizeof(double);  // 304
 // Both programs prefetch each array's line this many doubles ahead (2 KiB), as stream19's
 // `update-19 + SW prefetch` with the distance the bench runs it at: on this VM that variant moved
 // 1.06-1.2x the data of the plain loop (2026-12-25), so the plain loop is not the memory's limit.

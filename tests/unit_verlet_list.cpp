@@ -144,8 +144,8 @@ TEST(VerletList, PairForcesAreThoseOfAFreshSearch) {
   Particles la = p, lb = p;
   lub(la, list.pairs(), 1.0);
   lub(lb, finite, 1.0);
-  EXPECT_EQ(0, std::memcmp(la.ux.data(), lb.ux.data(), la.ux.size() * sizeof(double)));
-  EXPECT_EQ(0, std::memcmp(la.uz.data(), lb.uz.data(), la.uz.size() * sizeof(double)));
+  EXPECT_TRUE(same_bytes(la.ux, lb.ux));
+  EXPECT_TRUE(same_bytes(la.uz, lb.uz));
   EXPECT_NE(la.ux, p.ux);  // lubrication acted
 }
 
@@ -229,7 +229,7 @@ TEST(VerletList, SameListActivePairsAndLubricationForAnyThreadSplit) {
     ASSERT_EQ(lists[0].size(), lists[run].size());
     EXPECT_EQ(0, std::memcmp(lists[0].data(), lists[run].data(), lists[0].size() * sizeof(Pair))) << run;
     EXPECT_EQ(active[0], active[run]) << run;
-    EXPECT_EQ(0, std::memcmp(ux[0].data(), ux[run].data(), ux[0].size() * sizeof(double))) << run;
+    EXPECT_TRUE(same_bytes(ux[0], ux[run])) << run;
   }
 }
 
